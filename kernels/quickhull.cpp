@@ -14,14 +14,21 @@ int ConvexHull<D>::allocate_facet() {
   } else {
     id = static_cast<int>(facets_.size());
     facets_.emplace_back();
+    planes_.emplace_back();
+    mark_.push_back(0);
+    visible_flag_.push_back(0);
+    alive_.push_back(0);
+    apex_distance_.push_back(0.0);
+    plane_error_.push_back(0.0);
+    cone_.emplace_back();
   }
   Facet& f = facets_[id];
   f.outside_head = -1;
   f.furthest = -1;
   f.furthest_distance = 0.0;
-  f.mark = 0;
-  f.visible = false;
-  f.alive = true;
+  mark_[id] = 0;
+  visible_flag_[id] = 0;
+  alive_[id] = 1;
   return id;
 }
 
@@ -29,8 +36,9 @@ int ConvexHull<D>::allocate_facet() {
 // vectors, by Gaussian elimination with full pivoting (no allocation, stable for the thin
 // simplices that coplanar input produces), oriented away from the interior point.
 template <int D>
-bool ConvexHull<D>::compute_plane(Facet& f) const {
+bool ConvexHull<D>::compute_plane(int facet) {
   constexpr int R = D - 1;
+  const Facet& f = facets_[facet];
   double m[R][D];
   const Point& p0 = points_[f.vertex[0]];
   for (int r = 0; r < R; ++r)
@@ -78,17 +86,17 @@ bool ConvexHull<D>::compute_plane(Facet& f) const {
     a = -a;
     offset = -offset;
   }
-  f.normal = a;
-  f.offset = offset;
-  f.plane_error = vertex_residual(f);
+  planes_[facet].normal = a;
+  planes_[facet].offset = offset;
+  plane_error_[facet] = vertex_residual(facet);
   return true;
 }
 
 // The largest distance of the facet's vertices from its plane: how far the plane is off.
 template <int D>
-double ConvexHull<D>::vertex_residual(const Facet& f) const {
+double ConvexHull<D>::vertex_residual(int facet) const {
   double worst = 0.0;
-  for (int v : f.vertex) worst = std::max(worst, std::abs(f.normal.dot(points_[v]) + f.offset));
+  for (int v : facets_[facet].vertex) worst = std::max(worst, std::abs(distance(facet, v)));
   return worst;
 }
 
@@ -103,14 +111,81 @@ void ConvexHull<D>::add_outside(int facet, int point, double dist) {
   }
 }
 
-// Links the new facet's ridge opposite `slot` with the other new facet that shares it. The ridge
-// is identified by its D-2 vertices other than the apex (which every new facet contains).
+// True when facet f without vertex[f_slot] and facet g without vertex[g_slot] have the same
+// vertices (the ridge they would share).
+template <int D>
+bool ConvexHull<D>::same_ridge(int f, int f_slot, int g, int g_slot) const {
+  const Facet& a = facets_[f];
+  const Facet& b = facets_[g];
+  for (int i = 0; i < D; ++i) {
+    if (i == f_slot) continue;
+    bool found = false;
+    for (int j = 0; j < D; ++j) found |= j != g_slot && b.vertex[j] == a.vertex[i];
+    if (!found) return false;
+  }
+  return true;
+}
+
+// Links the cone's facets to each other. Every new facet contains the apex, so its ridge
+// opposite slot j (j != the horizon slot) is identified by its vertex set without vertex[j]. A
+// facet's key is the sum of its vertices' codes, so that ridge's key is key - code(vertex[j]); on
+// a horizon that is a (D-2)-sphere every such key occurs exactly twice, and an open-addressing
+// table pairs them in one pass over the new facets, touching no old facet. With n <= 64 points
+// the codes are distinct bits and equal keys are equal sets; otherwise codes are 64-bit hashes
+// and each pair is verified. Returns false, with the links possibly half made, when some key does
+// not occur exactly twice (a horizon that is not a manifold, possible with eps-thick visibility)
+// or a hash collision is found; the caller then links by walking (link_cone_by_walks).
+template <int D>
+bool ConvexHull<D>::link_cone_by_keys() {
+  const std::size_t occurrences = new_facets_.size() * (D - 1);
+  std::size_t cap = 16;
+  int bits = 4;
+  while (cap < 2 * occurrences) { cap *= 2; ++bits; }
+  if (ridge_table_.size() < cap) ridge_table_.resize(cap);
+  if (++ridge_generation_ == 0) {  // wrapped: forget every old entry
+    for (RidgeSlot& e : ridge_table_) e.generation = 0;
+    ridge_generation_ = 1;
+  }
+  const std::uint32_t gen = ridge_generation_;
+  const std::size_t mask = cap - 1;
+  RidgeSlot* const table = ridge_table_.data();
+  std::size_t matched = 0;
+  for (std::size_t i = 0; i < new_facets_.size(); ++i) {
+    const int nf = new_facets_[i];
+    const int s = horizon_[i][1];
+    Facet& f = facets_[nf];
+    for (int j = 0; j < D; ++j) {
+      if (j == s) continue;
+      const std::uint64_t key = f.key - code_[f.vertex[j]];
+      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> (64 - bits));
+      for (;;) {
+        RidgeSlot& e = table[h];
+        if (e.generation != gen) {
+          e = {key, nf, j, gen};
+          break;
+        }
+        if (e.key == key) {
+          if (e.facet < 0) return false;  // a third facet on this ridge
+          if (!exact_keys_ && !same_ridge(nf, j, e.facet, e.slot)) return false;
+          f.neighbor[j] = e.facet;
+          facets_[e.facet].neighbor[e.slot] = nf;
+          e.facet = -1;
+          ++matched;
+          break;
+        }
+        h = (h + 1) & mask;
+      }
+    }
+  }
+  return 2 * matched == occurrences;
+}
+
 // Links new facet `facet` (built on horizon ridge (visible, s)) across its ridge opposite `slot`.
 // That ridge is the apex plus sigma = the visible facet's vertices without vertex[s] and
 // vertex[slot]. The facets containing the (D-2)-face sigma form a cycle; walking it from the
 // visible facet away from the horizon ridge (V, s) through visible facets ends at the other
-// horizon ridge that contains sigma, whose cone facet is the neighbour. No hashing, and the walk
-// is usually one or two steps.
+// horizon ridge that contains sigma, whose cone facet is the neighbour. This pairs the ridges
+// correctly even when the horizon is not a manifold.
 template <int D>
 bool ConvexHull<D>::link_cone_ridge(int facet, int visible, int s, int slot) {
   // Branch-free search of a vertex's slot (the compiler turns it into compares and moves).
@@ -119,33 +194,48 @@ bool ConvexHull<D>::link_cone_ridge(int facet, int visible, int s, int slot) {
     for (int k = 0; k < D; ++k) j = f.vertex[k] == vertex ? k : j;
     return j;
   };
-  Facet* const base = facets_.data();
-  const Facet* cur = base + visible;
   int cur_id = visible;
-  int drop = cur->vertex[slot];
-  int other = cur->vertex[s];
+  int drop = facets_[cur_id].vertex[slot];
+  int other = facets_[cur_id].vertex[s];
   for (std::size_t steps = 0; steps <= facets_.size(); ++steps) {
-    const int j = slot_of(*cur, drop);
+    const Facet& cur = facets_[cur_id];
+    const int j = slot_of(cur, drop);
     if (j < 0) return false;
-    const int next_id = cur->neighbor[j];
-    const Facet* next = base + next_id;
-    if (!next->visible) {
-      const int g = cur->cone[j];
-      const int g_slot = slot_of(*cur, other);
+    const int next_id = cur.neighbor[j];
+    if (!visible_flag_[next_id]) {
+      const int g = cone_[cur_id][j];
+      const int g_slot = slot_of(cur, other);
       if (g < 0 || g_slot < 0) return false;
-      base[facet].neighbor[slot] = g;
-      base[g].neighbor[g_slot] = facet;
+      facets_[facet].neighbor[slot] = g;
+      facets_[g].neighbor[g_slot] = facet;
       return true;
     }
+    const Facet& next = facets_[next_id];
     int z = -1;
-    for (int k = 0; k < D; ++k) z = next->neighbor[k] == cur_id ? next->vertex[k] : z;
+    for (int k = 0; k < D; ++k) z = next.neighbor[k] == cur_id ? next.vertex[k] : z;
     if (z < 0) return false;
     drop = other;
     other = z;
-    cur = next;
     cur_id = next_id;
   }
   return false;
+}
+
+template <int D>
+bool ConvexHull<D>::link_cone_by_walks() {
+  for (std::size_t i = 0; i < horizon_.size(); ++i) {
+    const int s = horizon_[i][1];
+    Facet& f = facets_[new_facets_[i]];
+    for (int j = 0; j < D; ++j)
+      if (j != s) f.neighbor[j] = -1;
+  }
+  for (std::size_t i = 0; i < horizon_.size(); ++i) {
+    const auto [v, s] = horizon_[i];
+    const int nf = new_facets_[i];
+    for (int j = 0; j < D; ++j)
+      if (facets_[nf].neighbor[j] < 0 && !link_cone_ridge(nf, v, s, j)) return false;
+  }
+  return true;
 }
 
 // The new facet's plane by rotating about the horizon ridge: every hyperplane through the ridge is
@@ -158,26 +248,29 @@ bool ConvexHull<D>::link_cone_ridge(int facet, int visible, int s, int slot) {
 // combination itself; only when that bound exceeds kPlaneCheck * eps are the vertices measured,
 // and the plane is recomputed from them when they are off by more.
 template <int D>
-bool ConvexHull<D>::rotate_plane(Facet& f, const Facet& visible, const Facet& outside) const {
+bool ConvexHull<D>::rotate_plane(int facet, int visible, int outside) {
   constexpr double kPlaneCheck = 1e-3;
   constexpr double kRounding = 32 * std::numeric_limits<double>::epsilon();
-  const double ha = visible.apex_distance, hb = outside.apex_distance;
-  Point a = ha * outside.normal - hb * visible.normal;
-  double d = ha * outside.offset - hb * visible.offset;
+  const double ha = apex_distance_[visible], hb = apex_distance_[outside];
+  const Plane& pv = planes_[visible];
+  const Plane& po = planes_[outside];
+  Point a = ha * po.normal - hb * pv.normal;
+  double d = ha * po.offset - hb * pv.offset;
   const double norm = a.norm();
-  if (!(norm > 0.0)) return compute_plane(f);
+  if (!(norm > 0.0)) return compute_plane(facet);
   const double inv = 1.0 / norm;
   a *= inv;
   d *= inv;
-  if (a.dot(interior_) + d > 0.0) return compute_plane(f);
-  f.normal = a;
-  f.offset = d;
+  if (a.dot(interior_) + d > 0.0) return compute_plane(facet);
+  planes_[facet].normal = a;
+  planes_[facet].offset = d;
   const double limit = kPlaneCheck * eps_;
   const double weight = (ha + std::abs(hb)) * inv;
-  f.plane_error = weight * (std::max(visible.plane_error, outside.plane_error) + kRounding * scale_);
-  if (f.plane_error > limit) {
-    f.plane_error = vertex_residual(f);
-    if (f.plane_error > limit) return compute_plane(f);
+  double& error = plane_error_[facet];
+  error = weight * (std::max(plane_error_[visible], plane_error_[outside]) + kRounding * scale_);
+  if (error > limit) {
+    error = vertex_residual(facet);
+    if (error > limit) return compute_plane(facet);
   }
   return true;
 }
@@ -188,63 +281,60 @@ bool ConvexHull<D>::add_point(int start_facet) {
   const int apex = facets_[start_facet].furthest;
   apex_point_ = apex;
   if (++stamp_ == 0) {  // wrapped: forget every old mark
-    for (Facet& f : facets_) f.mark = 0;
+    std::fill(mark_.begin(), mark_.end(), 0u);
     stamp_ = 1;
   }
 
   // Visible facets: breadth-first from the start facet through neighbours with the apex
   // strictly above their plane (by more than eps). Connected by construction.
   visible_.clear();
-  facets_[start_facet].mark = stamp_;
-  facets_[start_facet].visible = true;
-  facets_[start_facet].apex_distance = facets_[start_facet].furthest_distance;
+  mark_[start_facet] = stamp_;
+  visible_flag_[start_facet] = 1;
+  apex_distance_[start_facet] = facets_[start_facet].furthest_distance;
   visible_.push_back(start_facet);
   // The same pass collects the horizon ridges: a visible facet's ridge whose neighbour is not
   // visible (each neighbour is classified before its flag is read).
   horizon_.clear();
+  const Point& apex_point = points_[apex];
   for (std::size_t q = 0; q < visible_.size(); ++q) {
     const int v = visible_[q];
     for (int s = 0; s < D; ++s) {
       const int nb = facets_[v].neighbor[s];
-      Facet& g = facets_[nb];
-      if (g.mark != stamp_) {
-        g.mark = stamp_;
-        g.apex_distance = distance(g, apex);
-        g.visible = g.apex_distance > eps_;
-        if (g.visible) visible_.push_back(nb);
+      if (mark_[nb] != stamp_) {
+        mark_[nb] = stamp_;
+        const double dist = planes_[nb].normal.dot(apex_point) + planes_[nb].offset;
+        apex_distance_[nb] = dist;
+        const bool vis = dist > eps_;
+        visible_flag_[nb] = vis;
+        if (vis) visible_.push_back(nb);
       }
-      if (!g.visible) horizon_.push_back({v, s});
+      if (!visible_flag_[nb]) horizon_.push_back({v, s});
     }
   }
 
   // Cone from the apex over the horizon. The new facet keeps the visible facet's vertex order
   // with the apex in the slot of the vertex it replaces, so neighbour slots stay aligned.
   new_facets_.clear();
+  const std::uint64_t apex_code = code_[apex];
   for (const auto& [v, s] : horizon_) {
     const int nf = allocate_facet();
     Facet& f = facets_[nf];
     const Facet& vis = facets_[v];
     f.vertex = vis.vertex;
     f.vertex[s] = apex;
-    f.neighbor.fill(-1);
+    f.key = vis.key - code_[vis.vertex[s]] + apex_code;
     const int outside = vis.neighbor[s];
     f.neighbor[s] = outside;
     Facet& out = facets_[outside];
     for (int j = 0; j < D; ++j)
       if (out.neighbor[j] == v) { out.neighbor[j] = nf; break; }
-    f.mark = stamp_;
-    f.visible = false;
-    facets_[v].cone[s] = nf;
-    if (!rotate_plane(f, facets_[v], facets_[outside])) return false;
+    mark_[nf] = stamp_;
+    visible_flag_[nf] = 0;
+    cone_[v][s] = nf;
+    if (!rotate_plane(nf, v, outside)) return false;
     new_facets_.push_back(nf);
   }
-  // Link the cone's facets to each other: each pair is found once, from whichever side is first.
-  for (std::size_t i = 0; i < horizon_.size(); ++i) {
-    const auto [v, s] = horizon_[i];
-    const int nf = new_facets_[i];
-    for (int j = 0; j < D; ++j)
-      if (facets_[nf].neighbor[j] < 0 && !link_cone_ridge(nf, v, s, j)) return false;
-  }
+  if (!link_cone_by_keys() && !link_cone_by_walks()) return false;
 
   // Reassign the visible facets' outside points: a point above a removed facet and outside the
   // new hull is above one of the new facets (Barber, Dobkin & Huhdanpaa 1996), so only new
@@ -255,7 +345,7 @@ bool ConvexHull<D>::add_point(int start_facet) {
       const int next = next_point_[p];
       if (p != apex) {
         for (int nf : new_facets_) {
-          const double dist = distance(facets_[nf], p);
+          const double dist = distance(nf, p);
           if (dist > eps_) { add_outside(nf, p, dist); break; }
         }
       }
@@ -263,7 +353,8 @@ bool ConvexHull<D>::add_point(int start_facet) {
     }
   }
   for (int v : visible_) {
-    facets_[v].alive = false;
+    alive_[v] = 0;
+    visible_flag_[v] = 0;
     facets_[v].outside_head = -1;
     free_facets_.push_back(v);
   }
@@ -279,6 +370,13 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   scale_ = 0.0;
   for (const Point& p : points) scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
   facets_.clear();
+  planes_.clear();
+  mark_.clear();
+  visible_flag_.clear();
+  alive_.clear();
+  apex_distance_.clear();
+  plane_error_.clear();
+  cone_.clear();
   free_facets_.clear();
   pending_.clear();
   packed_offset_.clear();
@@ -290,6 +388,21 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   if (basis_.dim < 0) return status_ = HullStatus::empty;
   if (basis_.dim < D) return status_ = HullStatus::not_full_dimensional;
 
+  // Ridge-key codes: distinct bits when they fit in 64, else a fixed 64-bit mix of the index.
+  const int n = static_cast<int>(points.size());
+  exact_keys_ = n <= 64;
+  code_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    if (exact_keys_) {
+      code_[i] = std::uint64_t{1} << i;
+    } else {
+      std::uint64_t z = static_cast<std::uint64_t>(i) + 0x9E3779B97F4A7C15ULL;
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+      code_[i] = z ^ (z >> 31);
+    }
+  }
+
   // Initial simplex: facet j omits simplex vertex j; its neighbour opposite simplex vertex k is
   // facet k (they share every vertex but j and k).
   interior_ = Point::Zero();
@@ -299,22 +412,23 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
     const int id = allocate_facet();
     Facet& f = facets_[id];
     int slot = 0;
+    f.key = 0;
     for (int k = 0; k <= D; ++k) {
       if (k == j) continue;
       f.vertex[slot] = basis_.simplex[k];
       f.neighbor[slot] = k;
+      f.key += code_[basis_.simplex[k]];
       ++slot;
     }
-    if (!compute_plane(f)) return status_ = HullStatus::numerical_failure;
+    if (!compute_plane(id)) return status_ = HullStatus::numerical_failure;
   }
 
   // Assign every other point to the first initial facet it is above.
-  const int n = static_cast<int>(points.size());
   next_point_.assign(n, -1);
   for (int i = 0; i < n; ++i) {
     if (std::find(basis_.simplex.begin(), basis_.simplex.end(), i) != basis_.simplex.end()) continue;
     for (int f = 0; f <= D; ++f) {
-      const double dist = distance(facets_[f], i);
+      const double dist = distance(f, i);
       if (dist > eps_) { add_outside(f, i, dist); break; }
     }
   }
@@ -324,7 +438,7 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   while (!pending_.empty()) {
     const int f = pending_.back();
     pending_.pop_back();
-    if (!facets_[f].alive || facets_[f].outside_head < 0) continue;
+    if (!alive_[f] || facets_[f].outside_head < 0) continue;
     if (!add_point(f)) return status_ = HullStatus::numerical_failure;
   }
   pack();
@@ -335,11 +449,10 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 template <int D>
 void ConvexHull<D>::pack() {
   for (int id = 0; id < static_cast<int>(facets_.size()); ++id) {
-    const Facet& f = facets_[id];
-    if (!f.alive) continue;
+    if (!alive_[id]) continue;
     packed_facet_.push_back(id);
-    packed_offset_.push_back(f.offset);
-    for (int c = 0; c < D; ++c) packed_normal_[c].push_back(f.normal[c]);
+    packed_offset_.push_back(planes_[id].offset);
+    for (int c = 0; c < D; ++c) packed_normal_[c].push_back(planes_[id].normal[c]);
   }
 }
 
@@ -348,30 +461,24 @@ int ConvexHull<D>::merged_facet_count() {
   if (status_ != HullStatus::ok) return 0;
   const int n = static_cast<int>(facets_.size());
   union_parent_.resize(n);
-  for (int i = 0; i < n; ++i) union_parent_[i] = i;
+  for (int id : packed_facet_) union_parent_[id] = id;
   auto root = [&](int i) {
     while (union_parent_[i] != i) i = union_parent_[i] = union_parent_[union_parent_[i]];
     return i;
   };
   // Two adjacent simplices are one facet when each one's vertex off the shared ridge lies on the
-  // other's plane (within eps).
-  int groups = 0;
-  for (int id = 0; id < n; ++id) {
+  // other's plane (within eps). Most adjacent pairs fail the first test, so the second (and the
+  // search for the neighbour's slot) runs only for near-coplanar pairs.
+  int groups = static_cast<int>(packed_facet_.size());
+  for (int id : packed_facet_) {
     const Facet& f = facets_[id];
-    if (!f.alive) continue;
-    ++groups;
-  }
-  for (int id = 0; id < n; ++id) {
-    const Facet& f = facets_[id];
-    if (!f.alive) continue;
     for (int s = 0; s < D; ++s) {
       const int g_id = f.neighbor[s];
-      if (g_id < id) continue;
+      if (g_id < id || !(std::abs(distance(g_id, f.vertex[s])) <= eps_)) continue;
       const Facet& g = facets_[g_id];
-      int g_slot = 0;
-      while (g_slot < D && g.neighbor[g_slot] != id) ++g_slot;
-      if (g_slot == D) continue;
-      if (std::abs(distance(g, f.vertex[s])) > eps_ || std::abs(distance(f, g.vertex[g_slot])) > eps_) continue;
+      int g_slot = -1;
+      for (int k = 0; k < D; ++k) g_slot = g.neighbor[k] == id ? k : g_slot;
+      if (g_slot < 0 || !(std::abs(distance(id, g.vertex[g_slot])) <= eps_)) continue;
       const int a = root(id), b = root(g_id);
       if (a != b) {
         union_parent_[a] = b;

@@ -63,38 +63,48 @@ class ConvexHull {
   int merged_facet_count();
 
  private:
-  // Field order matters: the topology that the cone-linking walk and the visibility search read
-  // (vertices, neighbours, marks) comes first, in the record's first cache line.
-  struct alignas(64) Facet {
+  // Storage is split by use. `Facet` holds the topology that the visibility search and the cone
+  // construction read; planes live in their own array (the point reassignment and the metric
+  // passes read only those); per-step flags are dense byte/word arrays, so the breadth-first
+  // search touches one small word per neighbour it classifies.
+  struct Facet {
     std::array<int, D> vertex;    // vertex[i] is opposite the ridge shared with neighbor[i]
     std::array<int, D> neighbor;
-    std::uint32_t mark = 0;       // iteration at which visibility was last classified
-    bool visible = false;
-    bool alive = false;
-    std::array<int, D> cone;      // while visible: the new facet built on the ridge of each slot
-    double apex_distance = 0.0;   // distance of the current apex, valid when mark == stamp_
-    double plane_error = 0.0;     // bound on the distance of the vertices from the plane
-    Point normal;
-    double offset = 0.0;
+    std::uint64_t key = 0;        // sum of the vertices' codes (link_cone_by_keys)
     int outside_head = -1;        // first point of the outside set (linked through next_point_)
     int furthest = -1;
     double furthest_distance = 0.0;
   };
-
+  struct alignas(D >= 4 ? 64 : 32) Plane {
+    Point normal;
+    double offset;
+  };
+  // One slot of the open-addressing table that pairs the cone's ridges.
+  struct RidgeSlot {
+    std::uint64_t key = 0;
+    int facet = -1;  // -1 once matched
+    int slot = 0;
+    std::uint32_t generation = 0;
+  };
 
  public:
   /// Largest number of input points a build accepts.
   static constexpr long long kMaxPoints = 1LL << 30;
 
  private:
-  double distance(const Facet& f, int point) const { return f.normal.dot(points_[point]) + f.offset; }
+  double distance(int facet, int point) const {
+    return planes_[facet].normal.dot(points_[point]) + planes_[facet].offset;
+  }
   int allocate_facet();
-  bool compute_plane(Facet& f) const;
-  bool rotate_plane(Facet& f, const Facet& visible, const Facet& outside) const;
-  double vertex_residual(const Facet& f) const;
+  bool compute_plane(int facet);
+  bool rotate_plane(int facet, int visible, int outside);
+  double vertex_residual(int facet) const;
   void add_outside(int facet, int point, double dist);
   bool add_point(int start_facet);
+  bool link_cone_by_keys();
+  bool link_cone_by_walks();
   bool link_cone_ridge(int facet, int visible, int s, int slot);
+  bool same_ridge(int f, int f_slot, int g, int g_slot) const;
   void pack();
 
   std::span<const Point> points_;
@@ -107,8 +117,19 @@ class ConvexHull {
   int apex_point_ = -1;  // the point being added in the current step
 
   std::vector<Facet> facets_;
+  std::vector<Plane> planes_;
+  std::vector<std::uint32_t> mark_;       // step at which the facet's visibility was classified
+  std::vector<unsigned char> visible_flag_;
+  std::vector<unsigned char> alive_;
+  std::vector<double> apex_distance_;     // distance of the current apex, valid when mark_ == stamp_
+  std::vector<double> plane_error_;       // bound on the distance of the vertices from the plane
+  std::vector<std::array<int, D>> cone_;  // while visible: the new facet built on each slot's ridge
   std::vector<int> free_facets_;
   std::vector<int> next_point_;
+  std::vector<std::uint64_t> code_;       // per point: its bit (n <= 64) or a 64-bit hash
+  bool exact_keys_ = true;                // codes are bits, so equal keys are equal vertex sets
+  std::vector<RidgeSlot> ridge_table_;
+  std::uint32_t ridge_generation_ = 0;
   std::vector<int> pending_;       // facets that may have outside points
   std::vector<int> visible_;
   std::vector<int> new_facets_;
