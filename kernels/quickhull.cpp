@@ -5,22 +5,29 @@
 
 namespace gwsweep {
 
+// The per-facet arrays keep their size between builds; they only grow, geometrically.
 template <int D>
-int ConvexHull<D>::allocate_facet() {
+[[gnu::noinline]] void ConvexHull<D>::grow_facet_arrays() {
+  const std::size_t size = std::max<std::size_t>(64, 2 * facets_.size());
+  facets_.resize(size);
+  planes_.resize(size);
+  mark_.resize(size, 0);
+  visible_flag_.resize(size, 0);
+  alive_.resize(size, 0);
+  apex_distance_.resize(size, 0.0);
+  plane_error_.resize(size, 0.0);
+  cone_.resize(size);
+}
+
+template <int D>
+inline int ConvexHull<D>::allocate_facet() {
   int id;
   if (!free_facets_.empty()) {
     id = free_facets_.back();
     free_facets_.pop_back();
   } else {
-    id = static_cast<int>(facets_.size());
-    facets_.emplace_back();
-    planes_.emplace_back();
-    mark_.push_back(0);
-    visible_flag_.push_back(0);
-    alive_.push_back(0);
-    apex_distance_.push_back(0.0);
-    plane_error_.push_back(0.0);
-    cone_.emplace_back();
+    id = used_facets_++;
+    if (id >= static_cast<int>(facets_.size())) grow_facet_arrays();
   }
   Facet& f = facets_[id];
   f.outside_head = -1;
@@ -137,47 +144,69 @@ bool ConvexHull<D>::same_ridge(int f, int f_slot, int g, int g_slot) const {
 // or a hash collision is found; the caller then links by walking (link_cone_by_walks).
 template <int D>
 bool ConvexHull<D>::link_cone_by_keys() {
-  const std::size_t occurrences = new_facets_.size() * (D - 1);
-  std::size_t cap = 16;
-  int bits = 4;
-  while (cap < 2 * occurrences) { cap *= 2; ++bits; }
+  // A table at most 1/8 full keeps the probe loop almost always at one step; entries of older
+  // steps count as empty (generation), so nothing is cleared between steps.
+  const std::size_t n_new = new_facets_.size();
+  const std::size_t occurrences = n_new * (D - 1);
+  std::size_t cap = 64;
+  int bits = 6;
+  while (cap < 4 * occurrences) { cap *= 2; ++bits; }
   if (ridge_table_.size() < cap) ridge_table_.resize(cap);
   if (++ridge_generation_ == 0) {  // wrapped: forget every old entry
     for (RidgeSlot& e : ridge_table_) e.generation = 0;
     ridge_generation_ = 1;
   }
-  const std::uint32_t gen = ridge_generation_;
+  const std::uint16_t gen = ridge_generation_;
   const std::size_t mask = cap - 1;
+  const int shift = 64 - bits;
   RidgeSlot* const table = ridge_table_.data();
+  Facet* const facets = facets_.data();
+  const std::uint64_t* const code = code_.data();
+  int* const sink = &ridge_sink_;
   std::size_t matched = 0;
-  for (std::size_t i = 0; i < new_facets_.size(); ++i) {
+  bool anomaly = false;
+  for (std::size_t i = 0; i < n_new; ++i) {
     const int nf = new_facets_[i];
     const int s = horizon_[i][1];
-    Facet& f = facets_[nf];
+    Facet& f = facets[nf];
+    const std::uint64_t fkey = f.key;
     for (int j = 0; j < D; ++j) {
       if (j == s) continue;
-      const std::uint64_t key = f.key - code_[f.vertex[j]];
-      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> (64 - bits));
-      for (;;) {
-        RidgeSlot& e = table[h];
-        if (e.generation != gen) {
-          e = {key, nf, j, gen};
-          break;
-        }
-        if (e.key == key) {
-          if (e.facet < 0) return false;  // a third facet on this ridge
-          if (!exact_keys_ && !same_ridge(nf, j, e.facet, e.slot)) return false;
-          f.neighbor[j] = e.facet;
-          facets_[e.facet].neighbor[e.slot] = nf;
-          e.facet = -1;
-          ++matched;
-          break;
-        }
-        h = (h + 1) & mask;
+      const std::uint64_t key = fkey - code[f.vertex[j]];
+      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
+      while (table[h].generation == gen && table[h].key != key) h = (h + 1) & mask;
+      RidgeSlot& e = table[h];
+      const bool seen = e.generation == gen;
+      const int partner = e.facet;
+      const int partner_slot = e.slot;
+      anomaly |= seen & (partner < 0);  // a third facet on this ridge
+      const bool pair = seen & (partner >= 0);
+      int* const back = pair ? &facets[partner].neighbor[partner_slot] : sink;
+      *back = nf;
+      f.neighbor[j] = pair ? partner : -1;
+      e.key = key;
+      e.facet = pair ? -1 : nf;
+      e.slot = static_cast<std::uint16_t>(j);
+      e.generation = gen;
+      matched += pair;
+    }
+  }
+  if (anomaly || 2 * matched != occurrences) return false;
+  if (!exact_keys_) {
+    // Hashed codes: equal keys are equal vertex sets only with overwhelming probability; check.
+    for (std::size_t i = 0; i < n_new; ++i) {
+      const int nf = new_facets_[i];
+      const int s = horizon_[i][1];
+      for (int j = 0; j < D; ++j) {
+        if (j == s) continue;
+        const int g = facets[nf].neighbor[j];
+        int g_slot = -1;
+        for (int k = 0; k < D; ++k) g_slot = facets[g].neighbor[k] == nf ? k : g_slot;
+        if (g_slot < 0 || !same_ridge(nf, j, g, g_slot)) return false;
       }
     }
   }
-  return 2 * matched == occurrences;
+  return true;
 }
 
 // Links new facet `facet` (built on horizon ridge (visible, s)) across its ridge opposite `slot`.
@@ -369,19 +398,10 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   eps_ = eps;
   scale_ = 0.0;
   for (const Point& p : points) scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
-  facets_.clear();
-  planes_.clear();
-  mark_.clear();
-  visible_flag_.clear();
-  alive_.clear();
-  apex_distance_.clear();
-  plane_error_.clear();
-  cone_.clear();
+  used_facets_ = 0;
   free_facets_.clear();
   pending_.clear();
-  packed_offset_.clear();
-  packed_facet_.clear();
-  for (auto& c : packed_normal_) c.clear();
+  packed_count_ = 0;
 
   if (static_cast<long long>(points.size()) > kMaxPoints) return status_ = HullStatus::too_many_points;
   compute_affine_basis<D>(points, eps, residual_, basis_);
@@ -448,11 +468,20 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 // Copies the live facets' planes into structure-of-arrays storage for the metric loops.
 template <int D>
 void ConvexHull<D>::pack() {
-  for (int id = 0; id < static_cast<int>(facets_.size()); ++id) {
+  const int live = used_facets_ - static_cast<int>(free_facets_.size());
+  if (static_cast<int>(packed_offset_.size()) < live) {
+    packed_facet_.resize(live);
+    packed_offset_.resize(live);
+    for (auto& c : packed_normal_) c.resize(live);
+  }
+  packed_count_ = live;
+  int k = 0;
+  for (int id = 0; id < used_facets_; ++id) {
     if (!alive_[id]) continue;
-    packed_facet_.push_back(id);
-    packed_offset_.push_back(planes_[id].offset);
-    for (int c = 0; c < D; ++c) packed_normal_[c].push_back(planes_[id].normal[c]);
+    packed_facet_[k] = id;
+    packed_offset_[k] = planes_[id].offset;
+    for (int c = 0; c < D; ++c) packed_normal_[c][k] = planes_[id].normal[c];
+    ++k;
   }
 }
 
@@ -461,7 +490,7 @@ int ConvexHull<D>::merged_facet_count() {
   if (status_ != HullStatus::ok) return 0;
   const int n = static_cast<int>(facets_.size());
   union_parent_.resize(n);
-  for (int id : packed_facet_) union_parent_[id] = id;
+  for (int k = 0; k < packed_count_; ++k) union_parent_[packed_facet_[k]] = packed_facet_[k];
   auto root = [&](int i) {
     while (union_parent_[i] != i) i = union_parent_[i] = union_parent_[union_parent_[i]];
     return i;
@@ -469,8 +498,9 @@ int ConvexHull<D>::merged_facet_count() {
   // Two adjacent simplices are one facet when each one's vertex off the shared ridge lies on the
   // other's plane (within eps). Most adjacent pairs fail the first test, so the second (and the
   // search for the neighbour's slot) runs only for near-coplanar pairs.
-  int groups = static_cast<int>(packed_facet_.size());
-  for (int id : packed_facet_) {
+  int groups = packed_count_;
+  for (int k = 0; k < packed_count_; ++k) {
+    const int id = packed_facet_[k];
     const Facet& f = facets_[id];
     for (int s = 0; s < D; ++s) {
       const int g_id = f.neighbor[s];

@@ -52,7 +52,7 @@ class ConvexHull {
   /// Simplicial facets of the last successful build, as structure-of-arrays: facet f has unit
   /// outward normal (normal(0)[f], ..., normal(D-1)[f]) and offset offsets()[f]; inside is
   /// a . x + offset <= 0.
-  int facet_count() const { return static_cast<int>(packed_offset_.size()); }
+  int facet_count() const { return packed_count_; }
   const double* normal(int coord) const { return packed_normal_[coord].data(); }
   const double* offsets() const { return packed_offset_.data(); }
   /// Input-point indices of facet f's D vertices.
@@ -83,8 +83,8 @@ class ConvexHull {
   struct RidgeSlot {
     std::uint64_t key = 0;
     int facet = -1;  // -1 once matched
-    int slot = 0;
-    std::uint32_t generation = 0;
+    std::uint16_t slot = 0;
+    std::uint16_t generation = 0;  // entries of other generations are empty
   };
 
  public:
@@ -96,6 +96,7 @@ class ConvexHull {
     return planes_[facet].normal.dot(points_[point]) + planes_[facet].offset;
   }
   int allocate_facet();
+  void grow_facet_arrays();
   bool compute_plane(int facet);
   bool rotate_plane(int facet, int visible, int outside);
   double vertex_residual(int facet) const;
@@ -116,7 +117,8 @@ class ConvexHull {
   std::uint32_t stamp_ = 0;
   int apex_point_ = -1;  // the point being added in the current step
 
-  std::vector<Facet> facets_;
+  std::vector<Facet> facets_;  // facets [0, used_facets_) are in use, alive or on the free list
+  int used_facets_ = 0;
   std::vector<Plane> planes_;
   std::vector<std::uint32_t> mark_;       // step at which the facet's visibility was classified
   std::vector<unsigned char> visible_flag_;
@@ -129,7 +131,8 @@ class ConvexHull {
   std::vector<std::uint64_t> code_;       // per point: its bit (n <= 64) or a 64-bit hash
   bool exact_keys_ = true;                // codes are bits, so equal keys are equal vertex sets
   std::vector<RidgeSlot> ridge_table_;
-  std::uint32_t ridge_generation_ = 0;
+  std::uint16_t ridge_generation_ = 0;
+  int ridge_sink_ = 0;  // target of the branch-free linking's stores when a key is first seen
   std::vector<int> pending_;       // facets that may have outside points
   std::vector<int> visible_;
   std::vector<int> new_facets_;
@@ -140,6 +143,7 @@ class ConvexHull {
   std::array<std::vector<double>, D> packed_normal_;
   std::vector<double> packed_offset_;
   std::vector<int> packed_facet_;
+  int packed_count_ = 0;  // the packed arrays only grow; this many entries are valid
 };
 
 extern template class ConvexHull<2>;
