@@ -455,10 +455,27 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   for (int f = 0; f <= D; ++f)
     if (facets_[f].outside_head >= 0) pending_.push_back(f);
 
+  // Each step adds the point furthest above its facet over all pending facets (dead ones are
+  // dropped on the way): far points first make the intermediate hulls large early, so fewer
+  // facets are built only to be deleted.
   while (!pending_.empty()) {
-    const int f = pending_.back();
+    std::size_t best = 0, kept = 0;
+    double best_distance = -1.0;
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      const int f = pending_[k];
+      if (!alive_[f] || facets_[f].outside_head < 0) continue;
+      const double d = facets_[f].furthest_distance;
+      if (d > best_distance) {
+        best_distance = d;
+        best = kept;
+      }
+      pending_[kept++] = f;
+    }
+    pending_.resize(kept);
+    if (kept == 0) break;
+    const int f = pending_[best];
+    pending_[best] = pending_.back();
     pending_.pop_back();
-    if (!alive_[f] || facets_[f].outside_head < 0) continue;
     if (!add_point(f)) return status_ = HullStatus::numerical_failure;
   }
   pack();
