@@ -179,9 +179,9 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
   r.n_facets = s.hull.merged_facet_count();
   if (r.force_closure && !directions.empty()) {
     // The common case of a study: one reciprocal per facet, then each ray is a max of products.
+    // A zero direction gives 0, as SEMANTICS requires for w = 0.
     fill_inverse_depths<D>(s.hull, ws.inv_depth);
-    for (std::size_t k = 0; k < directions.size(); ++k)
-      q_w[k] = directions[k].norm() == 0.0 ? 0.0 : q_w_inside<D>(s.hull, ws.inv_depth.data(), directions[k]);
+    q_w_inside_batch<D>(s.hull, ws.inv_depth.data(), directions, q_w);
   } else {
     for (std::size_t k = 0; k < directions.size(); ++k) q_w[k] = q_w_on_hull<D>(s.hull, directions[k], eps);
   }

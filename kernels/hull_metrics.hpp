@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "kernels/quickhull.hpp"
@@ -63,6 +64,35 @@ double q_w_inside(const ConvexHull<D>& hull, const double* inv_depth, const Eige
     best = std::max(best, s * inv_depth[f]);
   }
   return best;
+}
+
+/// q_w_inside for a batch of rays, four at a time: each facet's normal is loaded once per four
+/// rays. Same values as q_w_inside (a max is exact in any order).
+template <int D>
+void q_w_inside_batch(const ConvexHull<D>& hull, const double* inv_depth,
+                      std::span<const Eigen::Matrix<double, D, 1>> directions, std::span<double> q_w) {
+  constexpr int kLanes = 4;
+  const int nf = hull.facet_count();
+  const double* normal[D];
+  for (int c = 0; c < D; ++c) normal[c] = hull.normal(c);
+  for (std::size_t first = 0; first < directions.size(); first += kLanes) {
+    const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, directions.size() - first));
+    double u[kLanes][D] = {};
+    for (int k = 0; k < lanes; ++k)
+      for (int c = 0; c < D; ++c) u[k][c] = directions[first + k][c];
+    double best[kLanes] = {0.0, 0.0, 0.0, 0.0};
+    for (int f = 0; f < nf; ++f) {
+      double a[D];
+      for (int c = 0; c < D; ++c) a[c] = normal[c][f];
+      const double w = inv_depth[f];
+      for (int k = 0; k < kLanes; ++k) {
+        double s = 0.0;
+        for (int c = 0; c < D; ++c) s += a[c] * u[k][c];
+        best[k] = std::max(best[k], s * w);
+      }
+    }
+    for (int k = 0; k < lanes; ++k) q_w[first + k] = best[k];
+  }
 }
 
 /// inv_depth[f] = 1 / -offset[f]. Precondition: the origin is strictly inside (offsets < 0).

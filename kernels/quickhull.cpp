@@ -144,6 +144,42 @@ bool ConvexHull<D>::same_ridge(int f, int f_slot, int g, int g_slot) const {
 // or a hash collision is found; the caller then links by walking (link_cone_by_walks).
 template <int D>
 bool ConvexHull<D>::link_cone_by_keys() {
+  if constexpr (D == 3) {
+    // In 3-D a cone ridge is the edge from the apex to one horizon vertex: a table indexed by
+    // that vertex replaces the hash.
+    if (edge_table_.size() < points_.size()) edge_table_.resize(points_.size());
+    if (++ridge_generation_ == 0) {
+      for (RidgeSlot& e : edge_table_) e.generation = 0;
+      ridge_generation_ = 1;
+    }
+    const std::uint16_t gen = ridge_generation_;
+    RidgeSlot* const table = edge_table_.data();
+    Facet* const facets = facets_.data();
+    std::size_t matched = 0;
+    bool anomaly = false;
+    for (std::size_t i = 0; i < new_facets_.size(); ++i) {
+      const int nf = new_facets_[i];
+      const int s = horizon_[i][1];
+      Facet& f = facets[nf];
+      for (int j = 0; j < 3; ++j) {
+        if (j == s) continue;
+        const int other = f.vertex[3 - s - j];  // the edge's end that is not the apex
+        RidgeSlot& e = table[other];
+        const bool seen = e.generation == gen;
+        const int partner = e.facet;
+        anomaly |= seen & (partner < 0);
+        const bool pair = seen & (partner >= 0);
+        int* const back = pair ? &facets[partner].neighbor[e.slot] : &ridge_sink_;
+        *back = nf;
+        f.neighbor[j] = pair ? partner : -1;
+        e.facet = pair ? -1 : nf;
+        e.slot = static_cast<std::uint16_t>(j);
+        e.generation = gen;
+        matched += pair;
+      }
+    }
+    return !anomaly && 2 * matched == 2 * new_facets_.size();
+  }
   // A table at most 1/8 full keeps the probe loop almost always at one step; entries of older
   // steps count as empty (generation), so nothing is cleared between steps.
   const std::size_t n_new = new_facets_.size();

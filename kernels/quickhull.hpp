@@ -131,6 +131,7 @@ class ConvexHull {
   std::vector<std::uint64_t> code_;       // per point: its bit (n <= 64) or a 64-bit hash
   bool exact_keys_ = true;                // codes are bits, so equal keys are equal vertex sets
   std::vector<RidgeSlot> ridge_table_;
+  std::vector<RidgeSlot> edge_table_;  // 3-D: cone ridges indexed by their horizon vertex
   std::uint16_t ridge_generation_ = 0;
   int ridge_sink_ = 0;  // target of the branch-free linking's stores when a key is first seen
   std::vector<int> pending_;       // facets that may have outside points
