@@ -22,19 +22,18 @@ template <int D>
 template <int D>
 inline int ConvexHull<D>::allocate_facet() {
   int id;
-  if (!free_facets_.empty()) {
-    id = free_facets_.back();
-    free_facets_.pop_back();
+  if (n_free_ > 0) {
+    id = free_facets_[--n_free_];
   } else {
     id = used_facets_++;
     if (id >= static_cast<int>(facets_.size())) grow_facet_arrays();
   }
+  // mark_ and visible_flag_ need no reset: a freed facet's flag was cleared when it was freed,
+  // and its mark is from an earlier step (stamps only grow; a wrap clears every mark).
   Facet& f = facets_[id];
   f.outside_head = -1;
   f.furthest = -1;
   f.furthest_distance = 0.0;
-  mark_[id] = 0;
-  visible_flag_[id] = 0;
   alive_[id] = 1;
   return id;
 }
@@ -110,6 +109,7 @@ double ConvexHull<D>::vertex_residual(int facet) const {
 template <int D>
 void ConvexHull<D>::add_outside(int facet, int point, double dist) {
   Facet& f = facets_[facet];
+  if (f.outside_head < 0) pending_.push_back(facet);
   next_point_[point] = f.outside_head;
   f.outside_head = point;
   if (dist > f.furthest_distance) {
@@ -157,7 +157,7 @@ bool ConvexHull<D>::link_cone_by_keys() {
     Facet* const facets = facets_.data();
     std::size_t matched = 0;
     bool anomaly = false;
-    for (std::size_t i = 0; i < new_facets_.size(); ++i) {
+    for (int i = 0; i < n_horizon_; ++i) {
       const int nf = new_facets_[i];
       const int s = horizon_[i][1];
       Facet& f = facets[nf];
@@ -178,11 +178,11 @@ bool ConvexHull<D>::link_cone_by_keys() {
         matched += pair;
       }
     }
-    return !anomaly && 2 * matched == 2 * new_facets_.size();
+    return !anomaly && matched == static_cast<std::size_t>(n_horizon_);
   }
   // A table at most 1/8 full keeps the probe loop almost always at one step; entries of older
   // steps count as empty (generation), so nothing is cleared between steps.
-  const std::size_t n_new = new_facets_.size();
+  const std::size_t n_new = static_cast<std::size_t>(n_horizon_);
   const std::size_t occurrences = n_new * (D - 1);
   std::size_t cap = 64;
   int bits = 6;
@@ -288,13 +288,14 @@ bool ConvexHull<D>::link_cone_ridge(int facet, int visible, int s, int slot) {
 
 template <int D>
 bool ConvexHull<D>::link_cone_by_walks() {
-  for (std::size_t i = 0; i < horizon_.size(); ++i) {
+  for (int i = 0; i < n_horizon_; ++i) cone_[horizon_[i][0]][horizon_[i][1]] = new_facets_[i];
+  for (int i = 0; i < n_horizon_; ++i) {
     const int s = horizon_[i][1];
     Facet& f = facets_[new_facets_[i]];
     for (int j = 0; j < D; ++j)
       if (j != s) f.neighbor[j] = -1;
   }
-  for (std::size_t i = 0; i < horizon_.size(); ++i) {
+  for (int i = 0; i < n_horizon_; ++i) {
     const auto [v, s] = horizon_[i];
     const int nf = new_facets_[i];
     for (int j = 0; j < D; ++j)
@@ -341,6 +342,15 @@ bool ConvexHull<D>::rotate_plane(int facet, int visible, int outside) {
 }
 
 // One quickhull step: adds the furthest outside point of `start_facet`.
+namespace {
+// Grow-only scratch: the vector's size is its capacity, and callers keep their own counts.
+template <class T>
+T* at_least(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(std::max(n, 2 * v.size()));
+  return v.data();
+}
+}  // namespace
+
 template <int D>
 bool ConvexHull<D>::add_point(int start_facet) {
   const int apex = facets_[start_facet].furthest;
@@ -351,39 +361,52 @@ bool ConvexHull<D>::add_point(int start_facet) {
   }
 
   // Visible facets: breadth-first from the start facet through neighbours with the apex
-  // strictly above their plane (by more than eps). Connected by construction.
-  visible_.clear();
-  mark_[start_facet] = stamp_;
-  visible_flag_[start_facet] = 1;
-  apex_distance_[start_facet] = facets_[start_facet].furthest_distance;
-  visible_.push_back(start_facet);
-  // The same pass collects the horizon ridges: a visible facet's ridge whose neighbour is not
-  // visible (each neighbour is classified before its flag is read).
-  horizon_.clear();
-  const Point& apex_point = points_[apex];
-  for (std::size_t q = 0; q < visible_.size(); ++q) {
-    const int v = visible_[q];
+  // strictly above their plane (by more than eps). Connected by construction. The same pass
+  // collects the horizon ridges: a visible facet's ridge whose neighbour is not visible (each
+  // neighbour is classified before its flag is read). Appends are branch-free (write, then
+  // advance the count by the condition).
+  const std::size_t bound = static_cast<std::size_t>(used_facets_);
+  int* const visible = at_least(visible_, bound);
+  std::array<int, 2>* const horizon = at_least(horizon_, D * bound);
+  Facet* const facets = facets_.data();
+  std::uint32_t* const mark = mark_.data();
+  unsigned char* const flag = visible_flag_.data();
+  double* const apex_distance = apex_distance_.data();
+  const std::uint32_t stamp = stamp_;
+  const Point apex_point = points_[apex];
+  const double eps = eps_;
+  mark[start_facet] = stamp;
+  flag[start_facet] = 1;
+  apex_distance[start_facet] = facets[start_facet].furthest_distance;
+  visible[0] = start_facet;
+  int n_visible = 1, n_horizon = 0;
+  for (int q = 0; q < n_visible; ++q) {
+    const int v = visible[q];
     for (int s = 0; s < D; ++s) {
-      const int nb = facets_[v].neighbor[s];
-      if (mark_[nb] != stamp_) {
-        mark_[nb] = stamp_;
+      const int nb = facets[v].neighbor[s];
+      if (mark[nb] != stamp) {
+        mark[nb] = stamp;
         const double dist = planes_[nb].normal.dot(apex_point) + planes_[nb].offset;
-        apex_distance_[nb] = dist;
-        const bool vis = dist > eps_;
-        visible_flag_[nb] = vis;
-        if (vis) visible_.push_back(nb);
+        apex_distance[nb] = dist;
+        const bool vis = dist > eps;
+        flag[nb] = vis;
+        visible[n_visible] = nb;
+        n_visible += vis;
       }
-      if (!visible_flag_[nb]) horizon_.push_back({v, s});
+      horizon[n_horizon] = {v, s};
+      n_horizon += !flag[nb];
     }
   }
+  n_horizon_ = n_horizon;
 
   // Cone from the apex over the horizon. The new facet keeps the visible facet's vertex order
   // with the apex in the slot of the vertex it replaces, so neighbour slots stay aligned.
-  new_facets_.clear();
+  int* const created = at_least(new_facets_, static_cast<std::size_t>(n_horizon));
   const std::uint64_t apex_code = code_[apex];
-  for (const auto& [v, s] : horizon_) {
+  for (int i = 0; i < n_horizon; ++i) {
+    const auto [v, s] = horizon[i];
     const int nf = allocate_facet();
-    Facet& f = facets_[nf];
+    Facet& f = facets_[nf];  // allocate_facet may have grown the arrays
     const Facet& vis = facets_[v];
     f.vertex = vis.vertex;
     f.vertex[s] = apex;
@@ -391,40 +414,38 @@ bool ConvexHull<D>::add_point(int start_facet) {
     const int outside = vis.neighbor[s];
     f.neighbor[s] = outside;
     Facet& out = facets_[outside];
-    for (int j = 0; j < D; ++j)
-      if (out.neighbor[j] == v) { out.neighbor[j] = nf; break; }
-    mark_[nf] = stamp_;
-    visible_flag_[nf] = 0;
-    cone_[v][s] = nf;
+    int back = 0;
+    for (int j = 0; j < D; ++j) back = out.neighbor[j] == v ? j : back;
+    out.neighbor[back] = nf;
     if (!rotate_plane(nf, v, outside)) return false;
-    new_facets_.push_back(nf);
+    created[i] = nf;
   }
   if (!link_cone_by_keys() && !link_cone_by_walks()) return false;
 
   // Reassign the visible facets' outside points: a point above a removed facet and outside the
   // new hull is above one of the new facets (Barber, Dobkin & Huhdanpaa 1996), so only new
   // facets are tested. Points above none are inside and are dropped.
-  for (int v : visible_) {
-    int p = facets_[v].outside_head;
+  for (int q = 0; q < n_visible; ++q) {
+    int p = facets_[visible[q]].outside_head;
     while (p >= 0) {
       const int next = next_point_[p];
       if (p != apex) {
-        for (int nf : new_facets_) {
-          const double dist = distance(nf, p);
-          if (dist > eps_) { add_outside(nf, p, dist); break; }
+        for (int i = 0; i < n_horizon; ++i) {
+          const double dist = distance(created[i], p);
+          if (dist > eps) { add_outside(created[i], p, dist); break; }
         }
       }
       p = next;
     }
   }
-  for (int v : visible_) {
+  int* const free_list = at_least(free_facets_, static_cast<std::size_t>(used_facets_));
+  for (int q = 0; q < n_visible; ++q) {
+    const int v = visible[q];
     alive_[v] = 0;
     visible_flag_[v] = 0;
     facets_[v].outside_head = -1;
-    free_facets_.push_back(v);
+    free_list[n_free_++] = v;
   }
-  for (int nf : new_facets_)
-    if (facets_[nf].outside_head >= 0) pending_.push_back(nf);
   return true;
 }
 
@@ -435,7 +456,7 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   scale_ = 0.0;
   for (const Point& p : points) scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
   used_facets_ = 0;
-  free_facets_.clear();
+  n_free_ = 0;
   pending_.clear();
   packed_count_ = 0;
 
@@ -488,8 +509,6 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
       if (dist > eps_) { add_outside(f, i, dist); break; }
     }
   }
-  for (int f = 0; f <= D; ++f)
-    if (facets_[f].outside_head >= 0) pending_.push_back(f);
 
   // Each step adds the point furthest above its facet over all pending facets (dead ones are
   // dropped on the way): far points first make the intermediate hulls large early, so fewer
@@ -521,7 +540,7 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 // Copies the live facets' planes into structure-of-arrays storage for the metric loops.
 template <int D>
 void ConvexHull<D>::pack() {
-  const int live = used_facets_ - static_cast<int>(free_facets_.size());
+  const int live = used_facets_ - n_free_;
   if (static_cast<int>(packed_offset_.size()) < live) {
     packed_facet_.resize(live);
     packed_offset_.resize(live);

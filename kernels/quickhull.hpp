@@ -126,7 +126,8 @@ class ConvexHull {
   std::vector<double> apex_distance_;     // distance of the current apex, valid when mark_ == stamp_
   std::vector<double> plane_error_;       // bound on the distance of the vertices from the plane
   std::vector<std::array<int, D>> cone_;  // while visible: the new facet built on each slot's ridge
-  std::vector<int> free_facets_;
+  std::vector<int> free_facets_;  // the first n_free_ entries
+  int n_free_ = 0;
   std::vector<int> next_point_;
   std::vector<std::uint64_t> code_;       // per point: its bit (n <= 64) or a 64-bit hash
   bool exact_keys_ = true;                // codes are bits, so equal keys are equal vertex sets
@@ -135,9 +136,10 @@ class ConvexHull {
   std::uint16_t ridge_generation_ = 0;
   int ridge_sink_ = 0;  // target of the branch-free linking's stores when a key is first seen
   std::vector<int> pending_;       // facets that may have outside points
-  std::vector<int> visible_;
-  std::vector<int> new_facets_;
-  std::vector<std::array<int, 2>> horizon_;  // (visible facet, slot) pairs
+  std::vector<int> visible_;      // grow-only scratch, counts kept by add_point
+  std::vector<int> new_facets_;   // new_facets_[i] is built on horizon_[i]
+  std::vector<std::array<int, 2>> horizon_;  // (visible facet, slot) pairs, the first n_horizon_
+  int n_horizon_ = 0;
   std::vector<Point> residual_;
   std::vector<int> union_parent_;
 
