@@ -575,8 +575,11 @@ int ConvexHull<D>::merged_facet_count() {
     const int id = packed_facet_[k];
     const Facet& f = facets_[id];
     for (int s = 0; s < D; ++s) {
+      // Both conditions are evaluated (a distance for every neighbour): a branch on g_id < id
+      // alone would be a coin flip.
       const int g_id = f.neighbor[s];
-      if (g_id < id || !(std::abs(distance(g_id, f.vertex[s])) <= eps_)) continue;
+      const bool candidate = (g_id > id) & (std::abs(distance(g_id, f.vertex[s])) <= eps_);
+      if (!candidate) continue;
       const Facet& g = facets_[g_id];
       int g_slot = -1;
       for (int k = 0; k < D; ++k) g_slot = g.neighbor[k] == id ? k : g_slot;
