@@ -1,5 +1,6 @@
 #include "kernels/quickhull.hpp"
 
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -17,6 +18,7 @@ template <int D>
   apex_distance_.resize(size, 0.0);
   plane_error_.resize(size, 0.0);
   cone_.resize(size);
+  horizon_mask_.resize(size, 0);
 }
 
 template <int D>
@@ -201,13 +203,22 @@ bool ConvexHull<D>::link_cone_by_keys() {
   int* const sink = &ridge_sink_;
   std::size_t matched = 0;
   bool anomaly = false;
+  std::size_t direct = 0;
   for (std::size_t i = 0; i < n_new; ++i) {
     const int nf = new_facets_[i];
-    const int s = horizon_[i][1];
+    const auto [v, s] = horizon_[i];
     Facet& f = facets[nf];
     const std::uint64_t fkey = f.key;
-    for (int j = 0; j < D; ++j) {
-      if (j == s) continue;
+    // Ridges shared with the cone facets of the same visible facet need no lookup: across slot
+    // j (another horizon slot of v) the neighbour is cone(v, j), whose slot s faces back.
+    const unsigned own = horizon_mask_[v];
+    for (unsigned m = own & ~(1u << s); m != 0; m &= m - 1) {
+      const int j = std::countr_zero(m);
+      f.neighbor[j] = cone_[v][j];
+    }
+    direct += std::popcount(own) - 1;
+    for (unsigned m = ~own & ((1u << D) - 1); m != 0; m &= m - 1) {
+      const int j = std::countr_zero(m);
       const std::uint64_t key = fkey - code[f.vertex[j]];
       std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
       while (table[h].generation == gen && table[h].key != key) h = (h + 1) & mask;
@@ -227,7 +238,7 @@ bool ConvexHull<D>::link_cone_by_keys() {
       matched += pair;
     }
   }
-  if (anomaly || 2 * matched != occurrences) return false;
+  if (anomaly || 2 * matched + direct != occurrences) return false;
   if (!exact_keys_) {
     // Hashed codes: equal keys are equal vertex sets only with overwhelming probability; check.
     for (std::size_t i = 0; i < n_new; ++i) {
@@ -288,7 +299,6 @@ bool ConvexHull<D>::link_cone_ridge(int facet, int visible, int s, int slot) {
 
 template <int D>
 bool ConvexHull<D>::link_cone_by_walks() {
-  for (int i = 0; i < n_horizon_; ++i) cone_[horizon_[i][0]][horizon_[i][1]] = new_facets_[i];
   for (int i = 0; i < n_horizon_; ++i) {
     const int s = horizon_[i][1];
     Facet& f = facets_[new_facets_[i]];
@@ -380,8 +390,10 @@ bool ConvexHull<D>::add_point(int start_facet) {
   apex_distance[start_facet] = facets[start_facet].furthest_distance;
   visible[0] = start_facet;
   int n_visible = 1, n_horizon = 0;
+  unsigned char* const own_horizon = horizon_mask_.data();
   for (int q = 0; q < n_visible; ++q) {
     const int v = visible[q];
+    unsigned own = 0;
     for (int s = 0; s < D; ++s) {
       const int nb = facets[v].neighbor[s];
       if (mark[nb] != stamp) {
@@ -395,7 +407,9 @@ bool ConvexHull<D>::add_point(int start_facet) {
       }
       horizon[n_horizon] = {v, s};
       n_horizon += !flag[nb];
+      own |= static_cast<unsigned>(!flag[nb]) << s;
     }
+    own_horizon[v] = static_cast<unsigned char>(own);
   }
   n_horizon_ = n_horizon;
 
@@ -417,6 +431,7 @@ bool ConvexHull<D>::add_point(int start_facet) {
     int back = 0;
     for (int j = 0; j < D; ++j) back = out.neighbor[j] == v ? j : back;
     out.neighbor[back] = nf;
+    cone_[v][s] = nf;
     if (!rotate_plane(nf, v, outside)) return false;
     created[i] = nf;
   }

@@ -126,6 +126,7 @@ class ConvexHull {
   std::vector<double> apex_distance_;     // distance of the current apex, valid when mark_ == stamp_
   std::vector<double> plane_error_;       // bound on the distance of the vertices from the plane
   std::vector<std::array<int, D>> cone_;  // while visible: the new facet built on each slot's ridge
+  std::vector<unsigned char> horizon_mask_;  // while visible: bit s set when slot s is on the horizon
   std::vector<int> free_facets_;  // the first n_free_ entries
   int n_free_ = 0;
   std::vector<int> next_point_;
