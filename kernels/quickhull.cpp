@@ -5,6 +5,14 @@
 #include <limits>
 
 namespace gwsweep {
+namespace {
+// Bits set in a 6-bit mask (std::popcount is a library call without -mpopcnt).
+constexpr std::array<std::uint8_t, 64> kBitCount = [] {
+  std::array<std::uint8_t, 64> t{};
+  for (int m = 0; m < 64; ++m) t[m] = static_cast<std::uint8_t>((m & 1) + t[m >> 1]);
+  return t;
+}();
+}  // namespace
 
 // The per-facet arrays keep their size between builds; they only grow, geometrically.
 template <int D>
@@ -216,7 +224,7 @@ bool ConvexHull<D>::link_cone_by_keys() {
       const int j = std::countr_zero(m);
       f.neighbor[j] = cone_[v][j];
     }
-    direct += std::popcount(own) - 1;
+    direct += static_cast<std::size_t>(kBitCount[own] - 1);
     for (unsigned m = ~own & ((1u << D) - 1); m != 0; m &= m - 1) {
       const int j = std::countr_zero(m);
       const std::uint64_t key = fkey - code[f.vertex[j]];
@@ -589,6 +597,13 @@ int ConvexHull<D>::merged_facet_count() {
   for (int k = 0; k < packed_count_; ++k) {
     const int id = packed_facet_[k];
     const Facet& f = facets_[id];
+    // The neighbours' planes are scattered over the facet arrays: fetch those of a facet a few
+    // iterations ahead so that their cache misses overlap this facet's work.
+    constexpr int kAhead = 4;
+    if (k + kAhead < packed_count_) {
+      const Facet& ahead = facets_[packed_facet_[k + kAhead]];
+      for (int s = 0; s < D; ++s) __builtin_prefetch(&planes_[ahead.neighbor[s]]);
+    }
     for (int s = 0; s < D; ++s) {
       // Both conditions are evaluated (a distance for every neighbour): a branch on g_id < id
       // alone would be a coin flip.
