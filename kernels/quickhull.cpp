@@ -12,6 +12,12 @@ constexpr std::array<std::uint8_t, 64> kBitCount = [] {
   for (int m = 0; m < 64; ++m) t[m] = static_cast<std::uint8_t>((m & 1) + t[m >> 1]);
   return t;
 }();
+// Grow-only scratch: the vector's size is its capacity, and callers keep their own counts.
+template <class T>
+T* at_least(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(std::max(n, 2 * v.size()));
+  return v.data();
+}
 }  // namespace
 
 // The per-facet arrays keep their size between builds; they only grow, geometrically.
@@ -360,15 +366,6 @@ bool ConvexHull<D>::rotate_plane(int facet, int visible, int outside) {
 }
 
 // One quickhull step: adds the furthest outside point of `start_facet`.
-namespace {
-// Grow-only scratch: the vector's size is its capacity, and callers keep their own counts.
-template <class T>
-T* at_least(std::vector<T>& v, std::size_t n) {
-  if (v.size() < n) v.resize(std::max(n, 2 * v.size()));
-  return v.data();
-}
-}  // namespace
-
 template <int D>
 bool ConvexHull<D>::add_point(int start_facet) {
   const int apex = facets_[start_facet].furthest;
@@ -591,34 +588,40 @@ int ConvexHull<D>::merged_facet_count() {
     return i;
   };
   // Two adjacent simplices are one facet when each one's vertex off the shared ridge lies on the
-  // other's plane (within eps). Most adjacent pairs fail the first test, so the second (and the
-  // search for the neighbour's slot) runs only for near-coplanar pairs.
-  int groups = packed_count_;
+  // other's plane (within eps). First the adjacent pairs are listed once each (f < g, appended
+  // without a branch: which side is smaller is a coin flip); then the first test runs over the
+  // list, and the second (and the search for g's slot) only for the near-coplanar pairs.
+  std::array<int, 2>* const pairs = at_least(merge_pairs_, static_cast<std::size_t>(D) * packed_count_);
+  int n_pairs = 0;
   for (int k = 0; k < packed_count_; ++k) {
     const int id = packed_facet_[k];
     const Facet& f = facets_[id];
-    // The neighbours' planes are scattered over the facet arrays: fetch those of a facet a few
-    // iterations ahead so that their cache misses overlap this facet's work.
-    constexpr int kAhead = 4;
-    if (k + kAhead < packed_count_) {
-      const Facet& ahead = facets_[packed_facet_[k + kAhead]];
-      for (int s = 0; s < D; ++s) __builtin_prefetch(&planes_[ahead.neighbor[s]]);
-    }
     for (int s = 0; s < D; ++s) {
-      // Both conditions are evaluated (a distance for every neighbour): a branch on g_id < id
-      // alone would be a coin flip.
-      const int g_id = f.neighbor[s];
-      const bool candidate = (g_id > id) & (std::abs(distance(g_id, f.vertex[s])) <= eps_);
-      if (!candidate) continue;
-      const Facet& g = facets_[g_id];
-      int g_slot = -1;
-      for (int k = 0; k < D; ++k) g_slot = g.neighbor[k] == id ? k : g_slot;
-      if (g_slot < 0 || !(std::abs(distance(id, g.vertex[g_slot])) <= eps_)) continue;
-      const int a = root(id), b = root(g_id);
-      if (a != b) {
-        union_parent_[a] = b;
-        --groups;
-      }
+      pairs[n_pairs] = {id, s};
+      n_pairs += f.neighbor[s] > id;
+    }
+  }
+  int groups = packed_count_;
+  for (int p = 0; p < n_pairs; ++p) {
+    // The neighbours' planes are scattered over the facet arrays: fetch a few pairs ahead so
+    // that the cache misses overlap.
+    constexpr int kAhead = 8;
+    if (p + kAhead < n_pairs) {
+      const auto [ahead, ahead_slot] = pairs[p + kAhead];
+      __builtin_prefetch(&planes_[facets_[ahead].neighbor[ahead_slot]]);
+    }
+    const auto [id, s] = pairs[p];
+    const Facet& f = facets_[id];
+    const int g_id = f.neighbor[s];
+    if (!(std::abs(distance(g_id, f.vertex[s])) <= eps_)) continue;
+    const Facet& g = facets_[g_id];
+    int g_slot = -1;
+    for (int k = 0; k < D; ++k) g_slot = g.neighbor[k] == id ? k : g_slot;
+    if (g_slot < 0 || !(std::abs(distance(id, g.vertex[g_slot])) <= eps_)) continue;
+    const int a = root(id), b = root(g_id);
+    if (a != b) {
+      union_parent_[a] = b;
+      --groups;
     }
   }
   return groups;

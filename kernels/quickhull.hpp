@@ -143,6 +143,7 @@ class ConvexHull {
   int n_horizon_ = 0;
   std::vector<Point> residual_;
   std::vector<int> union_parent_;
+  std::vector<std::array<int, 2>> merge_pairs_;  // (facet, slot) of each adjacent pair, once
 
   std::array<std::vector<double>, D> packed_normal_;
   std::vector<double> packed_offset_;
