@@ -218,6 +218,9 @@ bool ConvexHull<D>::link_cone_by_keys() {
   std::size_t matched = 0;
   bool anomaly = false;
   std::size_t direct = 0;
+  Lookup* const lookups = at_least(ridge_lookups_, occurrences);
+  std::size_t n_lookups = 0;
+  // Pass 1: direct links, and the keys and home slots of the ridges that need the table.
   for (std::size_t i = 0; i < n_new; ++i) {
     const int nf = new_facets_[i];
     const auto [v, s] = horizon_[i];
@@ -234,23 +237,31 @@ bool ConvexHull<D>::link_cone_by_keys() {
     for (unsigned m = ~own & ((1u << D) - 1); m != 0; m &= m - 1) {
       const int j = std::countr_zero(m);
       const std::uint64_t key = fkey - code[f.vertex[j]];
-      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
-      while (table[h].generation == gen && table[h].key != key) h = (h + 1) & mask;
-      RidgeSlot& e = table[h];
-      const bool seen = e.generation == gen;
-      const int partner = e.facet;
-      const int partner_slot = e.slot;
-      anomaly |= seen & (partner < 0);  // a third facet on this ridge
-      const bool pair = seen & (partner >= 0);
-      int* const back = pair ? &facets[partner].neighbor[partner_slot] : sink;
-      *back = nf;
-      f.neighbor[j] = pair ? partner : -1;
-      e.key = key;
-      e.facet = pair ? -1 : nf;
-      e.slot = static_cast<std::uint16_t>(j);
-      e.generation = gen;
-      matched += pair;
+      const std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
+      lookups[n_lookups++] = {key, static_cast<std::uint32_t>(h), nf, j};
     }
+  }
+  // Pass 2: the table. Every address is known before the loop, so the loads and stores of one
+  // lookup do not wait on the hashing of the previous one.
+  for (std::size_t o = 0; o < n_lookups; ++o) {
+    const Lookup& l = lookups[o];
+    const std::uint64_t key = l.key;
+    std::size_t h = l.table_slot;
+    while (table[h].generation == gen && table[h].key != key) h = (h + 1) & mask;
+    RidgeSlot& e = table[h];
+    const bool seen = e.generation == gen;
+    const int partner = e.facet;
+    const int partner_slot = e.slot;
+    anomaly |= seen & (partner < 0);  // a third facet on this ridge
+    const bool pair = seen & (partner >= 0);
+    int* const back = pair ? &facets[partner].neighbor[partner_slot] : sink;
+    *back = l.facet;
+    facets[l.facet].neighbor[l.slot] = pair ? partner : -1;
+    e.key = key;
+    e.facet = pair ? -1 : l.facet;
+    e.slot = static_cast<std::uint16_t>(l.slot);
+    e.generation = gen;
+    matched += pair;
   }
   if (anomaly || 2 * matched + direct != occurrences) return false;
   if (!exact_keys_) {

@@ -86,6 +86,12 @@ class ConvexHull {
     std::uint16_t slot = 0;
     std::uint16_t generation = 0;  // entries of other generations are empty
   };
+  struct Lookup {  // a ridge key to pair through the table, and where it came from
+    std::uint64_t key;
+    std::uint32_t table_slot;
+    int facet;
+    int slot;
+  };
 
  public:
   /// Largest number of input points a build accepts.
@@ -133,6 +139,7 @@ class ConvexHull {
   std::vector<std::uint64_t> code_;       // per point: its bit (n <= 64) or a 64-bit hash
   bool exact_keys_ = true;                // codes are bits, so equal keys are equal vertex sets
   std::vector<RidgeSlot> ridge_table_;
+  std::vector<Lookup> ridge_lookups_;
   std::vector<RidgeSlot> edge_table_;  // 3-D: cone ridges indexed by their horizon vertex
   std::uint16_t ridge_generation_ = 0;
   int ridge_sink_ = 0;  // target of the branch-free linking's stores when a key is first seen
