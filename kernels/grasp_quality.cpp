@@ -62,9 +62,9 @@ namespace {
 // Absolute hull tolerance for a point set (tol::kRelative times its largest norm).
 template <int K>
 double hull_eps(std::span<const PointK<K>> points) {
-  double scale = 0.0;
-  for (const auto& p : points) scale = std::max(scale, p.norm());
-  return tol::kRelative * std::max(scale, tol::kMinScale);
+  double scale2 = 0.0;
+  for (const auto& p : points) scale2 = std::max(scale2, p.squaredNorm());
+  return tol::kRelative * std::max(std::sqrt(scale2), tol::kMinScale);
 }
 
 template <int K>

@@ -14,8 +14,12 @@ constexpr std::array<std::uint8_t, 64> kBitCount = [] {
 }();
 // Grow-only scratch: the vector's size is its capacity, and callers keep their own counts.
 template <class T>
-T* at_least(std::vector<T>& v, std::size_t n) {
-  if (v.size() < n) v.resize(std::max(n, 2 * v.size()));
+[[gnu::noinline]] void grow_to(std::vector<T>& v, std::size_t n) {
+  v.resize(std::max(n, 2 * v.size()));
+}
+template <class T>
+inline T* at_least(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) [[unlikely]] grow_to(v, n);
   return v.data();
 }
 }  // namespace
@@ -533,8 +537,9 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 
   // Assign every other point to the first initial facet it is above.
   next_point_.assign(n, -1);
+  for (int v : basis_.simplex) next_point_[v] = -2;  // the simplex's own points are not assigned
   for (int i = 0; i < n; ++i) {
-    if (std::find(basis_.simplex.begin(), basis_.simplex.end(), i) != basis_.simplex.end()) continue;
+    if (next_point_[i] == -2) continue;
     for (int f = 0; f <= D; ++f) {
       const double dist = distance(f, i);
       if (dist > eps_) { add_outside(f, i, dist); break; }
