@@ -415,16 +415,17 @@ bool ConvexHull<D>::add_point(int start_facet) {
     const int v = visible[q];
     unsigned own = 0;
     for (int s = 0; s < D; ++s) {
+      // Whether the neighbour was classified already is a coin flip, so it is classified again
+      // (same distance, same answer) instead of branching; it joins the queue only once.
       const int nb = facets[v].neighbor[s];
-      if (mark[nb] != stamp) {
-        mark[nb] = stamp;
-        const double dist = planes_[nb].normal.dot(apex_point) + planes_[nb].offset;
-        apex_distance[nb] = dist;
-        const bool vis = dist > eps;
-        flag[nb] = vis;
-        visible[n_visible] = nb;
-        n_visible += vis;
-      }
+      const bool fresh = mark[nb] != stamp;
+      mark[nb] = stamp;
+      const double dist = planes_[nb].normal.dot(apex_point) + planes_[nb].offset;
+      apex_distance[nb] = dist;
+      const bool vis = dist > eps;
+      flag[nb] = vis;
+      visible[n_visible] = nb;
+      n_visible += fresh & vis;
       horizon[n_horizon] = {v, s};
       n_horizon += !flag[nb];
       own |= static_cast<unsigned>(!flag[nb]) << s;
