@@ -618,7 +618,7 @@ int ConvexHull<D>::merged_facet_count() {
       n_pairs += f.neighbor[s] > id;
     }
   }
-  int groups = packed_count_;
+  int n_coplanar = 0;  // coplanar pairs overwrite the list's front as it is consumed
   for (int p = 0; p < n_pairs; ++p) {
     // The neighbours' planes are scattered over the facet arrays: fetch a few pairs ahead so
     // that the cache misses overlap.
@@ -627,15 +627,22 @@ int ConvexHull<D>::merged_facet_count() {
       const auto [ahead, ahead_slot] = pairs[p + kAhead];
       __builtin_prefetch(&planes_[facets_[ahead].neighbor[ahead_slot]]);
     }
+    // Both tests run for every pair and coplanar pairs are appended without a branch: about
+    // one pair in five passes the first test, too many to predict.
     const auto [id, s] = pairs[p];
     const Facet& f = facets_[id];
     const int g_id = f.neighbor[s];
-    if (!(std::abs(distance(g_id, f.vertex[s])) <= eps_)) continue;
     const Facet& g = facets_[g_id];
-    int g_slot = -1;
+    int g_slot = 0;
     for (int k = 0; k < D; ++k) g_slot = g.neighbor[k] == id ? k : g_slot;
-    if (g_slot < 0 || !(std::abs(distance(id, g.vertex[g_slot])) <= eps_)) continue;
-    const int a = root(id), b = root(g_id);
+    const bool coplanar = (std::abs(distance(g_id, f.vertex[s])) <= eps_) &
+                          (std::abs(distance(id, g.vertex[g_slot])) <= eps_);
+    pairs[n_coplanar] = {id, g_id};
+    n_coplanar += coplanar;
+  }
+  int groups = packed_count_;
+  for (int p = 0; p < n_coplanar; ++p) {
+    const int a = root(pairs[p][0]), b = root(pairs[p][1]);
     if (a != b) {
       union_parent_[a] = b;
       --groups;
