@@ -51,13 +51,15 @@ void compute_affine_basis(std::span<const Eigen::Matrix<double, D, 1>> points, d
   residual.resize(n);
   for (int i = 0; i < n; ++i) residual[i] = points[i] - points[first];
 
+  // The farthest residual for the next direction is found in the same pass that updates the
+  // residuals (one pass over the points per direction).
+  int best = -1;
+  double best_norm2 = eps * eps;
+  for (int i = 0; i < n; ++i) {
+    const double r2 = residual[i].squaredNorm();
+    if (r2 > best_norm2) { best_norm2 = r2; best = i; }
+  }
   for (int k = 0; k < D; ++k) {
-    int best = -1;
-    double best_norm2 = eps * eps;
-    for (int i = 0; i < n; ++i) {
-      const double r2 = residual[i].squaredNorm();
-      if (r2 > best_norm2) { best_norm2 = r2; best = i; }
-    }
     if (best < 0) return;  // every point is within eps of the current span
     Point b = residual[best] / std::sqrt(best_norm2);
     // Re-orthogonalise against the earlier directions: residuals carry rounding from each step.
@@ -66,7 +68,14 @@ void compute_affine_basis(std::span<const Eigen::Matrix<double, D, 1>> points, d
     out.direction[k] = b;
     out.simplex[k + 1] = best;
     out.dim = k + 1;
-    for (int i = 0; i < n; ++i) residual[i] -= b.dot(residual[i]) * b;
+    if (k + 1 == D) return;
+    best = -1;
+    best_norm2 = eps * eps;
+    for (int i = 0; i < n; ++i) {
+      residual[i] -= b.dot(residual[i]) * b;
+      const double r2 = residual[i].squaredNorm();
+      if (r2 > best_norm2) { best_norm2 = r2; best = i; }
+    }
   }
 }
 

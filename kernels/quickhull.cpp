@@ -63,8 +63,23 @@ inline int ConvexHull<D>::allocate_facet() {
 // simplices that coplanar input produces), oriented away from the interior point.
 template <int D>
 bool ConvexHull<D>::compute_plane(int facet) {
-  constexpr int R = D - 1;
   const Facet& f = facets_[facet];
+  if constexpr (D == 3) {
+    // In 3-D the null vector is the cross product of two edges, taken from the vertex opposite
+    // the longest edge (the two shorter edges: smaller rounding).
+    const Point& p0 = points_[f.vertex[0]];
+    const Point& p1 = points_[f.vertex[1]];
+    const Point& p2 = points_[f.vertex[2]];
+    const double l0 = (p2 - p1).squaredNorm(), l1 = (p2 - p0).squaredNorm(), l2 = (p1 - p0).squaredNorm();
+    const Point& o = (l0 >= l1 && l0 >= l2) ? p0 : (l1 >= l2 ? p1 : p2);
+    const Point& u = (&o == &p0) ? p1 : p0;
+    const Point& w = (&o == &p2) ? p1 : p2;
+    const Point e1 = u - o, e2 = w - o;
+    Point a;
+    a << e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0];
+    return finish_plane(facet, a);
+  }
+  constexpr int R = D - 1;
   double m[R][D];
   const Point& p0 = points_[f.vertex[0]];
   for (int r = 0; r < R; ++r)
@@ -99,6 +114,14 @@ bool ConvexHull<D>::compute_plane(int facet) {
     for (int c = k + 1; c < D; ++c) s += m[k][col[c]] * a[col[c]];
     a[col[k]] = -s / m[k][col[k]];
   }
+  return finish_plane(facet, a);
+}
+
+// Normalises the plane normal `a` of facet's vertices, sets the offset from their centroid and
+// orients the plane away from the interior point.
+template <int D>
+bool ConvexHull<D>::finish_plane(int facet, Point a) {
+  const Facet& f = facets_[facet];
   const double norm = a.norm();
   if (!(norm > 0.0) || !std::isfinite(norm)) return false;
   a /= norm;

@@ -104,6 +104,7 @@ class ConvexHull {
   int allocate_facet();
   void grow_facet_arrays();
   bool compute_plane(int facet);
+  bool finish_plane(int facet, Point normal);
   bool rotate_plane(int facet, int visible, int outside);
   double vertex_residual(int facet) const;
   void add_outside(int facet, int point, double dist);
