@@ -1,6 +1,7 @@
 // Kernel throughput against Qhull (the library GraspIt! uses) and the GLPK LP, side by side in
 // one binary. Every case: a fixed-seed set of grasps on a sphere (the reference paper's setting),
-// four weight disturbances per grasp, the whole metric (hull + Q_eps + 4 Q_w) per item.
+// four weight disturbances per grasp, the whole metric (hull + Q_eps + 4 Q_w) per item, and once
+// more with the merged facet count.
 //
 //   bench/kernel_bench --benchmark_out=kernel.json --benchmark_out_format=json
 //   python3 bench/make_kernel_table.py kernel.json > results/kernel-benchmarks.md
@@ -93,12 +94,16 @@ Prepared prepare(const Case& c) {
   return p;
 }
 
-void run_ours(benchmark::State& state, const Case& c, const Prepared& p) {
+// "ours": the grasp as issue 3 defines it (hull + Q_eps + 4 Q_w), the same work as the Qhull
+// baseline; "ours_with_facet_count": plus the merged facet count that `gwsweep eval` and `run`
+// report (QualityOptions::count_facets).
+void run_ours(benchmark::State& state, const Case& c, const Prepared& p, bool count_facets) {
   QualityWorkspace ws;
   std::vector<double> q_w(kDisturbances);
   std::size_t g = 0;
+  const QualityOptions options{.count_facets = count_facets};
   for (auto _ : state) {
-    const QualityResult r = evaluate_quality(p.wrenches[g], p.disturbances[g], c.space, ws, q_w);
+    const QualityResult r = evaluate_quality(p.wrenches[g], p.disturbances[g], c.space, ws, q_w, options);
     benchmark::DoNotOptimize(r);
     benchmark::DoNotOptimize(q_w.data());
     g = (g + 1) % p.wrenches.size();
@@ -202,7 +207,9 @@ void register_all() {
     storage().push_back(prepare(c));
     const Prepared& p = storage().back();
     const std::string fast = fastest_correct_qhull(c, p);
-    benchmark::RegisterBenchmark(("ours/" + c.name).c_str(), [c, &p](benchmark::State& s) { run_ours(s, c, p); });
+    benchmark::RegisterBenchmark(("ours/" + c.name).c_str(), [c, &p](benchmark::State& s) { run_ours(s, c, p, false); });
+    benchmark::RegisterBenchmark(("ours_with_facet_count/" + c.name).c_str(),
+                                 [c, &p](benchmark::State& s) { run_ours(s, c, p, true); });
     benchmark::RegisterBenchmark(("qhull_fast/" + c.name).c_str(), [fast, &p](benchmark::State& s) { run_qhull(s, p, fast); });
     benchmark::RegisterBenchmark(("qhull_graspit/" + c.name).c_str(), [&p](benchmark::State& s) { run_qhull(s, p, kQhullGraspit); });
     if (c.space.kind != SpaceKind::slice)

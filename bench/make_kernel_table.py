@@ -2,8 +2,8 @@
 """Turns kernel_bench's JSON output into the markdown table of results/kernel-benchmarks.md.
 
 usage: python3 bench/make_kernel_table.py kernel.json > table.md
-Times are CPU time per grasp (hull + Q_eps + 4 Q_w); ratios are baseline time / our time,
-measured in the same run.
+Times are CPU time per grasp (hull + Q_eps + 4 Q_w; "ours + n_facets" adds the merged facet
+count that the CLI reports); ratios are baseline time / our time, measured in the same run.
 """
 import json
 import sys
@@ -25,19 +25,19 @@ def main(path):
     print(f"Machine: {ctx.get('host_name', '?')}, {ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz "
           f"(benchmark library {ctx.get('library_build_type', '?')} build), {ctx['date']}")
     print()
-    print("| case | ours (µs) | grasps/s (1 core) | Qhull fastest correct (µs) | options | ratio | "
-          "Qhull GraspIt opts (µs) | ratio | GLPK LP, 4 Q_w only (µs) | ratio |")
-    print("|---|---:|---:|---:|---|---:|---:|---:|---:|---:|")
+    print("| case | ours (µs) | grasps/s (1 core) | ours + n_facets (µs) | Qhull fastest correct (µs) | options | "
+          "ratio | ratio with n_facets | Qhull GraspIt opts (µs) | ratio | GLPK LP, 4 Q_w only (µs) | ratio |")
+    print("|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|")
     for case, r in rows.items():
         ours = r["ours"]
+        counted = r.get("ours_with_facet_count")
         fast = r.get("qhull_fast")
         gi = r.get("qhull_graspit")
         lp = r.get("lp_glpk_qw_only")
         fmt = lambda v: f"{v:,.1f}" if v is not None else "–"
-        ratio = lambda v: f"{v / ours:.1f}x" if v is not None else "–"
-        print(f"| {case} | {ours:,.1f} | {1e6 / ours:,.0f} | {fmt(fast)} | `{labels.get(case, '')}` | {ratio(fast)} | "
-              f"{fmt(gi)} | {ratio(gi)} | {fmt(lp)} | {ratio(lp)} |")
-
+        ratio = lambda v, base=ours: f"{v / base:.1f}x" if v is not None and base else "–"
+        print(f"| {case} | {ours:,.1f} | {1e6 / ours:,.0f} | {fmt(counted)} | {fmt(fast)} | `{labels.get(case, '')}` | "
+              f"{ratio(fast)} | {ratio(fast, counted)} | {fmt(gi)} | {ratio(gi)} | {fmt(lp)} | {ratio(lp)} |")
 
 if __name__ == "__main__":
     main(sys.argv[1])

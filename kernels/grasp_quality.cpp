@@ -155,7 +155,7 @@ void q_w_without_full_dimension(QualityWorkspace::Impl& ws, std::span<const Poin
 // The metrics of a point set in its own space (6d, or projection).
 template <int D>
 QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK<D>> points,
-                              std::span<const PointK<D>> directions, std::span<double> q_w) {
+                              std::span<const PointK<D>> directions, std::span<double> q_w, bool count_facets) {
   auto& s = ws.scratch<D>();
   double eps = hull_eps<D>(points);
   QualityResult r;
@@ -176,7 +176,7 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
   r.q_eps_signed = min_facet_distance<D>(s.hull);
   r.force_closure = r.q_eps_signed > eps;
   r.q_eps = std::max(0.0, r.q_eps_signed);
-  r.n_facets = s.hull.merged_facet_count();
+  r.n_facets = count_facets ? s.hull.merged_facet_count() : -1;
   if (r.force_closure && !directions.empty()) {
     // The common case of a study: one reciprocal per facet, then each ray is a max of products.
     // A zero direction gives 0, as SEMANTICS requires for w = 0.
@@ -190,7 +190,7 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
 
 // The 6-D hull cut by the 3-D affine subspace {x : x_fixed = values} (SEMANTICS 3). Each facet
 // a.x + d <= 0 becomes a_free.y + (d + a_fixed.v) <= 0, renormalised by |a_free|.
-void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, QualityResult& r) {
+void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, bool count_facets, QualityResult& r) {
   const ConvexHull<6>& hull = ws.d6.hull;
   std::array<int, 3> fixed{};
   for (int c = 0, j = 0; c < 6; ++c)
@@ -214,8 +214,8 @@ void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, Q
   r.q_eps_signed = std::isfinite(min_distance) ? min_distance : 0.0;
   r.force_closure = r.q_eps_signed > eps;
   r.q_eps = std::max(0.0, r.q_eps_signed);
-  r.n_facets = 0;
-  if (!r.force_closure) return;
+  r.n_facets = count_facets ? 0 : -1;
+  if (!r.force_closure || !count_facets) return;
 
   // The slice's facets are the half-spaces whose dual points are extreme points of the dual hull
   // (polarity about the origin, which is strictly inside the slice here). Duplicates collapse to
@@ -250,7 +250,8 @@ void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, Q
 }  // namespace
 
 QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const Wrench> disturbances,
-                               const Space& space, QualityWorkspace& workspace, std::span<double> q_w) {
+                               const Space& space, QualityWorkspace& workspace, std::span<double> q_w,
+                               const QualityOptions& options) {
   QualityWorkspace::Impl& ws = workspace.impl();
 
   if (space.kind == SpaceKind::projection) {
@@ -262,15 +263,16 @@ QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const
     for (std::size_t k = 0; k < disturbances.size(); ++k) s.directions[k] = -project(disturbances[k]);
     s.points.resize(wrenches.size());
     for (std::size_t i = 0; i < wrenches.size(); ++i) s.points[i] = project(wrenches[i]);
-    return evaluate_points<3>(ws, std::span<const Eigen::Vector3d>(s.points), s.directions, q_w);
+    return evaluate_points<3>(ws, std::span<const Eigen::Vector3d>(s.points), s.directions, q_w,
+                             options.count_facets);
   }
 
   auto& s = ws.d6;
   s.directions.resize(disturbances.size());
   for (std::size_t k = 0; k < disturbances.size(); ++k) s.directions[k] = -disturbances[k];
-  QualityResult r = evaluate_points<6>(ws, wrenches, s.directions, q_w);
+  QualityResult r = evaluate_points<6>(ws, wrenches, s.directions, q_w, options.count_facets);
   if (space.kind == SpaceKind::slice && r.full_dimensional)
-    slice_metrics(ws, space, hull_eps<6>(wrenches), r);
+    slice_metrics(ws, space, hull_eps<6>(wrenches), options.count_facets, r);
   return r;
 }
 

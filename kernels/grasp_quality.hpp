@@ -36,9 +36,18 @@ struct QualityResult {
   bool force_closure = false;
   double q_eps = 0.0;         ///< max(0, q_eps_signed); 0 when the hull is not full-dimensional
   double q_eps_signed = 0.0;  ///< min over facets of -offset; 0 when not full-dimensional
-  int n_facets = 0;           ///< facets after merging coplanar simplices; 0 when not full-dimensional
+  int n_facets = 0;           ///< facets after merging coplanar simplices; 0 when not full-dimensional,
+                              ///< -1 on a full-dimensional hull when not counted (QualityOptions)
   int affine_dim = 0;         ///< affine dimension of the wrench set in the chosen space
   bool full_dimensional = false;
+};
+
+/// What evaluate_quality computes beyond the hull, Q_eps and Q_w.
+struct QualityOptions {
+  /// Count the facets after merging coplanar simplices (QualityResult::n_facets; in `slice`
+  /// space this builds the slice's dual hull). It is about a fifth of a 6-D evaluation; with
+  /// false, n_facets is -1 and nothing else changes.
+  bool count_facets = true;
 };
 
 /// Reusable scratch memory for evaluate_quality. Grows to the largest grasp seen and is then
@@ -64,6 +73,7 @@ class QualityWorkspace {
 ///   of w are used; in `slice` space Q_w is the 6-D value.
 /// Precondition: q_w.size() == disturbances.size().
 QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const Wrench> disturbances,
-                               const Space& space, QualityWorkspace& workspace, std::span<double> q_w);
+                               const Space& space, QualityWorkspace& workspace, std::span<double> q_w,
+                               const QualityOptions& options = {});
 
 }  // namespace gwsweep

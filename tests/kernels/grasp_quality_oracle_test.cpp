@@ -121,7 +121,7 @@ void run_case(const Case& c, unsigned seed) {
   const bool projected = c.space.kind == SpaceKind::projection;
   const std::vector<int> coords = projected ? std::vector<int>(c.space.free.begin(), c.space.free.end())
                                             : std::vector<int>{0, 1, 2, 3, 4, 5};
-  QualityWorkspace ws;
+  QualityWorkspace ws, ws_uncounted;
   int compared_facets = 0, compared_q_w = 0, force_closure = 0, not_full = 0;
   for (int g = 0; g < c.grasps; ++g) {
     const int n = contacts_dist(rng);
@@ -131,6 +131,16 @@ void run_case(const Case& c, unsigned seed) {
     const auto disturbances = random_disturbances(rng, frame, radius, wrenches);
     std::vector<double> q_w(disturbances.size());
     const QualityResult r = evaluate_quality(wrenches, disturbances, c.space, ws, q_w);
+
+    // Without the facet count every other output is bit-identical, and n_facets says "not counted".
+    std::vector<double> q_w_uncounted(disturbances.size());
+    const QualityResult u = evaluate_quality(wrenches, disturbances, c.space, ws_uncounted, q_w_uncounted,
+                                             QualityOptions{.count_facets = false});
+    EXPECT_EQ(u.status, r.status) << c.name << " grasp " << g;
+    EXPECT_EQ(u.force_closure, r.force_closure) << c.name << " grasp " << g;
+    EXPECT_EQ(u.q_eps_signed, r.q_eps_signed) << c.name << " grasp " << g;
+    EXPECT_EQ(u.n_facets, r.full_dimensional ? -1 : 0) << c.name << " grasp " << g;
+    for (std::size_t k = 0; k < q_w.size(); ++k) EXPECT_EQ(q_w_uncounted[k], q_w[k]) << c.name << " grasp " << g;
 
     const auto points = oracle::to_dynamic(wrenches, coords);
     const oracle::QhullResult q = oracle::qhull_hull(points, "");
