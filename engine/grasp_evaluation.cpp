@@ -23,7 +23,7 @@ QualityResult GraspEvaluator::evaluate(std::span<const Contact> contacts, std::s
     contact_wrenches(contacts[i], options_.model, options_.frame,
                      std::span<Wrench>(wrench_buffer_).subspan(i * per_contact, per_contact));
   return evaluate_quality(std::span<const Wrench>(wrench_buffer_.data(), n), disturbance_wrenches_,
-                          options_.space, workspace_, q_w);
+                          options_.space, workspace_, q_w, options_.quality);
 }
 
 }  // namespace gwsweep

@@ -23,6 +23,7 @@ struct GraspEvalOptions {
   ContactModel model;
   TorqueFrame frame;
   Space space;
+  QualityOptions quality;  ///< e.g. whether to count merged facets
 };
 
 class GraspEvaluator {

@@ -179,6 +179,17 @@ Space read_space(const TomlFields& f, const toml::table& root) {
   return space;
 }
 
+// [output] facet_count = true: whether n_facets is computed (-1 in every row when false).
+QualityOptions read_output(const TomlFields& f, const toml::table& root) {
+  QualityOptions options;
+  const toml::node* node = root.get("output");
+  if (!node) return options;
+  const toml::table& t = f.as_table(*node, "output");
+  f.reject_unknown_keys(t, "output", {"facet_count"});
+  if (const toml::node* n = t.get("facet_count")) options.count_facets = f.as_bool(*n, "output.facet_count");
+  return options;
+}
+
 void read_grasp(const TomlFields& f, const toml::table& root, StudySpec& spec) {
   const toml::table& t = f.as_table(f.required(root, "", "grasp"), "grasp");
   f.reject_unknown_keys(t, "grasp", {"markers", "contacts"});
@@ -431,7 +442,7 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   }
   f.reject_unknown_keys(root, "",
                         {"seed", "object", "samples_per_point", "contact", "space", "grasp",
-                         "disturbances", "perturb", "sweep"});
+                         "disturbances", "perturb", "sweep", "output"});
   const std::uint64_t seed = as_integer_at_least(f, f.required(root, "", "seed"), "seed", 0);
   const std::uint64_t samples_per_point =
       as_integer_at_least(f, f.required(root, "", "samples_per_point"), "samples_per_point", 1);
@@ -449,6 +460,7 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   spec.eval.model = read_contact(f, root);
   spec.eval.frame = spec.object.torque_frame;
   spec.eval.space = read_space(f, root);
+  spec.eval.quality = read_output(f, root);
   read_grasp(f, root, spec);
   read_disturbances(f, root, spec);
   for (const DisturbanceSpec& d : spec.disturbances) {

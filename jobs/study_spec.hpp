@@ -30,6 +30,8 @@
 //   [sweep]    mu = [...], marker_sigma = [...], mass_rel_sd = [...]
 //              the grid is their Cartesian product (first key slowest, in file order); a swept
 //              key replaces the [perturb] value (mu becomes fixed for every finger).
+//   [output]   facet_count = true    false skips the merged facet count (n_facets = -1), about a
+//                                    fifth of a 6-D evaluation
 
 #include <cstdint>
 #include <filesystem>

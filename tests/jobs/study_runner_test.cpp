@@ -153,6 +153,34 @@ TEST(StudyRunner, OneAndTwoThreadsWriteIdenticalFiles) {
   EXPECT_FALSE(fs::exists(checkpoint_path_for(dir.file("one.parquet"))));
 }
 
+TEST(StudyRunner, FacetCountOffChangesOnlyTheFacetColumn) {
+  ScratchDir dir;
+  const StudySpec on = load_study_spec(write_study(dir, 40));
+  const std::string off_path = dir.file("off.toml");
+  std::ofstream(off_path) << study_text(40) << "[output]\nfacet_count = false\n";
+  const StudySpec off = load_study_spec(off_path);
+  run_in_process(on, dir.file("on.parquet"), 2, 64);
+  run_in_process(off, dir.file("off.parquet"), 2, 64);
+  ParquetReader ra(dir.file("on.parquet")), rb(dir.file("off.parquet"));
+  const RowBatch a = ra.read_all(), b = rb.read_all();
+  ASSERT_EQ(a.columns.size(), b.columns.size());
+  int counted = 0;
+  for (std::size_t c = 0; c < a.columns.size(); ++c) {
+    if (ra.schema()[c].name != "n_facets") {
+      EXPECT_TRUE(a.columns[c] == b.columns[c]) << "column " << ra.schema()[c].name;
+      continue;
+    }
+    const auto& with = a.values<std::int32_t>(c);
+    const auto& without = b.values<std::int32_t>(c);
+    ASSERT_EQ(with.size(), without.size());
+    for (std::size_t i = 0; i < with.size(); ++i) {
+      EXPECT_EQ(without[i], with[i] > 0 ? -1 : 0) << "row " << i;  // 0: nothing to count
+      counted += with[i] > 0;
+    }
+  }
+  EXPECT_GT(counted, 0);
+}
+
 TEST(StudyRunner, FileSchemaIsTheStudySchema) {
   ScratchDir dir;
   const std::string study = write_study(dir, 10);

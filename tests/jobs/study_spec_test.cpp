@@ -66,6 +66,12 @@ TEST(StudySpec, DefaultsAndDistributions) {
   EXPECT_EQ(spec.grid_points(), 1u);
 }
 
+TEST(StudySpec, OutputFacetCountDefaultsOnAndCanBeTurnedOff) {
+  EXPECT_TRUE(parse_study_spec(study_text(), "study.toml").eval.quality.count_facets);
+  const StudySpec off = parse_study_spec(study_text("", "[output]\nfacet_count = false\n"), "study.toml");
+  EXPECT_FALSE(off.eval.quality.count_facets);
+}
+
 TEST(StudySpec, ExtraDisturbancesResolveSitesAndPositions) {
   const StudySpec spec = parse_study_spec(
       study_text(
@@ -139,6 +145,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "field 'grasp': missing required key"},
         BadCase{"samples_zero", "seed = 1\nobject = \"" + kObject + "\"\nsamples_per_point = 0\n",
                 "field 'samples_per_point': must be >= 1"},
+        BadCase{"facet_count_type", study_text("", "[output]\nfacet_count = 1\n"),
+                "field 'output.facet_count': must be"},
+        BadCase{"output_unknown", study_text("", "[output]\nfacets = true\n"),
+                "field 'output.facets': unknown key"},
         BadCase{"sigma_type", study_text("", "[perturb]\nmarker_sigma = \"big\"\n"),
                 "field 'perturb.marker_sigma': must be a number"},
         BadCase{"sigma_negative", study_text("", "[perturb]\nmarker_sigma = -1\n"),
