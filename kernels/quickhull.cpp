@@ -601,19 +601,24 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 template <int D>
 void ConvexHull<D>::pack() {
   const int live = used_facets_ - n_free_;
-  if (static_cast<int>(packed_offset_.size()) < live) {
-    packed_facet_.resize(live);
-    packed_offset_.resize(live);
-    for (auto& c : packed_normal_) c.resize(live);
-  }
   packed_count_ = live;
+  // Written for every facet and kept only when alive (a branch on it would be a coin flip); the
+  // arrays have room for one record past the live ones.
+  if (static_cast<int>(packed_offset_.size()) < live + 1) {
+    packed_facet_.resize(live + 1);
+    packed_offset_.resize(live + 1);
+    for (auto& c : packed_normal_) c.resize(live + 1);
+  }
+  int* const ids = packed_facet_.data();
+  double* const offsets = packed_offset_.data();
+  double* normals[D];
+  for (int c = 0; c < D; ++c) normals[c] = packed_normal_[c].data();
   int k = 0;
-  for (int id = 0; id < used_facets_; ++id) {
-    if (!alive_[id]) continue;
-    packed_facet_[k] = id;
-    packed_offset_[k] = planes_[id].offset;
-    for (int c = 0; c < D; ++c) packed_normal_[c][k] = planes_[id].normal[c];
-    ++k;
+  for (int id = 0; id < used_facets_ && k < live; ++id) {
+    ids[k] = id;
+    offsets[k] = planes_[id].offset;
+    for (int c = 0; c < D; ++c) normals[c][k] = planes_[id].normal[c];
+    k += alive_[id];
   }
 }
 
