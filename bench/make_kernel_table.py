@@ -2,6 +2,7 @@
 """Turns kernel_bench's JSON output into the markdown table of results/kernel-benchmarks.md.
 
 usage: python3 bench/make_kernel_table.py kernel.json > table.md
+With repetitions in the JSON, each time is the best repetition.
 Times are CPU time per grasp (hull + Q_eps + 4 Q_w; "ours + n_facets" adds the merged facet
 count that the CLI reports); ratios are baseline time / our time, measured in the same run.
 """
@@ -18,7 +19,10 @@ def main(path):
             continue
         kind, case = b["name"].split("/", 1)
         unit = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
-        rows.setdefault(case, {})[kind] = b["cpu_time"] * unit
+        # With --benchmark_repetitions, the best repetition (least disturbed by the machine).
+        t = b["cpu_time"] * unit
+        row = rows.setdefault(case, {})
+        row[kind] = min(t, row.get(kind, t))
         if kind == "qhull_fast":
             labels[case] = b.get("label", "").replace("options=", "")
     ctx = data["context"]
