@@ -479,7 +479,9 @@ bool ConvexHull<D>::add_point(int start_facet) {
     if (!rotate_plane(nf, v, outside)) return false;
     created[i] = nf;
   }
-  if (!link_cone_by_keys() && !link_cone_by_walks()) return false;
+  const bool linked = linking_ == Linking::walks ? link_cone_by_walks()
+                                                 : link_cone_by_keys() || link_cone_by_walks();
+  if (!linked) return false;
 
   // Reassign the visible facets' outside points: a point above a removed facet and outside the
   // new hull is above one of the new facets (Barber, Dobkin & Huhdanpaa 1996), so only new
@@ -526,7 +528,7 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 
   // Ridge-key codes: distinct bits when they fit in 64, else a fixed 64-bit mix of the index.
   const int n = static_cast<int>(points.size());
-  exact_keys_ = n <= 64;
+  exact_keys_ = n <= 64 && linking_ != Linking::hashed_codes;
   code_.resize(n);
   for (int i = 0; i < n; ++i) {
     if (exact_keys_) {

@@ -62,6 +62,14 @@ class ConvexHull {
   /// reports with its default merging). 0 unless status() == ok.
   int merged_facet_count();
 
+  /// How new facets are linked to each other (see link_cone_by_keys). `automatic`: ridge keys
+  /// from point bits when there are at most 64 points, from 64-bit hashes of the point index
+  /// (each pair verified) beyond, and the walk around ridges when a horizon is not a manifold.
+  /// The others force one path, so that tests can hold each against Qhull; the hull is the same.
+  /// (In 3-D the keys are horizon vertices, so `hashed_codes` is `automatic` there.)
+  enum class Linking { automatic, hashed_codes, walks };
+  void set_linking(Linking linking) { linking_ = linking; }
+
  private:
   // Storage is split by use. `Facet` holds the topology that the visibility search and the cone
   // construction read; planes live in their own array (the point reassignment and the metric
@@ -139,6 +147,7 @@ class ConvexHull {
   std::vector<int> next_point_;
   std::vector<std::uint64_t> code_;       // per point: its bit (n <= 64) or a 64-bit hash
   bool exact_keys_ = true;                // codes are bits, so equal keys are equal vertex sets
+  Linking linking_ = Linking::automatic;
   std::vector<RidgeSlot> ridge_table_;
   std::vector<Lookup> ridge_lookups_;
   std::vector<RidgeSlot> edge_table_;  // 3-D: cone ridges indexed by their horizon vertex

@@ -215,3 +215,84 @@ TEST(QuickhullGraspWrenchSets, TripodsIn6DAndTheirForceProjections) {
 
 }  // namespace
 }  // namespace gwsweep
+
+namespace gwsweep {
+namespace {
+
+// Every way of linking the cone (ridge bits, hashed ridge codes, walks around ridges) builds the
+// same hull as Qhull, on random clouds and on grasp wrench sets; and clouds of more than 64 points
+// (where the automatic choice switches to hashed codes) do too.
+template <int D>
+void linking_against_qhull(typename ConvexHull<D>::Linking linking, int trials, int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  ConvexHull<D> hull;
+  hull.set_linking(linking);
+  for (int t = 0; t < trials; ++t) {
+    std::vector<P<D>> pts(n);
+    for (auto& p : pts)
+      for (int c = 0; c < D; ++c) p[c] = g(rng);
+    const double eps = eps_for<D>(pts);
+    ASSERT_EQ(hull.build(pts, eps), HullStatus::ok) << "trial " << t;
+    expect_hull_properties<D>(hull, pts, eps);
+    expect_matches_qhull<D>(hull, pts);
+    if (::testing::Test::HasFailure()) {
+      ADD_FAILURE() << "first failing trial " << t;
+      return;
+    }
+  }
+}
+
+using Linking6 = ConvexHull<6>::Linking;
+using Linking4 = ConvexHull<4>::Linking;
+using Linking3 = ConvexHull<3>::Linking;
+
+TEST(QuickhullLinking, HashedCodesMatchQhull) {
+  linking_against_qhull<6>(Linking6::hashed_codes, 20, 30, 41);
+  linking_against_qhull<4>(Linking4::hashed_codes, 40, 30, 42);
+}
+
+TEST(QuickhullLinking, WalksMatchQhull) {
+  linking_against_qhull<6>(Linking6::walks, 20, 30, 43);
+  linking_against_qhull<4>(Linking4::walks, 40, 30, 44);
+  linking_against_qhull<3>(Linking3::walks, 100, 40, 45);
+}
+
+TEST(QuickhullLinking, MoreThan64PointsMatchQhull) {
+  linking_against_qhull<6>(Linking6::automatic, 5, 90, 46);
+  linking_against_qhull<4>(Linking4::automatic, 10, 150, 47);
+  linking_against_qhull<3>(Linking3::automatic, 20, 300, 48);
+}
+
+TEST(QuickhullLinking, GraspWrenchSetsAreTheSameHullWhicheverWay) {
+  std::mt19937_64 rng(49);
+  const TorqueFrame frame{Vec3(0, 0, -40), 80};
+  const ContactModel pcwf{ContactModelKind::pcwf, 8, 0.0, SfcSampling::parametric};
+  const ContactModel sfc{ContactModelKind::sfc, 8, 4.0, SfcSampling::parametric};
+  ConvexHull<6> automatic, hashed, walks;
+  hashed.set_linking(Linking6::hashed_codes);
+  walks.set_linking(Linking6::walks);
+  for (int g = 0; g < 20; ++g) {
+    // Tripods (24 and 60 wrenches) and a five-finger soft grasp (100 wrenches: hashed codes).
+    const auto contacts = g % 4 == 3 ? oracle::random_sphere_grasp(rng, 5, 40, 0.5) : oracle::random_tripod(rng, 40, 0.5);
+    const auto wrenches = oracle::grasp_wrenches(contacts, g % 2 == 0 ? pcwf : sfc, frame);
+    std::vector<P<6>> pts(wrenches.begin(), wrenches.end());
+    const double eps = eps_for<6>(pts);
+    ASSERT_EQ(automatic.build(pts, eps), HullStatus::ok) << "grasp " << g;
+    ASSERT_EQ(hashed.build(pts, eps), HullStatus::ok) << "grasp " << g;
+    ASSERT_EQ(walks.build(pts, eps), HullStatus::ok) << "grasp " << g;
+    expect_matches_qhull<6>(automatic, pts);
+    EXPECT_EQ(hashed.merged_facet_count(), automatic.merged_facet_count()) << "grasp " << g;
+    EXPECT_EQ(walks.merged_facet_count(), automatic.merged_facet_count()) << "grasp " << g;
+    EXPECT_EQ(hashed.facet_count(), automatic.facet_count()) << "grasp " << g;
+    EXPECT_EQ(walks.facet_count(), automatic.facet_count()) << "grasp " << g;
+    EXPECT_NEAR(min_facet_distance<6>(hashed), min_facet_distance<6>(automatic), kOracleTol);
+    EXPECT_NEAR(min_facet_distance<6>(walks), min_facet_distance<6>(automatic), kOracleTol);
+    expect_hull_properties<6>(walks, pts, eps);
+    expect_hull_properties<6>(hashed, pts, eps);
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+}  // namespace
+}  // namespace gwsweep
