@@ -177,14 +177,19 @@ bool ConvexHull<D>::same_ridge(int f, int f_slot, int g, int g_slot) const {
 }
 
 // Links the cone's facets to each other. Every new facet contains the apex, so its ridge
-// opposite slot j (j != the horizon slot) is identified by its vertex set without vertex[j]. A
-// facet's key is the sum of its vertices' codes, so that ridge's key is key - code(vertex[j]); on
-// a horizon that is a (D-2)-sphere every such key occurs exactly twice, and an open-addressing
-// table pairs them in one pass over the new facets, touching no old facet. With n <= 64 points
-// the codes are distinct bits and equal keys are equal sets; otherwise codes are 64-bit hashes
-// and each pair is verified. Returns false, with the links possibly half made, when some key does
-// not occur exactly twice (a horizon that is not a manifold, possible with eps-thick visibility)
-// or a hash collision is found; the caller then links by walking (link_cone_by_walks).
+// opposite slot j (j != the horizon slot) is identified by its vertex set without vertex[j].
+// - When slot j of the visible facet v is also on the horizon, the neighbour is cone(v, j): a
+//   direct link (about a third of them in 6-D).
+// - Otherwise by key: a facet's key is the sum of its vertices' codes, so the ridge's key is
+//   key - code(vertex[j]); on a horizon that is a (D-2)-sphere every such key occurs exactly
+//   twice, and an open-addressing table pairs them without touching an old facet. With n <= 64
+//   points the codes are distinct bits and equal keys are equal sets; otherwise codes are 64-bit
+//   hashes and each pair is verified.
+// - In 3-D the ridge is the edge from the apex to one horizon vertex, and a table indexed by that
+//   vertex pairs them.
+// Returns false, with the links possibly half made, when some key does not occur exactly twice
+// (a horizon that is not a manifold, possible with eps-thick visibility) or a hash collision is
+// found; the caller then links by walking (link_cone_by_walks).
 template <int D>
 bool ConvexHull<D>::link_cone_by_keys() {
   if constexpr (D == 3) {

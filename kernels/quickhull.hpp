@@ -11,6 +11,11 @@
 // facet is built. Each iteration consumes one input point, so a build ends after at most n
 // iterations whatever the input. Every input point ends within eps (plus rounding) of the hull.
 //
+// Speed (bench/README.md): new facets' planes are rotated from their parents' instead of solved
+// for; new facets are linked by ridge keys, not by walking the old hull; each step adds the point
+// furthest above its facet over all facets; coin-flip decisions in the hot loops are data, not
+// branches, where that measured faster.
+//
 // Memory: all storage lives in the object and only grows; rebuilding for a grasp of a size
 // seen before does not allocate.
 
