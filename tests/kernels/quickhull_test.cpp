@@ -179,6 +179,10 @@ TEST(QuickhullRandom, GaussianCloudsMatchQhull3D) { random_cloud_against_qhull<3
 TEST(QuickhullRandom, GaussianCloudsMatchQhull4D) { random_cloud_against_qhull<4>(100, 30, false, 2); }
 TEST(QuickhullRandom, GaussianCloudsMatchQhull6D) { random_cloud_against_qhull<6>(60, 30, false, 3); }
 TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull3D) { random_cloud_against_qhull<3>(300, 60, true, 4); }
+// Massively coplanar in 4-D and 6-D too (a 5^D grid): where eps-thick visibility can make a
+// horizon that is not a manifold.
+TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull4D) { random_cloud_against_qhull<4>(100, 60, true, 5); }
+TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull6D) { random_cloud_against_qhull<6>(30, 40, true, 6); }
 
 }  // namespace
 }  // namespace gwsweep
