@@ -62,7 +62,7 @@ inline int ConvexHull<D>::allocate_facet() {
 // vectors, by Gaussian elimination with full pivoting (no allocation, stable for the thin
 // simplices that coplanar input produces), oriented away from the interior point.
 template <int D>
-bool ConvexHull<D>::compute_plane(int facet) {
+[[gnu::noinline]] bool ConvexHull<D>::compute_plane(int facet) {
   const Facet& f = facets_[facet];
   if constexpr (D == 3) {
     // In 3-D the null vector is the cross product of two edges, taken from the vertex opposite
@@ -381,7 +381,7 @@ bool ConvexHull<D>::link_cone_by_walks() {
 // combination itself; only when that bound exceeds kPlaneCheck * eps are the vertices measured,
 // and the plane is recomputed from them when they are off by more.
 template <int D>
-bool ConvexHull<D>::rotate_plane(int facet, int visible, int outside) {
+[[gnu::always_inline]] inline bool ConvexHull<D>::rotate_plane(int facet, int visible, int outside) {
   constexpr double kPlaneCheck = 1e-3;
   constexpr double kRounding = 32 * std::numeric_limits<double>::epsilon();
   const double ha = apex_distance_[visible], hb = apex_distance_[outside];
