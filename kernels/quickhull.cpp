@@ -12,6 +12,8 @@ constexpr std::array<std::uint8_t, 64> kBitCount = [] {
   for (int m = 0; m < 64; ++m) t[m] = static_cast<std::uint8_t>((m & 1) + t[m >> 1]);
   return t;
 }();
+// The next slot of a triangle (edge i runs from vertex[i + 1] to vertex[i + 2]).
+constexpr int kNextSlot3[3] = {1, 2, 0};
 // Grow-only scratch: the vector's size is its capacity, and callers keep their own counts.
 template <class T>
 [[gnu::noinline]] void grow_to(std::vector<T>& v, std::size_t n) {
@@ -313,6 +315,38 @@ bool ConvexHull<D>::link_cone_by_keys() {
   return true;
 }
 
+// 3-D: links the cone facets along the horizon chain that the depth-first search produced (cone
+// facet k shares its edge from the apex to the horizon edge's end with cone facet k + 1).
+// Returns false, linking nothing, when the horizon is not one closed chain (other dimensions, or
+// a visible region that is not a disc); the caller then uses the keys.
+template <int D>
+bool ConvexHull<D>::link_cone_in_order() {
+  if constexpr (D != 3) {
+    return false;
+  } else {
+    // Links made before a break in the chain are left for link_cone_by_keys to overwrite.
+    constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
+    const int h = n_horizon_;
+    if (h < 3) return false;
+    Facet* const facets = facets_.data();
+    const int* const created = new_facets_.data();
+    const std::array<int, 2>* const horizon = horizon_.data();
+    Facet* f = facets + created[0];
+    int i = horizon[0][1];
+    for (int k = 0; k < h; ++k) {
+      const int next = k + 1 == h ? 0 : k + 1;
+      Facet* const g = facets + created[next];
+      const int in = horizon[next][1];
+      if (f->vertex[kPrev[i]] != g->vertex[kNext[in]]) return false;
+      f->neighbor[kNext[i]] = created[next];
+      g->neighbor[kPrev[in]] = created[k];
+      f = g;
+      i = in;
+    }
+    return true;
+  }
+}
+
 // Links new facet `facet` (built on horizon ridge (visible, s)) across its ridge opposite `slot`.
 // That ridge is the apex plus sigma = the visible facet's vertices without vertex[s] and
 // vertex[slot]. The facets containing the (D-2)-face sigma form a cycle; walking it from the
@@ -438,6 +472,42 @@ bool ConvexHull<D>::add_point(int start_facet) {
   apex_distance[start_facet] = facets[start_facet].furthest_distance;
   visible[0] = start_facet;
   int n_visible = 1, n_horizon = 0;
+  if constexpr (D == 3) {
+    // In 3-D, depth first instead: entering each visible facet through the edge it was reached
+    // by and examining its other edges in order (edge i runs from vertex[i+1] to vertex[i+2],
+    // and the surface is consistently oriented), the horizon comes out as a chain of edges,
+    // each starting where the previous one ends, so the cone links in order (link_cone_in_order).
+    std::array<int, 3>* const frames = at_least(dfs_frames_, bound + 1);  // facet, next edge, edges left
+    frames[0] = {start_facet, 0, 3};
+    int depth = 1;
+    while (depth > 0) {
+      std::array<int, 3>& top = frames[depth - 1];
+      if (top[2] == 0) {
+        --depth;
+        continue;
+      }
+      const int v = top[0], i = top[1];
+      top[1] = kNextSlot3[i];
+      --top[2];
+      const int nb = facets[v].neighbor[i];
+      if (mark[nb] != stamp) {
+        mark[nb] = stamp;
+        const double dist = planes_[nb].normal.dot(apex_point) + planes_[nb].offset;
+        apex_distance[nb] = dist;
+        const bool vis = dist > eps;
+        flag[nb] = vis;
+        if (vis) {
+          visible[n_visible++] = nb;
+          int entry = 0;
+          for (int k = 0; k < 3; ++k) entry = facets[nb].neighbor[k] == v ? k : entry;
+          frames[depth++] = {nb, kNextSlot3[entry], 2};
+          continue;
+        }
+      }
+      horizon[n_horizon] = {v, i};
+      n_horizon += !flag[nb];
+    }
+  } else {
   unsigned char* const own_horizon = horizon_mask_.data();
   for (int q = 0; q < n_visible; ++q) {
     const int v = visible[q];
@@ -459,6 +529,7 @@ bool ConvexHull<D>::add_point(int start_facet) {
       own |= static_cast<unsigned>(!flag[nb]) << s;
     }
     own_horizon[v] = static_cast<unsigned char>(own);
+  }
   }
   n_horizon_ = n_horizon;
 
@@ -485,7 +556,7 @@ bool ConvexHull<D>::add_point(int start_facet) {
     created[i] = nf;
   }
   const bool linked = linking_ == Linking::walks ? link_cone_by_walks()
-                                                 : link_cone_by_keys() || link_cone_by_walks();
+                                                 : link_cone_in_order() || link_cone_by_keys() || link_cone_by_walks();
   if (!linked) return false;
 
   // Reassign the visible facets' outside points: a point above a removed facet and outside the
@@ -564,6 +635,17 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
       ++slot;
     }
     if (!compute_plane(id)) return status_ = HullStatus::numerical_failure;
+    if constexpr (D == 3) {
+      // Counter-clockwise seen from outside, so that every facet is (new ones inherit the order),
+      // which the depth-first horizon search relies on.
+      const Point e1 = points[f.vertex[1]] - points[f.vertex[0]];
+      const Point e2 = points[f.vertex[2]] - points[f.vertex[0]];
+      const Point c(e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]);
+      if (c.dot(planes_[id].normal) < 0.0) {
+        std::swap(f.vertex[1], f.vertex[2]);
+        std::swap(f.neighbor[1], f.neighbor[2]);
+      }
+    }
   }
 
   // Assign every other point to the first initial facet it is above.
