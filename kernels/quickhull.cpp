@@ -556,7 +556,8 @@ bool ConvexHull<D>::add_point(int start_facet) {
     created[i] = nf;
   }
   const bool linked = linking_ == Linking::walks ? link_cone_by_walks()
-                                                 : link_cone_in_order() || link_cone_by_keys() || link_cone_by_walks();
+                     : (linking_ == Linking::automatic && link_cone_in_order()) || link_cone_by_keys() ||
+                           link_cone_by_walks();
   if (!linked) return false;
 
   // Reassign the visible facets' outside points: a point above a removed facet and outside the

@@ -67,12 +67,14 @@ class ConvexHull {
   /// reports with its default merging). 0 unless status() == ok.
   int merged_facet_count();
 
-  /// How new facets are linked to each other (see link_cone_by_keys). `automatic`: ridge keys
-  /// from point bits when there are at most 64 points, from 64-bit hashes of the point index
-  /// (each pair verified) beyond, and the walk around ridges when a horizon is not a manifold.
-  /// The others force one path, so that tests can hold each against Qhull; the hull is the same.
-  /// (In 3-D the keys are horizon vertices, so `hashed_codes` is `automatic` there.)
-  enum class Linking { automatic, hashed_codes, walks };
+  /// How new facets are linked to each other (link_cone_in_order, link_cone_by_keys,
+  /// link_cone_by_walks). `automatic`: in 3-D along the horizon chain; otherwise, or when the
+  /// chain breaks, by ridge keys (point bits when there are at most 64 points, 64-bit hashes of
+  /// the point index beyond, each pair verified); the walk around ridges when a horizon is not a
+  /// manifold. The others force one path, so that tests can hold each against Qhull; the hull is
+  /// the same. `keys`: no chain; `hashed_codes`: no chain, hashed codes whatever the number of
+  /// points (in 3-D the keys are horizon vertices, so this is `keys` there); `walks`: walks only.
+  enum class Linking { automatic, keys, hashed_codes, walks };
   void set_linking(Linking linking) { linking_ = linking; }
 
  private:

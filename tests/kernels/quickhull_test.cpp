@@ -223,9 +223,9 @@ TEST(QuickhullGraspWrenchSets, TripodsIn6DAndTheirForceProjections) {
 namespace gwsweep {
 namespace {
 
-// Every way of linking the cone (ridge bits, hashed ridge codes, walks around ridges) builds the
-// same hull as Qhull, on random clouds and on grasp wrench sets; and clouds of more than 64 points
-// (where the automatic choice switches to hashed codes) do too.
+// Every way of linking the cone (the 3-D horizon chain, ridge bits, hashed ridge codes, walks
+// around ridges) builds the same hull as Qhull, on random clouds and on grasp wrench sets; and
+// clouds of more than 64 points (where the automatic choice switches to hashed codes) do too.
 template <int D>
 void linking_against_qhull(typename ConvexHull<D>::Linking linking, int trials, int n, unsigned seed) {
   std::mt19937_64 rng(seed);
@@ -254,6 +254,12 @@ using Linking3 = ConvexHull<3>::Linking;
 TEST(QuickhullLinking, HashedCodesMatchQhull) {
   linking_against_qhull<6>(Linking6::hashed_codes, 20, 30, 41);
   linking_against_qhull<4>(Linking4::hashed_codes, 40, 30, 42);
+}
+
+TEST(QuickhullLinking, KeysWithoutTheHorizonChainMatchQhull) {
+  linking_against_qhull<3>(Linking3::keys, 100, 40, 50);
+  linking_against_qhull<3>(Linking3::keys, 10, 300, 51);
+  linking_against_qhull<6>(Linking6::keys, 10, 30, 52);
 }
 
 TEST(QuickhullLinking, WalksMatchQhull) {
