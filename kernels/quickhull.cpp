@@ -12,8 +12,6 @@ constexpr std::array<std::uint8_t, 64> kBitCount = [] {
   for (int m = 0; m < 64; ++m) t[m] = static_cast<std::uint8_t>((m & 1) + t[m >> 1]);
   return t;
 }();
-// The next slot of a triangle (edge i runs from vertex[i + 1] to vertex[i + 2]).
-constexpr int kNextSlot3[3] = {1, 2, 0};
 // Grow-only scratch: the vector's size is its capacity, and callers keep their own counts.
 template <class T>
 [[gnu::noinline]] void grow_to(std::vector<T>& v, std::size_t n) {
@@ -315,33 +313,38 @@ bool ConvexHull<D>::link_cone_by_keys() {
   return true;
 }
 
-// 3-D: links the cone facets along the horizon chain that the depth-first search produced (cone
-// facet k shares its edge from the apex to the horizon edge's end with cone facet k + 1).
-// Returns false, linking nothing, when the horizon is not one closed chain (other dimensions, or
-// a visible region that is not a disc); the caller then uses the keys.
+// 3-D: the horizon is a closed chain of edges (edge i of a facet runs from vertex[i + 1] to
+// vertex[i + 2], and the surface is consistently oriented: the initial simplex is made
+// counter-clockwise seen from outside and new facets inherit their visible facet's order), so
+// the cone facet on the horizon edge ending at vertex u shares its edge (u, apex) with the cone
+// facet on the edge starting at u. A table indexed by vertex finds that facet. Returns false,
+// linking nothing that link_cone_by_keys would not overwrite, when some vertex starts two
+// horizon edges or ends one that none starts (a visible region that is not a disc).
 template <int D>
 bool ConvexHull<D>::link_cone_in_order() {
   if constexpr (D != 3) {
     return false;
   } else {
-    // Links made before a break in the chain are left for link_cone_by_keys to overwrite.
     constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
     const int h = n_horizon_;
     if (h < 3) return false;
     Facet* const facets = facets_.data();
     const int* const created = new_facets_.data();
     const std::array<int, 2>* const horizon = horizon_.data();
-    Facet* f = facets + created[0];
-    int i = horizon[0][1];
+    int* const starting = chain_start_.data();  // vertex -> horizon edge starting there
+    for (int k = 0; k < h; ++k) starting[facets[created[k]].vertex[kNext[horizon[k][1]]]] = k;
+    bool ok = true;
+    for (int k = 0; k < h; ++k) ok &= starting[facets[created[k]].vertex[kNext[horizon[k][1]]]] == k;
+    if (!ok) return false;
     for (int k = 0; k < h; ++k) {
-      const int next = k + 1 == h ? 0 : k + 1;
-      Facet* const g = facets + created[next];
+      const int i = horizon[k][1];
+      const int end = facets[created[k]].vertex[kPrev[i]];
+      const int next = starting[end];  // may be left from an earlier step: checked
+      if (next < 0 || next >= h || next == k) return false;
       const int in = horizon[next][1];
-      if (f->vertex[kPrev[i]] != g->vertex[kNext[in]]) return false;
-      f->neighbor[kNext[i]] = created[next];
-      g->neighbor[kPrev[in]] = created[k];
-      f = g;
-      i = in;
+      if (facets[created[next]].vertex[kNext[in]] != end) return false;
+      facets[created[k]].neighbor[kNext[i]] = created[next];
+      facets[created[next]].neighbor[kPrev[in]] = created[k];
     }
     return true;
   }
@@ -472,42 +475,6 @@ bool ConvexHull<D>::add_point(int start_facet) {
   apex_distance[start_facet] = facets[start_facet].furthest_distance;
   visible[0] = start_facet;
   int n_visible = 1, n_horizon = 0;
-  if constexpr (D == 3) {
-    // In 3-D, depth first instead: entering each visible facet through the edge it was reached
-    // by and examining its other edges in order (edge i runs from vertex[i+1] to vertex[i+2],
-    // and the surface is consistently oriented), the horizon comes out as a chain of edges,
-    // each starting where the previous one ends, so the cone links in order (link_cone_in_order).
-    std::array<int, 3>* const frames = at_least(dfs_frames_, bound + 1);  // facet, next edge, edges left
-    frames[0] = {start_facet, 0, 3};
-    int depth = 1;
-    while (depth > 0) {
-      std::array<int, 3>& top = frames[depth - 1];
-      if (top[2] == 0) {
-        --depth;
-        continue;
-      }
-      const int v = top[0], i = top[1];
-      top[1] = kNextSlot3[i];
-      --top[2];
-      const int nb = facets[v].neighbor[i];
-      if (mark[nb] != stamp) {
-        mark[nb] = stamp;
-        const double dist = planes_[nb].normal.dot(apex_point) + planes_[nb].offset;
-        apex_distance[nb] = dist;
-        const bool vis = dist > eps;
-        flag[nb] = vis;
-        if (vis) {
-          visible[n_visible++] = nb;
-          int entry = 0;
-          for (int k = 0; k < 3; ++k) entry = facets[nb].neighbor[k] == v ? k : entry;
-          frames[depth++] = {nb, kNextSlot3[entry], 2};
-          continue;
-        }
-      }
-      horizon[n_horizon] = {v, i};
-      n_horizon += !flag[nb];
-    }
-  } else {
   unsigned char* const own_horizon = horizon_mask_.data();
   for (int q = 0; q < n_visible; ++q) {
     const int v = visible[q];
@@ -529,7 +496,6 @@ bool ConvexHull<D>::add_point(int start_facet) {
       own |= static_cast<unsigned>(!flag[nb]) << s;
     }
     own_horizon[v] = static_cast<unsigned char>(own);
-  }
   }
   n_horizon_ = n_horizon;
 
@@ -606,6 +572,7 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   // Ridge-key codes: distinct bits when they fit in 64, else a fixed 64-bit mix of the index.
   const int n = static_cast<int>(points.size());
   exact_keys_ = n <= 64 && linking_ != Linking::hashed_codes;
+  if constexpr (D == 3) at_least(chain_start_, static_cast<std::size_t>(n));
   code_.resize(n);
   for (int i = 0; i < n; ++i) {
     if (exact_keys_) {

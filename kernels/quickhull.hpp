@@ -163,7 +163,7 @@ class ConvexHull {
   int ridge_sink_ = 0;  // target of the branch-free linking's stores when a key is first seen
   std::vector<int> pending_;       // facets that may have outside points
   std::vector<int> visible_;      // grow-only scratch, counts kept by add_point
-  std::vector<std::array<int, 3>> dfs_frames_;  // 3-D horizon search: facet, next edge, edges left
+  std::vector<int> chain_start_;  // 3-D: vertex -> horizon edge starting there (link_cone_in_order)
   std::vector<int> new_facets_;   // new_facets_[i] is built on horizon_[i]
   std::vector<std::array<int, 2>> horizon_;  // (visible facet, slot) pairs, the first n_horizon_
   int n_horizon_ = 0;
