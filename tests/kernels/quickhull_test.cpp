@@ -150,13 +150,16 @@ TEST(QuickhullDegenerate, PointsOnASphereGreatCircleAreFlatIn3D) {
   EXPECT_EQ(hull.affine_dim(), 2);
 }
 
-// Random clouds, including rounded coordinates that make many points exactly coplanar.
+// Random clouds, including rounded coordinates that make many points exactly coplanar, built
+// with the given way of linking the cone.
 template <int D>
-void random_cloud_against_qhull(int trials, int n, bool rounded, unsigned seed) {
+void random_cloud_against_qhull(int trials, int n, bool rounded, unsigned seed,
+                                typename ConvexHull<D>::Linking linking = ConvexHull<D>::Linking::automatic) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_int_distribution<int> grid(-2, 2);
   ConvexHull<D> hull;
+  hull.set_linking(linking);
   for (int t = 0; t < trials; ++t) {
     std::vector<P<D>> pts(n);
     for (auto& p : pts)
@@ -228,23 +231,7 @@ namespace {
 // clouds of more than 64 points (where the automatic choice switches to hashed codes) do too.
 template <int D>
 void linking_against_qhull(typename ConvexHull<D>::Linking linking, int trials, int n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> g(0.0, 1.0);
-  ConvexHull<D> hull;
-  hull.set_linking(linking);
-  for (int t = 0; t < trials; ++t) {
-    std::vector<P<D>> pts(n);
-    for (auto& p : pts)
-      for (int c = 0; c < D; ++c) p[c] = g(rng);
-    const double eps = eps_for<D>(pts);
-    ASSERT_EQ(hull.build(pts, eps), HullStatus::ok) << "trial " << t;
-    expect_hull_properties<D>(hull, pts, eps);
-    expect_matches_qhull<D>(hull, pts);
-    if (::testing::Test::HasFailure()) {
-      ADD_FAILURE() << "first failing trial " << t;
-      return;
-    }
-  }
+  random_cloud_against_qhull<D>(trials, n, false, seed, linking);
 }
 
 using Linking6 = ConvexHull<6>::Linking;
