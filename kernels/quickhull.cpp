@@ -449,7 +449,6 @@ template <int D>
 template <int D>
 bool ConvexHull<D>::add_point(int start_facet) {
   const int apex = facets_[start_facet].furthest;
-  apex_point_ = apex;
   if (++stamp_ == 0) {  // wrapped: forget every old mark
     std::fill(mark_.begin(), mark_.end(), 0u);
     stamp_ = 1;

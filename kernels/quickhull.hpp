@@ -138,7 +138,6 @@ class ConvexHull {
   AffineBasis<D> basis_;
   Point interior_;
   std::uint32_t stamp_ = 0;
-  int apex_point_ = -1;  // the point being added in the current step
 
   std::vector<Facet> facets_;  // facets [0, used_facets_) are in use, alive or on the free list
   int used_facets_ = 0;
