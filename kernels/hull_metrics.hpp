@@ -51,23 +51,11 @@ double ray_exit_distance(const ConvexHull<D>& hull, const Eigen::Matrix<double, 
   return t_out;
 }
 
-/// Q_w when the origin is strictly inside the hull (every offset below -eps): the ray exits
-/// through the facet that minimises -offset / (a . u), so Q_w = |u| / t_exit = max over facets of
-/// (a . u) * inv_depth[f], with inv_depth[f] = 1 / -offset[f] computed once per hull
-/// (fill_inverse_depths). No division per ray, and a loop without branches.
-template <int D>
-double q_w_inside(const ConvexHull<D>& hull, const double* inv_depth, const Eigen::Matrix<double, D, 1>& u) {
-  double best = 0.0;
-  for (int f = 0; f < hull.facet_count(); ++f) {
-    double s = 0.0;
-    for (int c = 0; c < D; ++c) s += hull.normal(c)[f] * u[c];
-    best = std::max(best, s * inv_depth[f]);
-  }
-  return best;
-}
-
-/// q_w_inside for a batch of rays, four at a time: each facet's normal is loaded once per four
-/// rays. Same values as q_w_inside (a max is exact in any order).
+/// Q_w for a batch of rays when the origin is strictly inside the hull (every offset below -eps):
+/// ray u exits through the facet that minimises -offset / (a . u), so Q_w = |u| / t_exit = max
+/// over facets of (a . u) * inv_depth[f], with inv_depth[f] = 1 / -offset[f] computed once per
+/// hull (fill_inverse_depths). No division per ray, no branch, and four rays per pass over the
+/// facets (each normal loaded once per four rays). A zero ray gives 0.
 template <int D>
 void q_w_inside_batch(const ConvexHull<D>& hull, const double* inv_depth,
                       std::span<const Eigen::Matrix<double, D, 1>> directions, std::span<double> q_w) {
