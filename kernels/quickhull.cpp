@@ -554,6 +554,18 @@ bool ConvexHull<D>::add_point(int start_facet) {
 
 template <int D>
 HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
+  small_active_ = false;
+  if constexpr (D == 3) {
+    if (linking_ == Linking::automatic && static_cast<int>(points.size()) <= SmallHull3::kMaxPoints &&
+        points.size() >= 4) {
+      if (!small_) small_ = std::make_unique<SmallHull3>();
+      if (small_->build(points, eps)) {
+        small_active_ = true;
+        basis_.dim = 3;
+        return status_ = HullStatus::ok;
+      }
+    }
+  }
   points_ = points;
   eps_ = eps;
   scale_ = 0.0;
@@ -681,6 +693,7 @@ void ConvexHull<D>::pack() {
 template <int D>
 int ConvexHull<D>::merged_facet_count() {
   if (status_ != HullStatus::ok) return 0;
+  if (small_active_) return small_->merged_facet_count();
   const int n = static_cast<int>(facets_.size());
   union_parent_.resize(n);
   for (int k = 0; k < packed_count_; ++k) union_parent_[packed_facet_[k]] = packed_facet_[k];

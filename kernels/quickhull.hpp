@@ -22,12 +22,14 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "kernels/affine_basis.hpp"
+#include "kernels/small_hull3.hpp"
 
 namespace gwsweep {
 
@@ -57,11 +59,18 @@ class ConvexHull {
   /// Simplicial facets of the last successful build, as structure-of-arrays: facet f has unit
   /// outward normal (normal(0)[f], ..., normal(D-1)[f]) and offset offsets()[f]; inside is
   /// a . x + offset <= 0.
-  int facet_count() const { return packed_count_; }
-  const double* normal(int coord) const { return packed_normal_[coord].data(); }
-  const double* offsets() const { return packed_offset_.data(); }
+  int facet_count() const { return small_active_ ? small_->facet_count() : packed_count_; }
+  const double* normal(int coord) const {
+    return small_active_ ? small_->normal(coord) : packed_normal_[coord].data();
+  }
+  const double* offsets() const { return small_active_ ? small_->offsets() : packed_offset_.data(); }
   /// Input-point indices of facet f's D vertices.
-  const std::array<int, D>& facet_vertices(int f) const { return facets_[packed_facet_[f]].vertex; }
+  const std::array<int, D>& facet_vertices(int f) const {
+    if constexpr (D == 3) {
+      if (small_active_) return small_->facet_vertices(f);
+    }
+    return facets_[packed_facet_[f]].vertex;
+  }
 
   /// Number of facets after merging adjacent simplices that are coplanar within eps (what Qhull
   /// reports with its default merging). 0 unless status() == ok.
@@ -74,8 +83,12 @@ class ConvexHull {
   /// manifold. The others force one path, so that tests can hold each against Qhull; the hull is
   /// the same. `keys`: no chain; `hashed_codes`: no chain, hashed codes whatever the number of
   /// points (in 3-D the keys are horizon vertices, so this is `keys` there); `walks`: walks only.
+  /// In 3-D, `automatic` first tries SmallHull3 (at most 64 points), which builds the same hull
+  /// with less machinery and declines anything unusual; the forced values skip it.
   enum class Linking { automatic, keys, hashed_codes, walks };
   void set_linking(Linking linking) { linking_ = linking; }
+  /// Whether the last build's hull came from SmallHull3 (tests check that it is exercised).
+  bool used_small_hull() const { return small_active_; }
 
  private:
   // Storage is split by use. `Facet` holds the topology that the visibility search and the cone
@@ -132,6 +145,8 @@ class ConvexHull {
   void pack();
 
   std::span<const Point> points_;
+  std::unique_ptr<SmallHull3> small_;  // 3-D only, created at the first build that can use it
+  bool small_active_ = false;
   double eps_ = 0.0;
   double scale_ = 0.0;  // largest |coordinate| of the input: the rounding unit of distances
   HullStatus status_ = HullStatus::empty;

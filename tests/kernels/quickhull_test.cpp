@@ -4,6 +4,9 @@
 #include "kernels/quickhull.hpp"
 
 #include <random>
+#include <string>
+
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 
@@ -289,6 +292,159 @@ TEST(QuickhullLinking, GraspWrenchSetsAreTheSameHullWhicheverWay) {
     expect_hull_properties<6>(hashed, pts, eps);
     if (::testing::Test::HasFailure()) return;
   }
+}
+
+}  // namespace
+}  // namespace gwsweep
+
+namespace gwsweep {
+namespace {
+
+// SmallHull3, the 3-D build for at most 64 points that ConvexHull<3> tries first: on each input
+// the same status as the general build (forced with Linking::keys), and when a hull exists the
+// same hull: the facet properties, the merged facet count, the minimum offset, ray exits, and
+// Qhull's answer. With `thin` (a slab tens of eps thick) only the status is compared: two
+// hulls that are each right within eps differ there by several eps in their offsets and much
+// more in grazing ray exits, Qhull's tolerances merge such facets differently, and the general
+// build's slivers leave points up to about 15 eps outside (the small build declines the thinnest
+// slabs). Returns whether the small build was used.
+bool expect_small_hull_matches_general(const std::vector<P<3>>& pts, const std::string& what,
+                                       bool thin = false) {
+  SCOPED_TRACE(what);
+  ConvexHull<3> hull, general;
+  general.set_linking(ConvexHull<3>::Linking::keys);
+  const double eps = eps_for<3>(pts);
+  const HullStatus status = hull.build(pts, eps);
+  EXPECT_EQ(status, general.build(pts, eps));
+  EXPECT_FALSE(general.used_small_hull());
+  if (status != HullStatus::ok || general.status() != HullStatus::ok || thin) return hull.used_small_hull();
+  expect_hull_properties<3>(hull, pts, eps);
+  EXPECT_EQ(hull.merged_facet_count(), general.merged_facet_count());
+  const double scale = eps / tol::kRelative;
+  EXPECT_NEAR(min_facet_distance<3>(hull), min_facet_distance<3>(general), 1e-12 * scale);
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 8; ++k) {
+    const P<3> u = oracle::random_unit_vector(rng);
+    EXPECT_NEAR(ray_exit_distance<3>(hull, u, eps), ray_exit_distance<3>(general, u, eps), 1e-9 * scale) << "ray " << k;
+  }
+  expect_matches_qhull<3>(hull, pts);
+  return hull.used_small_hull();
+}
+
+TEST(QuickhullSmall3D, GaussianCloudsOfEverySizeUpTo64) {
+  std::mt19937_64 rng(61);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int n : {4, 5, 6, 8, 12, 24, 40, 63, 64}) {
+    for (int t = 0; t < 40; ++t) {
+      std::vector<P<3>> pts(n);
+      for (auto& p : pts) p = P<3>(g(rng), g(rng), g(rng));
+      EXPECT_TRUE(expect_small_hull_matches_general(pts, "n " + std::to_string(n) + " trial " + std::to_string(t)));
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+}
+
+TEST(QuickhullSmall3D, PointsOnASphereAreAllVertices) {
+  std::mt19937_64 rng(62);
+  for (int t = 0; t < 40; ++t) {
+    std::vector<P<3>> pts(64);
+    for (auto& p : pts) p = 3.0 * oracle::random_unit_vector(rng);
+    EXPECT_TRUE(expect_small_hull_matches_general(pts, "trial " + std::to_string(t)));
+    ConvexHull<3> hull;
+    ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
+    EXPECT_EQ(hull.facet_count(), 2 * 64 - 4);
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+// A 5 x 5 x 5 grid: duplicates, coplanar faces, collinear edges.
+TEST(QuickhullSmall3D, IntegerGridCloudsWithCoplanarAndDuplicatePoints) {
+  std::mt19937_64 rng(63);
+  std::uniform_int_distribution<int> grid(-2, 2);
+  int used = 0;
+  const int trials = 200;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<P<3>> pts(20 + t % 45);
+    for (auto& p : pts) p = P<3>(grid(rng), grid(rng), grid(rng));
+    used += expect_small_hull_matches_general(pts, "trial " + std::to_string(t));
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GE(used, trials * 9 / 10);  // declining is allowed, but must stay rare
+}
+
+// The projections the kernel builds: pcwf 4, 8 and 16 edges and sfc, 3 to 5 contacts, onto the
+// default free coordinates and onto the force coordinates.
+TEST(QuickhullSmall3D, GraspWrenchProjections) {
+  std::mt19937_64 rng(64);
+  const TorqueFrame frame{Vec3(0, 0, -40), 80};
+  const ContactModel models[] = {{ContactModelKind::pcwf, 4, 0.0, SfcSampling::parametric},
+                                 {ContactModelKind::pcwf, 8, 0.0, SfcSampling::parametric},
+                                 {ContactModelKind::pcwf, 16, 0.0, SfcSampling::parametric},
+                                 {ContactModelKind::sfc, 8, 4.0, SfcSampling::parametric}};
+  const std::array<std::array<int, 3>, 2> projections = {{{kFz, kTx, kTy}, {kFx, kFy, kFz}}};
+  for (const ContactModel& model : models) {
+    for (int g = 0; g < 24; ++g) {
+      const int contacts = 3 + g % 3;
+      const auto grasp = contacts == 3 ? oracle::random_tripod(rng, 40, 0.5) : oracle::random_sphere_grasp(rng, contacts, 40, 0.5);
+      const auto wrenches = oracle::grasp_wrenches(grasp, model, frame);
+      if (wrenches.size() > 64) continue;
+      for (const auto& free : projections) {
+        std::vector<P<3>> pts;
+        for (const Wrench& w : wrenches) pts.push_back(P<3>(w[free[0]], w[free[1]], w[free[2]]));
+        EXPECT_TRUE(expect_small_hull_matches_general(pts, "grasp " + std::to_string(g)));
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+}
+
+// Slabs from exactly flat to thousands of eps thick: the small build must agree with the general
+// one about whether there is a hull at all, build it when the slab is clearly thick, agree on the
+// slab's half-thickness within a few eps, and at 4096 eps hold every point within 10 eps. (Below
+// that, both builds' eps-thick visibility leaves some points farther out, up to hundreds of eps
+// for the general build on slabs a few eps thick, which the small build declines; and Qhull's
+// merging of such thin facets follows its own tolerances, so it is no oracle here.)
+TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
+  std::mt19937_64 rng(65);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (double thickness : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 512.0, 4096.0}) {
+    int used = 0;
+    for (int t = 0; t < 40; ++t) {
+      std::vector<P<3>> pts(30);
+      for (auto& p : pts) p = P<3>(unit(rng), unit(rng), 0.0);
+      const double eps = eps_for<3>(pts);
+      for (auto& p : pts) p[2] = 0.5 * thickness * eps * unit(rng);
+      for (auto& p : pts) p = turn * p;  // a tilted slab, so that no coordinate is special
+      const std::string what = "thickness " + std::to_string(thickness) + " trial " + std::to_string(t);
+      const bool small = expect_small_hull_matches_general(pts, what, true);
+      used += small;
+      if (small && thickness >= 512.0) {
+        ConvexHull<3> hull, general;
+        general.set_linking(ConvexHull<3>::Linking::keys);
+        ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
+        ASSERT_EQ(general.build(pts, eps_for<3>(pts)), HullStatus::ok);
+        if (thickness >= 4096.0) expect_hull_properties<3>(hull, pts, eps_for<3>(pts));
+        EXPECT_NEAR(min_facet_distance<3>(hull), min_facet_distance<3>(general), 4 * eps_for<3>(pts)) << what;
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+    if (thickness <= 1.0) EXPECT_EQ(used, 0) << "thickness " << thickness;
+    if (thickness >= 4096.0) EXPECT_EQ(used, 40) << "thickness " << thickness;
+  }
+}
+
+TEST(QuickhullSmall3D, NotUsedBeyond64PointsOrForDegenerateInput) {
+  std::mt19937_64 rng(66);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<P<3>> pts(65);
+  for (auto& p : pts) p = P<3>(g(rng), g(rng), g(rng));
+  EXPECT_FALSE(expect_small_hull_matches_general(pts, "65 points"));
+  pts.resize(64);
+  EXPECT_TRUE(expect_small_hull_matches_general(pts, "64 points"));
+  EXPECT_FALSE(expect_small_hull_matches_general(std::vector<P<3>>(10, P<3>(1, 2, 3)), "one point ten times"));
+  EXPECT_FALSE(expect_small_hull_matches_general({P<3>(0, 0, 0), P<3>(1, 1, 1), P<3>(2, 2, 2), P<3>(3, 3, 3), P<3>(4, 4, 4)},
+                                                 "collinear"));
 }
 
 }  // namespace

@@ -1,0 +1,455 @@
+#include "kernels/small_hull3.hpp"
+
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+
+namespace gwsweep {
+namespace {
+
+constexpr int kNext[3] = {1, 2, 0};
+constexpr int kPrev[3] = {2, 0, 1};
+
+// The general hull decides full dimension by its own greedy simplex (affine_basis.hpp). This one
+// accepts only when its initial tetrahedron is thicker than kMargin * eps in every direction: then
+// no plane has every point within eps of it, so the general hull would find the input full-
+// dimensional too, and the two never disagree about whether a hull exists.
+constexpr double kMargin = 8.0;
+
+int lowest_bit(std::uint64_t m) { return __builtin_ctzll(m); }
+
+}  // namespace
+
+bool SmallHull3::build(std::span<const Eigen::Vector3d> points, double eps) {
+  const int n = static_cast<int>(points.size());
+  n_packed_ = 0;
+  if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
+  eps2_ = eps * eps;
+  for (int i = 0; i < n; ++i) {
+    px_[i] = points[i][0];
+    py_[i] = points[i][1];
+    pz_[i] = points[i][2];
+  }
+
+  used_ = 0;
+  n_pending_ = 0;
+  step_ = 0;
+  if (!initial_simplex(n, eps)) return false;
+
+  // Each step adds the point furthest above its facet, over all facets (as the general hull).
+  for (;;) {
+    // A dead facet's distance is -1 and an empty one's 0, so only live facets with outside
+    // points can win or stay.
+    // The comparisons are on the distances' bits as signed integers (the same order for these
+    // values: -1, 0 and positive doubles), which the compiler turns into conditional moves
+    // where a double comparison became a mispredicted jump.
+    int best = -1;
+    std::int64_t best_key = 0;
+    int kept = 0;
+    for (int k = 0; k < n_pending_; ++k) {
+      const int f = pending_[k];
+      const std::int64_t key = std::bit_cast<std::int64_t>(furthest_distance_[f]);
+      pending_[kept] = static_cast<std::uint16_t>(f);
+      kept += key > 0;
+      best = key > best_key ? f : best;
+      best_key = std::max(best_key, key);
+    }
+    n_pending_ = kept;
+    if (best < 0) break;
+    if (!add_point(best)) return false;
+  }
+  pack();
+  return true;
+}
+
+// The width of the tetrahedron (its smallest extent over all directions): the smallest of its
+// four heights and its three distances between opposite edges, 6V / |face cross product| and
+// 6V / |edge cross product| (the narrowest direction is normal to a face or to two opposite
+// edges).
+double SmallHull3::tetrahedron_width(const std::array<int, 4>& t) const {
+  auto vec = [&](int from, int to) {
+    return Eigen::Vector3d(px_[to] - px_[from], py_[to] - py_[from], pz_[to] - pz_[from]);
+  };
+  const Eigen::Vector3d ab = vec(t[0], t[1]), ac = vec(t[0], t[2]), ad = vec(t[0], t[3]);
+  const Eigen::Vector3d bc = vec(t[1], t[2]), bd = vec(t[1], t[3]), cd = vec(t[2], t[3]);
+  const double six_volume = std::abs(ab.dot(ac.cross(ad)));
+  const double widest2 = std::max({ab.cross(ac).squaredNorm(), ab.cross(ad).squaredNorm(),
+                                   ac.cross(ad).squaredNorm(), bc.cross(bd).squaredNorm(),
+                                   ab.cross(cd).squaredNorm(), ac.cross(bd).squaredNorm(),
+                                   ad.cross(bc).squaredNorm()});
+  return widest2 > 0.0 ? six_volume / std::sqrt(widest2) : 0.0;
+}
+
+// The general hull's greedy simplex (affine_basis.hpp): the minimum along the axis of largest
+// extent, the point farthest from it, the point farthest from their line, the point farthest from
+// the plane of the three. Then the tetrahedron's four facets, counter-clockwise seen from outside,
+// and the points above each.
+bool SmallHull3::initial_simplex(int n, double eps) {
+  // The three axes in one pass (three independent chains of conditional moves).
+  std::array<int, 3> lo = {0, 0, 0};
+  std::array<double, 3> lo_v = {px_[0], py_[0], pz_[0]}, hi_v = lo_v;
+  for (int i = 1; i < n; ++i) {
+    const double c[3] = {px_[i], py_[i], pz_[i]};
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis] = c[axis] < lo_v[axis] ? i : lo[axis];
+      lo_v[axis] = std::min(lo_v[axis], c[axis]);
+      hi_v[axis] = std::max(hi_v[axis], c[axis]);
+    }
+  }
+  int first = 0;
+  double best_extent = -1.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (hi_v[axis] - lo_v[axis] > best_extent) {
+      best_extent = hi_v[axis] - lo_v[axis];
+      first = lo[axis];
+    }
+  }
+  const double ox = px_[first], oy = py_[first], oz = pz_[first];
+
+  int second = first;
+  double length2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double dx = px_[i] - ox, dy = py_[i] - oy, dz = pz_[i] - oz;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    second = d2 > length2 ? i : second;
+    length2 = std::max(length2, d2);
+  }
+  const double length = std::sqrt(length2);
+  if (!(length > kMargin * eps)) return false;
+  const double ux = (px_[second] - ox) / length, uy = (py_[second] - oy) / length, uz = (pz_[second] - oz) / length;
+
+  // Distance from the line by a cross product (no cancellation for points near the line).
+  int third = first;
+  double height2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double dx = px_[i] - ox, dy = py_[i] - oy, dz = pz_[i] - oz;
+    const double cx = dy * uz - dz * uy, cy = dz * ux - dx * uz, cz = dx * uy - dy * ux;
+    const double h2 = cx * cx + cy * cy + cz * cz;
+    third = h2 > height2 ? i : third;
+    height2 = std::max(height2, h2);
+  }
+  const double height = std::sqrt(height2);
+  if (!(height > kMargin * eps)) return false;
+
+  const double ex = px_[second] - ox, ey = py_[second] - oy, ez = pz_[second] - oz;
+  const double fx = px_[third] - ox, fy = py_[third] - oy, fz = pz_[third] - oz;
+  double nx = ey * fz - ez * fy, ny = ez * fx - ex * fz, nz = ex * fy - ey * fx;
+  const double nlen = std::sqrt(nx * nx + ny * ny + nz * nz);
+  if (!(nlen > 0.0)) return false;
+  nx /= nlen;
+  ny /= nlen;
+  nz /= nlen;
+  int fourth = first;
+  double depth = 0.0;  // signed distance of the fourth point from the plane, along (nx, ny, nz)
+  for (int i = 0; i < n; ++i) {
+    const double d = (px_[i] - ox) * nx + (py_[i] - oy) * ny + (pz_[i] - oz) * nz;
+    const bool take = std::abs(d) > std::abs(depth);
+    fourth = take ? i : fourth;
+    depth = take ? d : depth;
+  }
+  std::array<int, 4> t = {first, second, third, fourth};
+  if (!(tetrahedron_width(t) > kMargin * eps)) return false;
+
+  // With the fourth point below the plane of (t0, t1, t2), the facets (0,1,2), (0,3,1), (1,3,2)
+  // and (0,2,3) are counter-clockwise seen from outside.
+  if (depth > 0.0) std::swap(t[1], t[2]);
+  constexpr int kFaces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {0, 2, 3}};
+  constexpr int kNeighbors[4][3] = {{2, 3, 1}, {2, 0, 3}, {3, 0, 1}, {2, 1, 0}};
+  interior_[0] = (px_[t[0]] + px_[t[1]] + px_[t[2]] + px_[t[3]]) / 4;
+  interior_[1] = (py_[t[0]] + py_[t[1]] + py_[t[2]] + py_[t[3]]) / 4;
+  interior_[2] = (pz_[t[0]] + pz_[t[1]] + pz_[t[2]] + pz_[t[3]]) / 4;
+  for (int f = 0; f < 4; ++f) {
+    for (int i = 0; i < 3; ++i) {
+      topo_[f].vertex[i] = static_cast<std::uint8_t>(t[kFaces[f][i]]);
+      topo_[f].neighbor[i] = static_cast<std::uint16_t>(kNeighbors[f][i]);
+    }
+    new_facet(f);
+    if (!make_facet_plane(f)) return false;
+  }
+  used_ = 4;
+  // Every other point to the first facet it is above.
+  std::uint64_t rest = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  for (int v : t) rest &= ~(std::uint64_t{1} << v);
+  distribute(rest, 0, 4);
+  for (int f = 0; f < 4; ++f) {
+    furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
+    pending_[n_pending_] = static_cast<std::uint16_t>(f);
+    n_pending_ += outside_[f] != 0;
+  }
+  return true;
+}
+
+// The facet's plane through its three points, unnormalised: n = (v1 - v0) x (v2 - v0), outward
+// because the facet is counter-clockwise seen from outside, offset from the centroid (smaller
+// rounding than from one vertex). Declines a zero or non-finite normal, and a plane that does not
+// have the interior point strictly inside (the orientation comes from the topology, so this only
+// fails when rounding has broken it).
+[[gnu::always_inline]] inline bool SmallHull3::make_facet_plane(int facet) {
+  const auto& v = topo_[facet].vertex;
+  const int i0 = v[0], i1 = v[1], i2 = v[2];
+  const double x0 = px_[i0], y0 = py_[i0], z0 = pz_[i0];
+  const double ux = px_[i1] - x0, uy = py_[i1] - y0, uz = pz_[i1] - z0;
+  const double wx = px_[i2] - x0, wy = py_[i2] - y0, wz = pz_[i2] - z0;
+  const double ax = uy * wz - uz * wy, ay = uz * wx - ux * wz, az = ux * wy - uy * wx;
+  const double len2 = ax * ax + ay * ay + az * az;
+  const double cx = x0 + px_[i1] + px_[i2], cy = y0 + py_[i1] + py_[i2], cz = z0 + pz_[i1] + pz_[i2];
+  const double offset = -(ax * cx + ay * cy + az * cz) / 3;
+  nx_[facet] = ax;
+  ny_[facet] = ay;
+  nz_[facet] = az;
+  off_[facet] = offset;
+  threshold2_[facet] = eps2_ * len2;
+  inv_length_[facet] = 1.0 / std::sqrt(len2);
+  const double inside = ax * interior_[0] + ay * interior_[1] + az * interior_[2] + offset;
+  return (len2 > 0.0) & (len2 <= std::numeric_limits<double>::max()) & (inside < 0.0);
+}
+
+[[gnu::always_inline]] inline void SmallHull3::new_facet(int facet) {
+  alive_[facet] = 1;
+  visible_[facet] = 0;
+  mark_[facet] = 0;
+  outside_[facet] = 0;
+  furthest_raw_[facet] = 0.0;
+  furthest_[facet] = 0;
+}
+
+[[gnu::always_inline]] inline void SmallHull3::assign(int point, int facet, double raw_distance) {
+  outside_[facet] |= std::uint64_t{1} << point;
+  // Both distances are positive (or the initial 0), so their bits compare as integers: a
+  // conditional move instead of a jump.
+  const std::int64_t current = std::bit_cast<std::int64_t>(furthest_raw_[facet]);
+  const std::int64_t candidate = std::bit_cast<std::int64_t>(raw_distance);
+  const int current_point = furthest_[facet];
+  furthest_raw_[facet] = std::bit_cast<double>(std::max(current, candidate));
+  furthest_[facet] = static_cast<std::uint8_t>(candidate > current ? point : current_point);
+}
+
+// The planes of the new facets [base, base + count), all of the form (p, a, b): as
+// make_facet_plane, the same operations in the same order, two facets per SSE2 instruction (the
+// lane past an odd count repeats the last facet and writes the unused slot base + count).
+bool SmallHull3::cone_planes(int base, int count, int p) {
+#if defined(__SSE2__)
+  const __m128d x0 = _mm_set1_pd(px_[p]), y0 = _mm_set1_pd(py_[p]), z0 = _mm_set1_pd(pz_[p]);
+  const __m128d eps2 = _mm_set1_pd(eps2_), third = _mm_set1_pd(3.0), one = _mm_set1_pd(1.0);
+  const __m128d zero = _mm_setzero_pd(), largest = _mm_set1_pd(std::numeric_limits<double>::max());
+  const __m128d ix = _mm_set1_pd(interior_[0]), iy = _mm_set1_pd(interior_[1]), iz = _mm_set1_pd(interior_[2]);
+  int good = 3;
+  for (int k = 0; k < count; k += 2) {
+    const int f = base + k;
+    const int g = k + 1 < count ? f + 1 : f;
+    const int a0 = topo_[f].vertex[1], b0 = topo_[f].vertex[2];
+    const int a1 = topo_[g].vertex[1], b1 = topo_[g].vertex[2];
+    const __m128d ax = _mm_set_pd(px_[a1], px_[a0]), ay = _mm_set_pd(py_[a1], py_[a0]), az = _mm_set_pd(pz_[a1], pz_[a0]);
+    const __m128d bx = _mm_set_pd(px_[b1], px_[b0]), by = _mm_set_pd(py_[b1], py_[b0]), bz = _mm_set_pd(pz_[b1], pz_[b0]);
+    const __m128d ux = _mm_sub_pd(ax, x0), uy = _mm_sub_pd(ay, y0), uz = _mm_sub_pd(az, z0);
+    const __m128d wx = _mm_sub_pd(bx, x0), wy = _mm_sub_pd(by, y0), wz = _mm_sub_pd(bz, z0);
+    const __m128d nx = _mm_sub_pd(_mm_mul_pd(uy, wz), _mm_mul_pd(uz, wy));
+    const __m128d ny = _mm_sub_pd(_mm_mul_pd(uz, wx), _mm_mul_pd(ux, wz));
+    const __m128d nz = _mm_sub_pd(_mm_mul_pd(ux, wy), _mm_mul_pd(uy, wx));
+    const __m128d len2 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, nx), _mm_mul_pd(ny, ny)), _mm_mul_pd(nz, nz));
+    const __m128d cx = _mm_add_pd(_mm_add_pd(x0, ax), bx), cy = _mm_add_pd(_mm_add_pd(y0, ay), by),
+                  cz = _mm_add_pd(_mm_add_pd(z0, az), bz);
+    const __m128d dot = _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, cx), _mm_mul_pd(ny, cy)), _mm_mul_pd(nz, cz));
+    const __m128d offset = _mm_div_pd(_mm_sub_pd(zero, dot), third);
+    _mm_storeu_pd(&nx_[f], nx);
+    _mm_storeu_pd(&ny_[f], ny);
+    _mm_storeu_pd(&nz_[f], nz);
+    _mm_storeu_pd(&off_[f], offset);
+    _mm_storeu_pd(&threshold2_[f], _mm_mul_pd(eps2, len2));
+    _mm_storeu_pd(&inv_length_[f], _mm_div_pd(one, _mm_sqrt_pd(len2)));
+    const __m128d inside = _mm_add_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, ix), _mm_mul_pd(ny, iy)), _mm_mul_pd(nz, iz)), offset);
+    const __m128d fine = _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(len2, zero), _mm_cmple_pd(len2, largest)),
+                                    _mm_cmplt_pd(inside, zero));
+    good &= _mm_movemask_pd(fine);
+  }
+  return good == 3;
+#else
+  bool ok = true;
+  for (int k = 0; k < count; ++k) ok &= make_facet_plane(base + k);
+  (void)p;
+  return ok;
+#endif
+}
+
+// Each of `points` to the first of the facets [base, base + count) it is above by more than
+// eps; a point above none is inside and dropped. Every facet is tested (two per instruction),
+// so the inner loop's trip count is fixed within a step and the choice is a bit scan, not a jump.
+void SmallHull3::distribute(std::uint64_t points, int base, int count) {
+  const std::uint64_t facets = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+  for (; points != 0; points &= points - 1) {
+    const int i = lowest_bit(points);
+    std::uint64_t hits = 0;  // bit k: the point is above facet base + k
+#if defined(__SSE2__)
+    const __m128d x = _mm_set1_pd(px_[i]), y = _mm_set1_pd(py_[i]), z = _mm_set1_pd(pz_[i]);
+    for (int k = 0; k < count; k += 2) {
+      const int f = base + k;
+      const __m128d d = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&nx_[f]), x),
+                                                         _mm_mul_pd(_mm_loadu_pd(&ny_[f]), y)),
+                                              _mm_mul_pd(_mm_loadu_pd(&nz_[f]), z)),
+                                   _mm_loadu_pd(&off_[f]));
+      const __m128d out = _mm_and_pd(_mm_cmpgt_pd(d, _mm_setzero_pd()),
+                                     _mm_cmpgt_pd(_mm_mul_pd(d, d), _mm_loadu_pd(&threshold2_[f])));
+      hits |= static_cast<std::uint64_t>(_mm_movemask_pd(out)) << k;
+    }
+#else
+    for (int k = 0; k < count; ++k)
+      hits |= static_cast<std::uint64_t>(above_by_eps(base + k, raw_distance(base + k, i))) << k;
+#endif
+    hits &= facets;  // the lane past an odd count is a slot not in use
+    if (hits != 0) {
+      const int f = base + lowest_bit(hits);
+      assign(i, f, raw_distance(f, i));
+    }
+  }
+}
+
+// One step: the furthest point of `start_facet` replaces the facets it sees by a cone.
+bool SmallHull3::add_point(int start_facet) {
+  const int p = furthest_[start_facet];
+  const std::uint32_t step = ++step_;
+
+  // The visible facets (apex more than eps above), breadth-first from the start facet, and the
+  // horizon: their edges whose neighbour is not visible. A neighbour is classified again when
+  // met again (same answer) rather than branching on whether it was; appends are branch-free.
+  const double ax = px_[p], ay = py_[p], az = pz_[p];
+  visible_list_[0] = static_cast<std::uint16_t>(start_facet);
+  mark_[start_facet] = step;
+  visible_[start_facet] = 1;
+  int n_visible = 1, n_horizon = 0;
+  for (int q = 0; q < n_visible; ++q) {
+    const int v = visible_list_[q];
+    for (int s = 0; s < 3; ++s) {
+      const int nb = topo_[v].neighbor[s];
+      const bool fresh = mark_[nb] != step;
+      mark_[nb] = step;
+      const double d = nx_[nb] * ax + ny_[nb] * ay + nz_[nb] * az + off_[nb];
+      const bool vis = above_by_eps(nb, d);
+      visible_[nb] = vis;
+      visible_list_[n_visible] = static_cast<std::uint16_t>(nb);
+      n_visible += fresh & vis;
+      horizon_facet_[n_horizon] = static_cast<std::uint16_t>(v);
+      horizon_slot_[n_horizon] = static_cast<std::uint8_t>(s);
+      n_horizon += !vis;
+    }
+  }
+  // (One slot of room past the new facets: the two-lane plane pass may write it.)
+  if (n_horizon < 3 || n_horizon > kMaxPoints || used_ + n_horizon + 1 > kMaxFacets) return false;
+
+  // The cone: facet base + k is (p, a, b) on horizon edge k = a -> b of its visible facet, so it
+  // keeps that facet's orientation; its edge 0 is the horizon edge.
+  const int base = used_;
+  for (int k = 0; k < n_horizon; ++k) {
+    const int v = horizon_facet_[k];
+    const int s = horizon_slot_[k];
+    const Topology& tv = topo_[v];
+    const int a = tv.vertex[kNext[s]], b = tv.vertex[kPrev[s]], h = tv.neighbor[s];
+    const int f = base + k;
+    Topology& tf = topo_[f];
+    tf.vertex = {static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)};
+    tf.neighbor[0] = static_cast<std::uint16_t>(h);
+    Topology& th = topo_[h];
+    for (int j = 0; j < 3; ++j) th.neighbor[j] = th.neighbor[j] == v ? static_cast<std::uint16_t>(f) : th.neighbor[j];
+    chain_start_[a] = static_cast<std::uint8_t>(k);
+    new_facet(f);
+  }
+  if (!cone_planes(base, n_horizon, p)) return false;
+
+  // The horizon must be one simple closed chain: each vertex starts one edge, the edge after
+  // each one starts where it ends, and following them visits every edge once before returning.
+  // Loops are merged where they can be: each exit of a loop of n_horizon turns is a mispredict.
+  bool ok = true;
+  for (int k = 0; k < n_horizon; ++k) {
+    const int b = topo_[base + k].vertex[2];
+    const int next = chain_start_[b];  // may be left from an earlier step: checked
+    ok &= chain_start_[topo_[base + k].vertex[1]] == k;
+    ok &= next < n_horizon;
+    ok &= topo_[base + (next < n_horizon ? next : k)].vertex[1] == b;
+    chain_next_[k] = static_cast<std::uint8_t>(next);
+  }
+  if (!ok) return false;
+  // Facet k's edge 1 (b -> p) is the next facet's edge 2 (p -> b), linked along the walk.
+  int j = 0;
+  bool early = false;
+  for (int t = 0; t < n_horizon; ++t) {
+    const int next = chain_next_[j];
+    topo_[base + j].neighbor[1] = static_cast<std::uint16_t>(base + next);
+    topo_[base + next].neighbor[2] = static_cast<std::uint16_t>(base + j);
+    early |= (next == 0) & (t + 1 < n_horizon);
+    j = next;
+  }
+  if (early || j != 0) return false;
+
+  // The visible facets' outside points go to the first new facet they are above (a point above a
+  // removed facet and outside the new hull is above one of the new facets); the rest are inside.
+  std::uint64_t points = 0;
+  for (int q = 0; q < n_visible; ++q) {
+    const int v = visible_list_[q];
+    points |= outside_[v];
+    alive_[v] = 0;
+    furthest_distance_[v] = -1.0;  // never chosen again
+  }
+  points &= ~(std::uint64_t{1} << p);
+  distribute(points, base, n_horizon);
+  for (int k = 0; k < n_horizon; ++k) {
+    const int f = base + k;
+    furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
+    pending_[n_pending_] = static_cast<std::uint16_t>(f);
+    n_pending_ += outside_[f] != 0;
+  }
+  used_ += n_horizon;
+  return true;
+}
+
+// The live facets into the output arrays (written for every slot, kept when alive).
+void SmallHull3::pack() {
+  int k = 0;
+  for (int f = 0; f < used_; ++f) {
+    const double inv = inv_length_[f];
+    packed_normal_[0][k] = nx_[f] * inv;
+    packed_normal_[1][k] = ny_[f] * inv;
+    packed_normal_[2][k] = nz_[f] * inv;
+    packed_offset_[k] = off_[f] * inv;
+    const auto& v = topo_[f].vertex;
+    packed_vertices_[k] = {v[0], v[1], v[2]};
+    packed_slot_[k] = static_cast<std::uint16_t>(f);
+    k += alive_[f];
+  }
+  n_packed_ = k;
+}
+
+// Two adjacent simplices are one facet when each one's vertex off the shared edge lies on the
+// other's plane (within eps), as ConvexHull::merged_facet_count.
+int SmallHull3::merged_facet_count() {
+  for (int k = 0; k < n_packed_; ++k) union_parent_[packed_slot_[k]] = packed_slot_[k];
+  auto root = [&](int i) {
+    while (union_parent_[i] != i) i = union_parent_[i] = union_parent_[union_parent_[i]];
+    return i;
+  };
+  int groups = n_packed_;
+  for (int k = 0; k < n_packed_; ++k) {
+    const int f = packed_slot_[k];
+    for (int s = 0; s < 3; ++s) {
+      const int g = topo_[f].neighbor[s];
+      if (g < f) continue;
+      int g_slot = 0;
+      for (int i = 0; i < 3; ++i) g_slot = topo_[g].neighbor[i] == f ? i : g_slot;
+      if (!within_eps(g, topo_[f].vertex[s]) || !within_eps(f, topo_[g].vertex[g_slot])) continue;
+      const int a = root(f), b = root(g);
+      if (a != b) {
+        union_parent_[a] = static_cast<std::uint16_t>(b);
+        --groups;
+      }
+    }
+  }
+  return groups;
+}
+
+}  // namespace gwsweep

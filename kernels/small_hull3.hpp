@@ -1,0 +1,119 @@
+#pragma once
+// A 3-D quickhull for at most 64 points: the projection space's usual size (3 to 5 contacts of
+// 8 to 16 edges). ConvexHull<3> runs it first and falls back to its general build whenever this
+// one declines, so it only has to be right on the inputs it accepts and it may decline freely.
+//
+// Why a second 3-D hull: at 24 points the general build's per-step machinery (outside-point
+// lists, generation stamps, ridge keys, rotated planes with their error bounds, vectors that must
+// be grown) costs several times the geometry. Here:
+// - A facet's outside points are a 64-bit mask, so reassigning them is a loop over set bits.
+// - The surface is kept consistently oriented (counter-clockwise seen from outside), so the
+//   horizon is one closed chain of edges and the new facets link along it through a table
+//   indexed by vertex.
+// - Planes come straight from the facet's three points by a cross product and stay unnormalised:
+//   no square root or division sits between a new facet and the tests against it.
+// - Facet slots are used once each (no free list) and every array has a fixed size: no
+//   allocation, no bounds to grow.
+//
+// It declines (build returns false) when the points are not clearly full-dimensional, when a
+// horizon is not one simple chain, when a plane is degenerate or does not face away from the
+// interior point, or when the facet slots run out. Its tolerance rules are the general hull's: a
+// point within eps of a facet's plane is on it, each step adds the point furthest above its facet
+// over all facets, and a point above no new facet is inside and dropped.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <Eigen/Core>
+
+namespace gwsweep {
+
+class SmallHull3 {
+ public:
+  static constexpr int kMaxPoints = 64;
+  static constexpr int kMaxFacets = 512;  // slots over a whole build (created, not alive)
+
+  /// Builds the hull of `points` (at most kMaxPoints, finite) with thickness tolerance eps.
+  /// Returns false when it declines; the caller must then use the general build.
+  bool build(std::span<const Eigen::Vector3d> points, double eps);
+
+  /// The last accepted build's simplicial facets, packed: unit outward normal
+  /// (normal(0)[f], normal(1)[f], normal(2)[f]) and offset offsets()[f]; inside is a.x + d <= 0.
+  int facet_count() const { return n_packed_; }
+  const double* normal(int coord) const { return packed_normal_[coord].data(); }
+  const double* offsets() const { return packed_offset_.data(); }
+  const std::array<int, 3>& facet_vertices(int f) const { return packed_vertices_[f]; }
+  /// Facets after merging adjacent coplanar simplices (within eps), as ConvexHull counts them.
+  int merged_facet_count();
+
+ private:
+  static constexpr int kMaxAlive = 2 * kMaxPoints;  // a simplicial 3-polytope has 2V - 4 facets
+
+  // Vertex i is opposite edge i, which runs vertex[i + 1] -> vertex[i + 2] (indices mod 3);
+  // neighbor[i] is the facet across edge i.
+  struct Topology {
+    std::array<std::uint8_t, 3> vertex;
+    std::array<std::uint16_t, 3> neighbor;
+  };
+
+  bool initial_simplex(int n, double eps);
+  double tetrahedron_width(const std::array<int, 4>& t) const;
+  bool make_facet_plane(int facet);
+  bool cone_planes(int base, int count, int p);
+  void new_facet(int facet);
+  void assign(int point, int facet, double raw_distance);
+  void distribute(std::uint64_t points, int base, int count);
+  bool add_point(int start_facet);
+  void pack();
+  // The plane n.x + offset = 0 with n the cross product of two edges: a point is above it by
+  // more than eps when d > 0 and d^2 > eps^2 |n|^2, with d = n.x + offset.
+  double raw_distance(int facet, int point) const {
+    return nx_[facet] * px_[point] + ny_[facet] * py_[point] + nz_[facet] * pz_[point] + off_[facet];
+  }
+  bool above_by_eps(int facet, double d) const { return (d > 0.0) & (d * d > threshold2_[facet]); }
+  bool within_eps(int facet, int point) const {
+    const double d = raw_distance(facet, point);
+    return d * d <= threshold2_[facet];
+  }
+
+  double eps2_ = 0.0;
+  double interior_[3] = {0.0, 0.0, 0.0};
+  int used_ = 0;  // facet slots [0, used_) have been handed out
+  std::uint32_t step_ = 0;
+
+  alignas(64) std::array<double, kMaxPoints> px_, py_, pz_;
+  alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;  // unnormalised plane
+  std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
+  std::array<double, kMaxFacets> inv_length_;   // 1 / |n|
+  std::array<std::uint64_t, kMaxFacets> outside_;  // points assigned to the facet
+  std::array<double, kMaxFacets> furthest_raw_;    // the largest of their raw distances
+  std::array<double, kMaxFacets> furthest_distance_;  // the same in length units
+  std::array<std::uint8_t, kMaxFacets> furthest_;  // and its point
+  std::array<std::uint8_t, kMaxFacets> alive_;
+  std::array<std::uint8_t, kMaxFacets> visible_;
+  std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
+  std::array<Topology, kMaxFacets> topo_;
+
+  // Facets that may have outside points: every facet that got some when created; dead or empty
+  // ones are dropped when the next apex is chosen.
+  std::array<std::uint16_t, kMaxFacets> pending_;
+  int n_pending_ = 0;
+
+  // Per step.
+  std::array<std::uint16_t, kMaxAlive + 1> visible_list_;
+  std::array<std::uint16_t, 3 * kMaxAlive> horizon_facet_;  // visible facet of horizon edge k
+  std::array<std::uint8_t, 3 * kMaxAlive> horizon_slot_;
+  std::array<std::uint8_t, kMaxPoints> chain_next_;
+  std::array<std::uint8_t, kMaxPoints> chain_start_;  // vertex -> horizon edge starting there
+
+  // Output.
+  int n_packed_ = 0;
+  std::array<std::array<double, kMaxAlive + 1>, 3> packed_normal_;
+  std::array<double, kMaxAlive + 1> packed_offset_;
+  std::array<std::array<int, 3>, kMaxAlive + 1> packed_vertices_;
+  std::array<std::uint16_t, kMaxAlive + 1> packed_slot_;
+  std::array<std::uint16_t, kMaxFacets> union_parent_;
+};
+
+}  // namespace gwsweep
