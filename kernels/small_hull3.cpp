@@ -426,27 +426,39 @@ void SmallHull3::pack() {
 }
 
 // Two adjacent simplices are one facet when each one's vertex off the shared edge lies on the
-// other's plane (within eps), as ConvexHull::merged_facet_count.
+// other's plane (within eps), as ConvexHull::merged_facet_count. As there, the adjacent pairs are
+// listed once each and both tests run on every pair, appending without a jump (whether a pair is
+// listed, and whether it is coplanar, are coin flips).
 int SmallHull3::merged_facet_count() {
-  for (int k = 0; k < n_packed_; ++k) union_parent_[packed_slot_[k]] = packed_slot_[k];
+  int n_pairs = 0;
+  for (int k = 0; k < n_packed_; ++k) {
+    const int f = packed_slot_[k];
+    union_parent_[f] = static_cast<std::uint16_t>(f);
+    for (int s = 0; s < 3; ++s) {
+      merge_pairs_[n_pairs] = {static_cast<std::uint16_t>(f), static_cast<std::uint16_t>(s)};
+      n_pairs += topo_[f].neighbor[s] > f;
+    }
+  }
+  int n_coplanar = 0;  // coplanar pairs overwrite the list's front as it is consumed
+  for (int p = 0; p < n_pairs; ++p) {
+    const int f = merge_pairs_[p][0], s = merge_pairs_[p][1];
+    const int g = topo_[f].neighbor[s];
+    int g_slot = 0;
+    for (int i = 0; i < 3; ++i) g_slot = topo_[g].neighbor[i] == f ? i : g_slot;
+    const bool coplanar = within_eps(g, topo_[f].vertex[s]) & within_eps(f, topo_[g].vertex[g_slot]);
+    merge_pairs_[n_coplanar] = {static_cast<std::uint16_t>(f), static_cast<std::uint16_t>(g)};
+    n_coplanar += coplanar;
+  }
   auto root = [&](int i) {
     while (union_parent_[i] != i) i = union_parent_[i] = union_parent_[union_parent_[i]];
     return i;
   };
   int groups = n_packed_;
-  for (int k = 0; k < n_packed_; ++k) {
-    const int f = packed_slot_[k];
-    for (int s = 0; s < 3; ++s) {
-      const int g = topo_[f].neighbor[s];
-      if (g < f) continue;
-      int g_slot = 0;
-      for (int i = 0; i < 3; ++i) g_slot = topo_[g].neighbor[i] == f ? i : g_slot;
-      if (!within_eps(g, topo_[f].vertex[s]) || !within_eps(f, topo_[g].vertex[g_slot])) continue;
-      const int a = root(f), b = root(g);
-      if (a != b) {
-        union_parent_[a] = static_cast<std::uint16_t>(b);
-        --groups;
-      }
+  for (int p = 0; p < n_coplanar; ++p) {
+    const int a = root(merge_pairs_[p][0]), b = root(merge_pairs_[p][1]);
+    if (a != b) {
+      union_parent_[a] = static_cast<std::uint16_t>(b);
+      --groups;
     }
   }
   return groups;

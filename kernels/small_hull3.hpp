@@ -114,6 +114,7 @@ class SmallHull3 {
   std::array<std::array<int, 3>, kMaxAlive + 1> packed_vertices_;
   std::array<std::uint16_t, kMaxAlive + 1> packed_slot_;
   std::array<std::uint16_t, kMaxFacets> union_parent_;
+  std::array<std::array<std::uint16_t, 2>, 3 * kMaxAlive> merge_pairs_;
 };
 
 }  // namespace gwsweep

@@ -429,8 +429,12 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
       }
       if (::testing::Test::HasFailure()) return;
     }
-    if (thickness <= 1.0) EXPECT_EQ(used, 0) << "thickness " << thickness;
-    if (thickness >= 4096.0) EXPECT_EQ(used, 40) << "thickness " << thickness;
+    if (thickness <= 1.0) {
+      EXPECT_EQ(used, 0) << "thickness " << thickness;
+    }
+    if (thickness >= 4096.0) {
+      EXPECT_EQ(used, 40) << "thickness " << thickness;
+    }
   }
 }
 
