@@ -15,12 +15,19 @@ namespace gwsweep {
 
 /// min over facets of -offset: the signed distance from the origin to the hull boundary
 /// (positive inside). Precondition: hull.status() == ok.
+/// Four running minima, combined at the end: one chain of dependent minimum instructions would
+/// cost their latency per facet (the result is the same: a minimum does not depend on order).
 template <int D>
 double min_facet_distance(const ConvexHull<D>& hull) {
   const double* off = hull.offsets();
-  double m = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < hull.facet_count(); ++f) m = std::min(m, -off[f]);
-  return m;
+  const int nf = hull.facet_count();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double m[4] = {kInf, kInf, kInf, kInf};
+  int f = 0;
+  for (; f + 4 <= nf; f += 4)
+    for (int k = 0; k < 4; ++k) m[k] = std::min(m[k], -off[f + k]);
+  for (; f < nf; ++f) m[0] = std::min(m[0], -off[f]);
+  return std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
 }
 
 /// Distance t along the unit direction u at which the ray t*u (t >= 0) leaves the hull, or a
