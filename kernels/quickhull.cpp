@@ -730,10 +730,18 @@ int ConvexHull<D>::merged_facet_count() {
     const Facet& f = facets_[id];
     const int g_id = f.neighbor[s];
     const Facet& g = facets_[g_id];
-    int g_slot = 0;
-    for (int k = 0; k < D; ++k) g_slot = g.neighbor[k] == id ? k : g_slot;
+    // g's vertex off the shared ridge: with point bits for codes it is the one bit of g's key
+    // that f's lacks; otherwise found by g's slot that points back at f.
+    int g_vertex;
+    if (exact_keys_) {
+      g_vertex = std::countr_zero(g.key & ~f.key);
+    } else {
+      int g_slot = 0;
+      for (int k = 0; k < D; ++k) g_slot = g.neighbor[k] == id ? k : g_slot;
+      g_vertex = g.vertex[g_slot];
+    }
     const bool coplanar = (std::abs(distance(g_id, f.vertex[s])) <= eps_) &
-                          (std::abs(distance(id, g.vertex[g_slot])) <= eps_);
+                          (std::abs(distance(id, g_vertex)) <= eps_);
     pairs[n_coplanar] = {id, g_id};
     n_coplanar += coplanar;
   }
