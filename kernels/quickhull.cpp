@@ -703,8 +703,7 @@ int ConvexHull<D>::merged_facet_count() {
   };
   // Two adjacent simplices are one facet when each one's vertex off the shared ridge lies on the
   // other's plane (within eps). First the adjacent pairs are listed once each (f < g, appended
-  // without a branch: which side is smaller is a coin flip); then the first test runs over the
-  // list, and the second (and the search for g's slot) only for the near-coplanar pairs.
+  // without a branch: which side is smaller is a coin flip); then both tests run on every pair.
   std::array<int, 2>* const pairs = at_least(merge_pairs_, static_cast<std::size_t>(D) * packed_count_);
   int n_pairs = 0;
   for (int k = 0; k < packed_count_; ++k) {
@@ -722,7 +721,9 @@ int ConvexHull<D>::merged_facet_count() {
     constexpr int kAhead = 8;
     if (p + kAhead < n_pairs) {
       const auto [ahead, ahead_slot] = pairs[p + kAhead];
-      __builtin_prefetch(&planes_[facets_[ahead].neighbor[ahead_slot]]);
+      const int neighbor_ahead = facets_[ahead].neighbor[ahead_slot];
+      __builtin_prefetch(&planes_[neighbor_ahead]);
+      __builtin_prefetch(&facets_[neighbor_ahead].key);
     }
     // Both tests run for every pair and coplanar pairs are appended without a branch: about
     // one pair in five passes the first test, too many to predict.
