@@ -16,6 +16,10 @@
 // furthest above its facet over all facets; coin-flip decisions in the hot loops are data, not
 // branches, where that measured faster.
 //
+// Small 3-D inputs (4 to 64 points, the projection space's usual size) go first to SmallHull3
+// (small_hull3.hpp), a leaner build of the same hull under the same tolerance rules that declines
+// anything unusual back to the general one.
+//
 // Memory: all storage lives in the object and only grows; rebuilding for a grasp of a size
 // seen before does not allocate.
 
