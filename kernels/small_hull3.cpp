@@ -87,22 +87,10 @@ double SmallHull3::tetrahedron_width(const std::array<int, 4>& t) const {
   return widest2 > 0.0 ? six_volume / std::sqrt(widest2) : 0.0;
 }
 
-// The general hull's greedy simplex (affine_basis.hpp): the minimum along the axis of largest
-// extent, the point farthest from it, the point farthest from their line, the point farthest from
-// the plane of the three. Then the tetrahedron's four facets, counter-clockwise seen from outside,
-// and the points above each.
-bool SmallHull3::initial_simplex(int n, double eps) {
-  // The three axes in one pass (three independent chains of conditional moves).
-  std::array<int, 3> lo = {0, 0, 0};
-  std::array<double, 3> lo_v = {px_[0], py_[0], pz_[0]}, hi_v = lo_v;
-  for (int i = 1; i < n; ++i) {
-    const double c[3] = {px_[i], py_[i], pz_[i]};
-    for (int axis = 0; axis < 3; ++axis) {
-      lo[axis] = c[axis] < lo_v[axis] ? i : lo[axis];
-      lo_v[axis] = std::min(lo_v[axis], c[axis]);
-      hi_v[axis] = std::max(hi_v[axis], c[axis]);
-    }
-  }
+// The general hull's greedy simplex (see initial_simplex). Returns false when it is not clearly
+// full-dimensional either.
+bool SmallHull3::greedy_simplex(int n, double eps, const std::array<int, 3>& lo, const std::array<double, 3>& lo_v,
+                                const std::array<double, 3>& hi_v, std::array<int, 4>& t) const {
   int first = 0;
   double best_extent = -1.0;
   for (int axis = 0; axis < 3; ++axis) {
@@ -135,28 +123,68 @@ bool SmallHull3::initial_simplex(int n, double eps) {
     third = h2 > height2 ? i : third;
     height2 = std::max(height2, h2);
   }
-  const double height = std::sqrt(height2);
-  if (!(height > kMargin * eps)) return false;
+  if (!(std::sqrt(height2) > kMargin * eps)) return false;
 
   const double ex = px_[second] - ox, ey = py_[second] - oy, ez = pz_[second] - oz;
   const double fx = px_[third] - ox, fy = py_[third] - oy, fz = pz_[third] - oz;
-  double nx = ey * fz - ez * fy, ny = ez * fx - ex * fz, nz = ex * fy - ey * fx;
-  const double nlen = std::sqrt(nx * nx + ny * ny + nz * nz);
-  if (!(nlen > 0.0)) return false;
-  nx /= nlen;
-  ny /= nlen;
-  nz /= nlen;
+  const double nx = ey * fz - ez * fy, ny = ez * fx - ex * fz, nz = ex * fy - ey * fx;
   int fourth = first;
-  double depth = 0.0;  // signed distance of the fourth point from the plane, along (nx, ny, nz)
+  double depth = 0.0;
   for (int i = 0; i < n; ++i) {
-    const double d = (px_[i] - ox) * nx + (py_[i] - oy) * ny + (pz_[i] - oz) * nz;
-    const bool take = std::abs(d) > std::abs(depth);
-    fourth = take ? i : fourth;
-    depth = take ? d : depth;
+    const double d = std::abs((px_[i] - ox) * nx + (py_[i] - oy) * ny + (pz_[i] - oz) * nz);
+    fourth = d > depth ? i : fourth;
+    depth = std::max(depth, d);
   }
-  std::array<int, 4> t = {first, second, third, fourth};
-  if (!(tetrahedron_width(t) > kMargin * eps)) return false;
+  t = {first, second, third, fourth};
+  return tetrahedron_width(t) > kMargin * eps;
+}
 
+// Six times the signed volume of the tetrahedron: (t1 - t0) . ((t2 - t0) x (t3 - t0)).
+double SmallHull3::six_volume(const std::array<int, 4>& t) const {
+  const double ax = px_[t[1]] - px_[t[0]], ay = py_[t[1]] - py_[t[0]], az = pz_[t[1]] - pz_[t[0]];
+  const double bx = px_[t[2]] - px_[t[0]], by = py_[t[2]] - py_[t[0]], bz = pz_[t[2]] - pz_[t[0]];
+  const double cx = px_[t[3]] - px_[t[0]], cy = py_[t[3]] - py_[t[0]], cz = pz_[t[3]] - pz_[t[0]];
+  return ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+}
+
+// The initial tetrahedron, then its four facets counter-clockwise seen from outside and the
+// points above each. First try: the largest of the 15 tetrahedra on the six axis-extreme points
+// (one pass over the points). When that is not clearly full-dimensional, the general hull's
+// greedy simplex (affine_basis.hpp): the minimum along the axis of largest extent, the point
+// farthest from it, the point farthest from their line, the point farthest from their plane.
+bool SmallHull3::initial_simplex(int n, double eps) {
+  // The extremes of the three axes in one pass (six independent chains of conditional moves).
+  std::array<int, 3> lo = {0, 0, 0}, hi = {0, 0, 0};
+  std::array<double, 3> lo_v = {px_[0], py_[0], pz_[0]}, hi_v = lo_v;
+  for (int i = 1; i < n; ++i) {
+    const double c[3] = {px_[i], py_[i], pz_[i]};
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis] = c[axis] < lo_v[axis] ? i : lo[axis];
+      hi[axis] = c[axis] > hi_v[axis] ? i : hi[axis];
+      lo_v[axis] = std::min(lo_v[axis], c[axis]);
+      hi_v[axis] = std::max(hi_v[axis], c[axis]);
+    }
+  }
+  std::array<int, 4> t{};
+  {
+    const int e[6] = {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]};
+    double best = -1.0;
+    for (int a = 0; a < 6; ++a)
+      for (int b = a + 1; b < 6; ++b)
+        for (int c = b + 1; c < 6; ++c)
+          for (int d = c + 1; d < 6; ++d) {
+            const std::array<int, 4> q = {e[a], e[b], e[c], e[d]};
+            const double v = std::abs(six_volume(q));
+            if (v > best) {
+              best = v;
+              t = q;
+            }
+          }
+  }
+  if (!(tetrahedron_width(t) > kMargin * eps) && !greedy_simplex(n, eps, lo, lo_v, hi_v, t)) return false;
+
+  // The fourth point's side of the plane (t0, t1, t2), taken along (t1 - t0) x (t2 - t0).
+  const double depth = six_volume(t);
   // With the fourth point below the plane of (t0, t1, t2), the facets (0,1,2), (0,3,1), (1,3,2)
   // and (0,2,3) are counter-clockwise seen from outside.
   if (depth > 0.0) std::swap(t[1], t[2]);

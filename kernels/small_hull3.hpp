@@ -59,6 +59,9 @@ class SmallHull3 {
 
   bool initial_simplex(int n, double eps);
   double tetrahedron_width(const std::array<int, 4>& t) const;
+  double six_volume(const std::array<int, 4>& t) const;
+  bool greedy_simplex(int n, double eps, const std::array<int, 3>& lo, const std::array<double, 3>& lo_v,
+                      const std::array<double, 3>& hi_v, std::array<int, 4>& t) const;
   bool make_facet_plane(int facet);
   bool cone_planes(int base, int count, int p);
   void new_facet(int facet);

@@ -438,6 +438,26 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
   }
 }
 
+// The six axis-extreme points all on the plane x + y + z = 0 (their tetrahedra are flat), and
+// the one point off it inside the bounding box: the initial simplex must come from the greedy
+// fallback, which finds it.
+TEST(QuickhullSmall3D, AxisExtremesOnOnePlaneUseTheGreedySimplex) {
+  std::vector<P<3>> pts;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      P<3> p = P<3>::Constant(-0.5 * sign);
+      p[axis] = sign;
+      pts.push_back(p);
+    }
+  pts.push_back(P<3>(0.1, 0.1, 0.1));
+  pts.push_back(P<3>(-0.05, 0.1, -0.05));  // on the plane, inside
+  EXPECT_TRUE(expect_small_hull_matches_general(pts, "extremes on a plane"));
+  ConvexHull<3> hull;
+  ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
+  EXPECT_EQ(hull.facet_count(), 10);  // a pyramid over the hexagon: 6 sides, 4 base triangles
+  EXPECT_EQ(hull.merged_facet_count(), 7);
+}
+
 TEST(QuickhullSmall3D, NotUsedBeyond64PointsOrForDegenerateInput) {
   std::mt19937_64 rng(66);
   std::normal_distribution<double> g(0.0, 1.0);
