@@ -39,12 +39,14 @@ template <int D>
 double ray_exit_distance(const ConvexHull<D>& hull, const Eigen::Matrix<double, D, 1>& u, double eps) {
   const int nf = hull.facet_count();
   const double* off = hull.offsets();
+  const double* normal[D];
+  for (int c = 0; c < D; ++c) normal[c] = hull.normal(c);
   double t_in = 0.0;
   double t_out = std::numeric_limits<double>::infinity();
   bool blocked = false;
   for (int f = 0; f < nf; ++f) {
     double s = 0.0;
-    for (int c = 0; c < D; ++c) s += hull.normal(c)[f] * u[c];
+    for (int c = 0; c < D; ++c) s += normal[c][f] * u[c];
     const double t = -off[f] / s;
     if (s > tol::kParallel) {
       t_out = std::min(t_out, t);
@@ -93,8 +95,11 @@ void q_w_inside_batch(const ConvexHull<D>& hull, const double* inv_depth,
 /// inv_depth[f] = 1 / -offset[f]. Precondition: the origin is strictly inside (offsets < 0).
 template <int D>
 void fill_inverse_depths(const ConvexHull<D>& hull, std::vector<double>& inv_depth) {
-  inv_depth.resize(hull.facet_count());
-  for (int f = 0; f < hull.facet_count(); ++f) inv_depth[f] = -1.0 / hull.offsets()[f];
+  const int nf = hull.facet_count();
+  const double* const off = hull.offsets();  // hoisted: the accessor chooses between two builds
+  inv_depth.resize(nf);
+  double* const out = inv_depth.data();
+  for (int f = 0; f < nf; ++f) out[f] = -1.0 / off[f];
 }
 
 /// Q_w from a ray exit distance along the unit direction of u = -w: |u| / t, or +inf when the

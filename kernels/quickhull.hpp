@@ -63,15 +63,13 @@ class ConvexHull {
   /// Simplicial facets of the last successful build, as structure-of-arrays: facet f has unit
   /// outward normal (normal(0)[f], ..., normal(D-1)[f]) and offset offsets()[f]; inside is
   /// a . x + offset <= 0.
-  int facet_count() const { return small_active_ ? small_->facet_count() : packed_count_; }
-  const double* normal(int coord) const {
-    return small_active_ ? small_->normal(coord) : packed_normal_[coord].data();
-  }
-  const double* offsets() const { return small_active_ ? small_->offsets() : packed_offset_.data(); }
+  int facet_count() const { return small() ? small_->facet_count() : packed_count_; }
+  const double* normal(int coord) const { return small() ? small_->normal(coord) : packed_normal_[coord].data(); }
+  const double* offsets() const { return small() ? small_->offsets() : packed_offset_.data(); }
   /// Input-point indices of facet f's D vertices.
   const std::array<int, D>& facet_vertices(int f) const {
     if constexpr (D == 3) {
-      if (small_active_) return small_->facet_vertices(f);
+      if (small()) return small_->facet_vertices(f);
     }
     return facets_[packed_facet_[f]].vertex;
   }
@@ -92,7 +90,7 @@ class ConvexHull {
   enum class Linking { automatic, keys, hashed_codes, walks };
   void set_linking(Linking linking) { linking_ = linking; }
   /// Whether the last build's hull came from SmallHull3 (tests check that it is exercised).
-  bool used_small_hull() const { return small_active_; }
+  bool used_small_hull() const { return small(); }
 
  private:
   // Storage is split by use. `Facet` holds the topology that the visibility search and the cone
@@ -151,6 +149,11 @@ class ConvexHull {
   std::span<const Point> points_;
   std::unique_ptr<SmallHull3> small_;  // 3-D only, created at the first build that can use it
   bool small_active_ = false;
+  // A constant false outside 3-D, so that the accessors cost nothing there.
+  bool small() const {
+    if constexpr (D == 3) return small_active_;
+    return false;
+  }
   double eps_ = 0.0;
   double scale_ = 0.0;  // largest |coordinate| of the input: the rounding unit of distances
   HullStatus status_ = HullStatus::empty;
