@@ -196,7 +196,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   for (int f = 0; f < 4; ++f) {
     for (int i = 0; i < 3; ++i) {
       topo_[f].vertex[i] = static_cast<std::uint8_t>(t[kFaces[f][i]]);
-      topo_[f].neighbor[i] = static_cast<std::uint16_t>(kNeighbors[f][i]);
+      topo_[f].neighbor[i] = kNeighbors[f][i];
     }
     new_facet(f);
     if (!make_facet_plane(f)) return false;
@@ -382,9 +382,9 @@ bool SmallHull3::add_point(int start_facet) {
     const int f = base + k;
     Topology& tf = topo_[f];
     tf.vertex = {static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)};
-    tf.neighbor[0] = static_cast<std::uint16_t>(h);
+    tf.neighbor[0] = h;
     Topology& th = topo_[h];
-    for (int j = 0; j < 3; ++j) th.neighbor[j] = th.neighbor[j] == v ? static_cast<std::uint16_t>(f) : th.neighbor[j];
+    for (int j = 0; j < 3; ++j) th.neighbor[j] = th.neighbor[j] == v ? f : th.neighbor[j];
     chain_start_[a] = static_cast<std::uint8_t>(k);
     new_facet(f);
   }
@@ -408,8 +408,8 @@ bool SmallHull3::add_point(int start_facet) {
   bool early = false;
   for (int t = 0; t < n_horizon; ++t) {
     const int next = chain_next_[j];
-    topo_[base + j].neighbor[1] = static_cast<std::uint16_t>(base + next);
-    topo_[base + next].neighbor[2] = static_cast<std::uint16_t>(base + j);
+    topo_[base + j].neighbor[1] = base + next;
+    topo_[base + next].neighbor[2] = base + j;
     early |= (next == 0) & (t + 1 < n_horizon);
     j = next;
   }
