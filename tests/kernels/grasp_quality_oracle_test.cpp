@@ -205,6 +205,10 @@ TEST(GraspQualityOracle, SoftFingersGraspitSamplingIn6D) { run_case({"sfc-graspi
 TEST(GraspQualityOracle, FrictionlessIn6D) { run_case({"frictionless-6d", kFrictionless, 4, 12, Space{}, 200}, 16); }
 TEST(GraspQualityOracle, Pcwf8Projection) { run_case({"pcwf8-projection", kPcwf8, 2, 5, projection_space(), 1500}, 17); }
 TEST(GraspQualityOracle, Pcwf8Slice) { run_case({"pcwf8-slice", kPcwf8, 3, 4, slice_space(), 300}, 18); }
+// Small 6-D hulls, whose slices' dual hulls have at most 64 points (SmallHull3's size), and the
+// 3-D projection of soft-finger sets (48 to 60 wrenches, also SmallHull3's).
+TEST(GraspQualityOracle, Pcwf4Slice) { run_case({"pcwf4-slice", kPcwf4, 3, 4, slice_space(), 300}, 20); }
+TEST(GraspQualityOracle, SoftFingersProjection) { run_case({"sfc-projection", kSfc, 3, 3, projection_space(), 400}, 21); }
 TEST(GraspQualityOracle, TwoContactsAndMuZero) {
   run_case({"pcwf8-2contacts", kPcwf8, 2, 2, Space{}, 300}, 19);
 }
