@@ -241,7 +241,6 @@ bool SmallHull3::initial_simplex(int n, double eps) {
 
 [[gnu::always_inline]] inline void SmallHull3::new_facet(int facet) {
   alive_[facet] = 1;
-  visible_[facet] = 0;
   mark_[facet] = 0;
   outside_[facet] = 0;
   furthest_raw_[facet] = 0.0;
@@ -350,7 +349,6 @@ bool SmallHull3::add_point(int start_facet) {
   const double ax = px_[p], ay = py_[p], az = pz_[p];
   visible_list_[0] = static_cast<std::uint16_t>(start_facet);
   mark_[start_facet] = step;
-  visible_[start_facet] = 1;
   int n_visible = 1, n_horizon = 0;
   for (int q = 0; q < n_visible; ++q) {
     const int v = visible_list_[q];
@@ -360,7 +358,6 @@ bool SmallHull3::add_point(int start_facet) {
       mark_[nb] = step;
       const double d = nx_[nb] * ax + ny_[nb] * ay + nz_[nb] * az + off_[nb];
       const bool vis = above_by_eps(nb, d);
-      visible_[nb] = vis;
       visible_list_[n_visible] = static_cast<std::uint16_t>(nb);
       n_visible += fresh & vis;
       horizon_facet_[n_horizon] = static_cast<std::uint16_t>(v);

@@ -94,7 +94,6 @@ class SmallHull3 {
   std::array<double, kMaxFacets> furthest_distance_;  // the same in length units
   std::array<std::uint8_t, kMaxFacets> furthest_;  // and its point
   std::array<std::uint8_t, kMaxFacets> alive_;
-  std::array<std::uint8_t, kMaxFacets> visible_;
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
 
