@@ -54,7 +54,7 @@ class SmallHull3 {
   // neighbor[i] is the facet across edge i.
   struct Topology {
     std::array<std::uint8_t, 3> vertex;
-    std::array<std::int32_t, 3> neighbor;  // full words: no partial-width merges or stores
+    std::array<std::int32_t, 3> neighbor;  // whole words (16-bit slots measured no faster)
   };
 
   bool initial_simplex(int n, double eps);
