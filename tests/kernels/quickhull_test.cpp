@@ -3,6 +3,7 @@
 
 #include "kernels/quickhull.hpp"
 
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -408,8 +409,19 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
   std::mt19937_64 rng(65);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  // How far outside its own facets the general build leaves a point (in eps): printed, the
+  // README's figures for such slabs.
+  auto worst_outside = [](const ConvexHull<3>& hull, const std::vector<P<3>>& pts) {
+    double worst = 0.0;
+    for (int f = 0; f < hull.facet_count(); ++f)
+      for (const auto& p : pts)
+        worst = std::max(worst, hull.normal(0)[f] * p[0] + hull.normal(1)[f] * p[1] + hull.normal(2)[f] * p[2] +
+                                    hull.offsets()[f]);
+    return worst / eps_for<3>(pts);
+  };
   for (double thickness : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 512.0, 4096.0}) {
     int used = 0;
+    double general_worst = 0.0;
     for (int t = 0; t < 40; ++t) {
       std::vector<P<3>> pts(30);
       for (auto& p : pts) p = P<3>(unit(rng), unit(rng), 0.0);
@@ -419,6 +431,10 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
       const std::string what = "thickness " + std::to_string(thickness) + " trial " + std::to_string(t);
       const bool small = expect_small_hull_matches_general(pts, what, true);
       used += small;
+      ConvexHull<3> general_only;
+      general_only.set_linking(ConvexHull<3>::Linking::keys);
+      if (general_only.build(pts, eps_for<3>(pts)) == HullStatus::ok)
+        general_worst = std::max(general_worst, worst_outside(general_only, pts));
       if (small && thickness >= 512.0) {
         ConvexHull<3> hull, general;
         general.set_linking(ConvexHull<3>::Linking::keys);
@@ -429,6 +445,8 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
       }
       if (::testing::Test::HasFailure()) return;
     }
+    std::printf("slab %g eps thick: small build used %d of 40, general build leaves points up to %.1f eps outside\n",
+                thickness, used, general_worst);
     if (thickness <= 1.0) {
       EXPECT_EQ(used, 0) << "thickness " << thickness;
     }
