@@ -154,15 +154,21 @@ void q_w_without_full_dimension(QualityWorkspace::Impl& ws, std::span<const Poin
 
 // The metrics of a point set in its own space (6d, or projection).
 template <int D>
+// whole_hull: every facet is needed (the facet count, or the slice's metrics); otherwise only the
+// facets that Q_eps and the rays read are built (ConvexHull::build_for_metrics).
 QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK<D>> points,
-                              std::span<const PointK<D>> directions, std::span<double> q_w, bool count_facets) {
+                              std::span<const PointK<D>> directions, std::span<double> q_w, bool count_facets,
+                              bool whole_hull) {
   auto& s = ws.scratch<D>();
   double eps = hull_eps<D>(points);
   QualityResult r;
-  HullStatus status = s.hull.build(points, eps);
+  auto build = [&] {
+    return whole_hull ? s.hull.build(points, eps) : s.hull.build_for_metrics(points, eps, directions);
+  };
+  HullStatus status = build();
   if (status == HullStatus::numerical_failure) {
     eps *= tol::kRetryFactor;
-    status = s.hull.build(points, eps);
+    status = build();
   }
   r.affine_dim = s.hull.affine_dim();
   if (status != HullStatus::ok) {
@@ -264,13 +270,15 @@ QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const
     s.points.resize(wrenches.size());
     for (std::size_t i = 0; i < wrenches.size(); ++i) s.points[i] = project(wrenches[i]);
     return evaluate_points<3>(ws, std::span<const Eigen::Vector3d>(s.points), s.directions, q_w,
-                             options.count_facets);
+                             options.count_facets, options.count_facets);
   }
 
   auto& s = ws.d6;
   s.directions.resize(disturbances.size());
   for (std::size_t k = 0; k < disturbances.size(); ++k) s.directions[k] = -disturbances[k];
-  QualityResult r = evaluate_points<6>(ws, wrenches, s.directions, q_w, options.count_facets);
+  const bool sliced = space.kind == SpaceKind::slice;  // the slice reads every 6-D facet
+  QualityResult r = evaluate_points<6>(ws, wrenches, s.directions, q_w, options.count_facets && !sliced,
+                                       options.count_facets || sliced);
   if (space.kind == SpaceKind::slice && r.full_dimensional)
     slice_metrics(ws, space, hull_eps<6>(wrenches), options.count_facets, r);
   return r;

@@ -33,6 +33,8 @@ template <int D>
   mark_.resize(size, 0);
   visible_flag_.resize(size, 0);
   alive_.resize(size, 0);
+  final_.resize(size, 0);
+  depth_.resize(size, std::numeric_limits<double>::infinity());
   apex_distance_.resize(size, 0.0);
   plane_error_.resize(size, 0.0);
   cone_.resize(size);
@@ -55,6 +57,7 @@ inline int ConvexHull<D>::allocate_facet() {
   f.furthest = -1;
   f.furthest_distance = 0.0;
   alive_[id] = 1;
+  final_[id] = 0;
   return id;
 }
 
@@ -137,6 +140,7 @@ bool ConvexHull<D>::finish_plane(int facet, Point a) {
   }
   planes_[facet].normal = a;
   planes_[facet].offset = offset;
+  depth_[facet] = -offset;
   plane_error_[facet] = vertex_residual(facet);
   return true;
 }
@@ -153,6 +157,7 @@ template <int D>
 void ConvexHull<D>::add_outside(int facet, int point, double dist) {
   Facet& f = facets_[facet];
   if (f.outside_head < 0) pending_.push_back(facet);
+  owner_[point] = facet;
   next_point_[point] = f.outside_head;
   f.outside_head = point;
   if (dist > f.furthest_distance) {
@@ -434,6 +439,7 @@ template <int D>
   if (a.dot(interior_) + d > 0.0) return compute_plane(facet);
   planes_[facet].normal = a;
   planes_[facet].offset = d;
+  depth_[facet] = -d;
   const double limit = kPlaneCheck * eps_;
   const double weight = (ha + std::abs(hb)) * inv;
   double& error = plane_error_[facet];
@@ -445,10 +451,9 @@ template <int D>
   return true;
 }
 
-// One quickhull step: adds the furthest outside point of `start_facet`.
+// One quickhull step: adds outside point `apex`, which is above `start_facet` by apex_dist > eps.
 template <int D>
-bool ConvexHull<D>::add_point(int start_facet) {
-  const int apex = facets_[start_facet].furthest;
+bool ConvexHull<D>::add_point(int start_facet, int apex, double apex_dist) {
   if (++stamp_ == 0) {  // wrapped: forget every old mark
     std::fill(mark_.begin(), mark_.end(), 0u);
     stamp_ = 1;
@@ -471,7 +476,7 @@ bool ConvexHull<D>::add_point(int start_facet) {
   const double eps = eps_;
   mark[start_facet] = stamp;
   flag[start_facet] = 1;
-  apex_distance[start_facet] = facets[start_facet].furthest_distance;
+  apex_distance[start_facet] = apex_dist;
   visible[0] = start_facet;
   int n_visible = 1, n_horizon = 0;
   unsigned char* const own_horizon = horizon_mask_.data();
@@ -497,6 +502,7 @@ bool ConvexHull<D>::add_point(int start_facet) {
     own_horizon[v] = static_cast<unsigned char>(own);
   }
   n_horizon_ = n_horizon;
+  created_ += n_horizon;
 
   // Cone from the apex over the horizon. The new facet keeps the visible facet's vertex order
   // with the apex in the slot of the vertex it replaces, so neighbour slots stay aligned.
@@ -528,11 +534,14 @@ bool ConvexHull<D>::add_point(int start_facet) {
   // Reassign the visible facets' outside points: a point above a removed facet and outside the
   // new hull is above one of the new facets (Barber, Dobkin & Huhdanpaa 1996), so only new
   // facets are tested. Points above none are inside and are dropped.
+  int* const owner = owner_.data();
+  owner[apex] = -1;
   for (int q = 0; q < n_visible; ++q) {
     int p = facets_[visible[q]].outside_head;
     while (p >= 0) {
       const int next = next_point_[p];
       if (p != apex) {
+        owner[p] = -1;  // until add_outside gives it a new facet
         for (int i = 0; i < n_horizon; ++i) {
           const double dist = distance(created[i], p);
           if (dist > eps) { add_outside(created[i], p, dist); break; }
@@ -545,6 +554,7 @@ bool ConvexHull<D>::add_point(int start_facet) {
   for (int q = 0; q < n_visible; ++q) {
     const int v = visible[q];
     alive_[v] = 0;
+    depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest facet
     visible_flag_[v] = 0;
     facets_[v].outside_head = -1;
     free_list[n_free_++] = v;
@@ -554,13 +564,26 @@ bool ConvexHull<D>::add_point(int start_facet) {
 
 template <int D>
 HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
+  return build_impl(points, eps, {}, false);
+}
+
+template <int D>
+HullStatus ConvexHull<D>::build_for_metrics(std::span<const Point> points, double eps, std::span<const Point> rays) {
+  return build_impl(points, eps, rays, true);
+}
+
+template <int D>
+HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, std::span<const Point> rays,
+                                     bool targeted) {
   small_active_ = false;
+  partial_ = false;
   if constexpr (D == 3) {
     if (linking_ == Linking::automatic && static_cast<int>(points.size()) <= SmallHull3::kMaxPoints &&
         points.size() >= 4) {
       if (!small_) small_ = std::make_unique<SmallHull3>();
-      if (small_->build(points, eps)) {
+      if (targeted ? small_->build_for_metrics(points, eps, rays) : small_->build(points, eps)) {
         small_active_ = true;
+        partial_ = !small_->complete();
         basis_.dim = 3;
         return status_ = HullStatus::ok;
       }
@@ -572,6 +595,7 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
   for (const Point& p : points) scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
   used_facets_ = 0;
   n_free_ = 0;
+  created_ = D + 1;
   pending_.clear();
   packed_count_ = 0;
 
@@ -629,12 +653,23 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 
   // Assign every other point to the first initial facet it is above.
   next_point_.assign(n, -1);
+  owner_.assign(n, -1);
   for (int v : basis_.simplex) next_point_[v] = -2;  // the simplex's own points are not assigned
   for (int i = 0; i < n; ++i) {
     if (next_point_[i] == -2) continue;
     for (int f = 0; f <= D; ++f) {
       const double dist = distance(f, i);
       if (dist > eps_) { add_outside(f, i, dist); break; }
+    }
+  }
+
+  if (targeted && n <= kMaxTargetedPoints) {
+    const int outcome = build_targets(rays);
+    if (outcome < 0) return status_ = HullStatus::numerical_failure;
+    if (outcome == 0) {
+      partial_ = true;
+      pack();
+      return status_ = HullStatus::ok;
     }
   }
 
@@ -659,10 +694,126 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
     const int f = pending_[best];
     pending_[best] = pending_.back();
     pending_.pop_back();
-    if (!add_point(f)) return status_ = HullStatus::numerical_failure;
+    if (!add_point(f, facets_[f].furthest, facets_[f].furthest_distance)) return status_ = HullStatus::numerical_failure;
   }
   pack();
   return status_ = HullStatus::ok;
+}
+
+// The pending point furthest above `facet` by more than eps (-1 when none): the next apex that
+// makes the facet final, as quickhull would choose it for that facet. Branch-free: a maximum,
+// then the first point that has it (whether a point is pending, and whether it beats the best so
+// far, are coin flips).
+template <int D>
+int ConvexHull<D>::furthest_pending_above(int facet, double& distance_out) {
+  const int n = static_cast<int>(points_.size());
+  const int* const owner = owner_.data();
+  const Plane& plane = planes_[facet];
+  double* const d = at_least(point_scratch_, static_cast<std::size_t>(n));
+  double best = eps_;
+  for (int p = 0; p < n; ++p) {
+    d[p] = owner[p] >= 0 ? plane.normal.dot(points_[p]) + plane.offset : -1.0;
+    best = std::max(best, d[p]);
+  }
+  distance_out = best;
+  if (!(best > eps_)) return -1;
+  for (int p = 0; p < n; ++p)
+    if (d[p] == best) return p;
+  return -1;
+}
+
+// The live facet nearest the origin (smallest depth; a dead facet's depth is +inf), by a minimum
+// and then the first facet that has it.
+template <int D>
+int ConvexHull<D>::nearest_facet() const {
+  const double* const depth = depth_.data();
+  double m = std::numeric_limits<double>::infinity();
+  for (int id = 0; id < used_facets_; ++id) m = std::min(m, depth[id]);
+  for (int id = 0; id < used_facets_; ++id)
+    if (depth[id] == m) return alive_[id] ? id : -1;
+  return -1;
+}
+
+// The facet among `ids` (live ones) through which the ray from the origin along u leaves the
+// hull, when the origin is inside it: the largest (a . u) / depth. A maximum, then the first.
+template <int D>
+int ConvexHull<D>::ray_facet(const int* ids, int count, const Point& u) {
+  double* const q = at_least(point_scratch_, static_cast<std::size_t>(count));
+  double best = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < count; ++k) {
+    const int id = ids[k];
+    q[k] = planes_[id].normal.dot(u) / depth_[id];
+    best = std::max(best, q[k]);
+  }
+  for (int k = 0; k < count; ++k)
+    if (q[k] == best) return ids[k];
+  return -1;
+}
+
+// Builds only the part of the hull that Q_eps and the rays need, when the origin is inside.
+// Returns 0 when every target facet is final (the hull built so far gives exact metrics: see
+// build_for_metrics), 1 when the full build must go on (the origin is not strictly inside), -1 on
+// a numerical failure.
+template <int D>
+int ConvexHull<D>::build_targets(std::span<const Point> rays) {
+  const int n_rays = static_cast<int>(rays.size());
+  ray_target_.assign(n_rays, -1);
+  int* const ray_target = ray_target_.data();
+  live_ray_.resize(n_rays);
+  for (int k = 0; k < n_rays; ++k) live_ray_[k] = rays[k].squaredNorm() > 0.0;  // zero rays have no exit
+  const unsigned char* const live_ray = live_ray_.data();
+  int nearest = nearest_facet();
+  int last_created = 0;  // facets created by the last step: new_facets_[0, last_created)
+  for (;;) {
+    // The nearest facet: the old one if it survived, unless a new facet is nearer.
+    if (nearest < 0 || !alive_[nearest]) {
+      nearest = nearest_facet();
+    } else {
+      for (int k = 0; k < last_created; ++k) {
+        const int id = new_facets_[k];
+        nearest = depth_[id] < depth_[nearest] ? id : nearest;
+      }
+    }
+    if (nearest < 0) return -1;
+    int apex = -1;
+    double apex_dist = 0.0;
+    if (!(depth_[nearest] > eps_)) {
+      // The origin is not strictly inside yet: grow towards it, or stop targeting when the
+      // facet that keeps it out is final (no force closure: the full build follows).
+      apex = furthest_pending_above(nearest, apex_dist);
+      if (apex < 0) return 1;
+    } else {
+      // Ray targets: a ray's exit facet changes only when it is removed, and then the new one is
+      // among the facets just created (the old exit point is now inside the hull).
+      for (int k = 0; k < n_rays; ++k) {
+        if (!live_ray[k]) continue;
+        const int t = ray_target[k];
+        if (t < 0) {
+          int live = 0;
+          int* const ids = at_least(target_scratch_, static_cast<std::size_t>(used_facets_));
+          for (int id = 0; id < used_facets_; ++id) { ids[live] = id; live += alive_[id]; }
+          ray_target[k] = ray_facet(ids, live, rays[k]);
+        } else if (!alive_[t]) {
+          ray_target[k] = ray_facet(new_facets_.data(), last_created, rays[k]);
+        }
+        if (ray_target[k] < 0) return -1;
+      }
+      // The first target facet that is not final yet gets its furthest pending point.
+      for (int k = -1; k < n_rays && apex < 0; ++k) {
+        if (k >= 0 && !live_ray[k]) continue;
+        const int t = k < 0 ? nearest : ray_target[k];
+        if (final_[t]) continue;
+        apex = furthest_pending_above(t, apex_dist);
+        if (apex < 0) final_[t] = 1;
+      }
+      if (apex < 0) return 0;
+    }
+    const int owner = owner_[apex];
+    // Start the visibility search at the facet that holds the apex (it is above it by > eps).
+    const double d_owner = distance(owner, apex);
+    if (!add_point(owner, apex, d_owner)) return -1;
+    last_created = n_horizon_;
+  }
 }
 
 // Copies the live facets' planes into structure-of-arrays storage for the metric loops.
@@ -693,6 +844,7 @@ void ConvexHull<D>::pack() {
 template <int D>
 int ConvexHull<D>::merged_facet_count() {
   if (status_ != HullStatus::ok) return 0;
+  if (partial_) return -1;
   if (small_active_) return small_->merged_facet_count();
   const int n = static_cast<int>(facets_.size());
   union_parent_.resize(n);

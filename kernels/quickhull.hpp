@@ -55,6 +55,22 @@ class ConvexHull {
   /// be finite and must outlive the hull's use (facet vertices refer to them).
   HullStatus build(std::span<const Point> points, double eps);
 
+  /// Builds as much of the hull as the metrics need: Q_eps (the facet nearest the origin) and
+  /// the exit facets of the rays from the origin along `rays` (zero rays are ignored). When the
+  /// origin turns out strictly inside (by more than eps), the build stops as soon as those facets
+  /// are final (no pending point above them) and complete() is false: the facets are then those
+  /// of the hull of the points added so far, a subset, which contains every target facet of the
+  /// full hull; min over facets of -offset and each ray's exit are the full hull's (every facet a
+  /// later step would create is a combination of two existing ones with positive weights, so it
+  /// is no nearer the origin than the nearest existing one, and an exit facet that is final stays
+  /// the exit facet). Otherwise the full hull is built, as by build().
+  HullStatus build_for_metrics(std::span<const Point> points, double eps, std::span<const Point> rays);
+  /// False when the last build stopped early (build_for_metrics): merged_facet_count() is then -1.
+  bool complete() const { return !partial_; }
+  /// Simplicial facets the last build created, the initial simplex's included (what its time
+  /// follows).
+  int facets_created() const { return small() ? small_->facets_created() : created_; }
+
   HullStatus status() const { return status_; }
   /// Affine dimension of the input (-1 for no points).
   int affine_dim() const { return basis_.dim; }
@@ -126,6 +142,9 @@ class ConvexHull {
  public:
   /// Largest number of input points a build accepts.
   static constexpr long long kMaxPoints = 1LL << 30;
+  /// build_for_metrics builds the whole hull beyond this many points (its finality checks cost
+  /// a pass over the pending points per target; grasps have at most a few hundred wrenches).
+  static constexpr int kMaxTargetedPoints = 1024;
 
  private:
   double distance(int facet, int point) const {
@@ -138,7 +157,12 @@ class ConvexHull {
   bool rotate_plane(int facet, int visible, int outside);
   double vertex_residual(int facet) const;
   void add_outside(int facet, int point, double dist);
-  bool add_point(int start_facet);
+  bool add_point(int start_facet, int apex, double apex_dist);
+  HullStatus build_impl(std::span<const Point> points, double eps, std::span<const Point> rays, bool targeted);
+  int build_targets(std::span<const Point> rays);
+  int furthest_pending_above(int facet, double& distance_out);
+  int nearest_facet() const;
+  int ray_facet(const int* ids, int count, const Point& u);
   bool link_cone_in_order();
   bool link_cone_by_keys();
   bool link_cone_by_walks();
@@ -167,6 +191,15 @@ class ConvexHull {
   std::vector<std::uint32_t> mark_;       // step at which the facet's visibility was classified
   std::vector<unsigned char> visible_flag_;
   std::vector<unsigned char> alive_;
+  std::vector<unsigned char> final_;      // targeted build: no pending point is above the facet
+  std::vector<int> owner_;                // per point: the facet whose outside set holds it, or -1
+  std::vector<int> ray_target_;           // targeted build: each ray's exit facet
+  std::vector<int> target_scratch_;
+  std::vector<unsigned char> live_ray_;
+  std::vector<double> point_scratch_;
+  std::vector<double> depth_;             // -offset of a live facet, +inf once freed
+  bool partial_ = false;
+  int created_ = 0;
   std::vector<double> apex_distance_;     // distance of the current apex, valid when mark_ == stamp_
   std::vector<double> plane_error_;       // bound on the distance of the vertices from the plane
   std::vector<std::array<int, D>> cone_;  // while visible: the new facet built on each slot's ridge

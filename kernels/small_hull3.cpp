@@ -28,8 +28,19 @@ int lowest_bit(std::uint64_t m) { return __builtin_ctzll(m); }
 }  // namespace
 
 bool SmallHull3::build(std::span<const Eigen::Vector3d> points, double eps) {
+  return build_impl(points, eps, {}, false);
+}
+
+bool SmallHull3::build_for_metrics(std::span<const Eigen::Vector3d> points, double eps,
+                                   std::span<const Eigen::Vector3d> rays) {
+  return build_impl(points, eps, rays, true);
+}
+
+bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps, std::span<const Eigen::Vector3d> rays,
+                            bool targeted) {
   const int n = static_cast<int>(points.size());
   n_packed_ = 0;
+  complete_ = true;
   if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
   eps2_ = eps * eps;
   for (int i = 0; i < n; ++i) {
@@ -42,6 +53,15 @@ bool SmallHull3::build(std::span<const Eigen::Vector3d> points, double eps) {
   n_pending_ = 0;
   step_ = 0;
   if (!initial_simplex(n, eps)) return false;
+  if (targeted) {
+    const int outcome = build_targets(rays);
+    if (outcome < 0) return false;
+    if (outcome == 0) {
+      complete_ = false;
+      pack();
+      return true;
+    }
+  }
 
   // Each step adds the point furthest above its facet, over all facets (as the general hull).
   for (;;) {
@@ -63,7 +83,7 @@ bool SmallHull3::build(std::span<const Eigen::Vector3d> points, double eps) {
     }
     n_pending_ = kept;
     if (best < 0) break;
-    if (!add_point(best)) return false;
+    if (!add_point(best, furthest_[best])) return false;
   }
   pack();
   return true;
@@ -205,7 +225,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   // Every other point to the first facet it is above.
   std::uint64_t rest = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
   for (int v : t) rest &= ~(std::uint64_t{1} << v);
-  distribute(rest, 0, 4);
+  pending_points_ = distribute(rest, 0, 4);
   for (int f = 0; f < 4; ++f) {
     furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
     pending_[n_pending_] = static_cast<std::uint16_t>(f);
@@ -235,12 +255,14 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   off_[facet] = offset;
   threshold2_[facet] = eps2_ * len2;
   inv_length_[facet] = 1.0 / std::sqrt(len2);
+  depth_[facet] = -offset * inv_length_[facet];
   const double inside = ax * interior_[0] + ay * interior_[1] + az * interior_[2] + offset;
   return (len2 > 0.0) & (len2 <= std::numeric_limits<double>::max()) & (inside < 0.0);
 }
 
 [[gnu::always_inline]] inline void SmallHull3::new_facet(int facet) {
   alive_[facet] = 1;
+  final_[facet] = 0;
   mark_[facet] = 0;
   outside_[facet] = 0;
   furthest_raw_[facet] = 0.0;
@@ -249,6 +271,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
 
 [[gnu::always_inline]] inline void SmallHull3::assign(int point, int facet, double raw_distance) {
   outside_[facet] |= std::uint64_t{1} << point;
+  owner_[point] = static_cast<std::uint16_t>(facet);
   // Both distances are positive (or the initial 0), so their bits compare as integers: a
   // conditional move instead of a jump.
   const std::int64_t current = std::bit_cast<std::int64_t>(furthest_raw_[facet]);
@@ -290,7 +313,9 @@ bool SmallHull3::cone_planes(int base, int count, int p) {
     _mm_storeu_pd(&nz_[f], nz);
     _mm_storeu_pd(&off_[f], offset);
     _mm_storeu_pd(&threshold2_[f], _mm_mul_pd(eps2, len2));
-    _mm_storeu_pd(&inv_length_[f], _mm_div_pd(one, _mm_sqrt_pd(len2)));
+    const __m128d inv_length = _mm_div_pd(one, _mm_sqrt_pd(len2));
+    _mm_storeu_pd(&inv_length_[f], inv_length);
+    _mm_storeu_pd(&depth_[f], _mm_mul_pd(_mm_sub_pd(zero, offset), inv_length));
     const __m128d inside = _mm_add_pd(
         _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, ix), _mm_mul_pd(ny, iy)), _mm_mul_pd(nz, iz)), offset);
     const __m128d fine = _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(len2, zero), _mm_cmple_pd(len2, largest)),
@@ -309,8 +334,10 @@ bool SmallHull3::cone_planes(int base, int count, int p) {
 // Each of `points` to the first of the facets [base, base + count) it is above by more than
 // eps; a point above none is inside and dropped. Every facet is tested (two per instruction),
 // so the inner loop's trip count is fixed within a step and the choice is a bit scan, not a jump.
-void SmallHull3::distribute(std::uint64_t points, int base, int count) {
+// Returns the points that were assigned.
+std::uint64_t SmallHull3::distribute(std::uint64_t points, int base, int count) {
   const std::uint64_t facets = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+  std::uint64_t assigned = 0;
   for (; points != 0; points &= points - 1) {
     const int i = lowest_bit(points);
     std::uint64_t hits = 0;  // bit k: the point is above facet base + k
@@ -334,13 +361,14 @@ void SmallHull3::distribute(std::uint64_t points, int base, int count) {
     if (hits != 0) {
       const int f = base + lowest_bit(hits);
       assign(i, f, raw_distance(f, i));
+      assigned |= std::uint64_t{1} << i;
     }
   }
+  return assigned;
 }
 
-// One step: the furthest point of `start_facet` replaces the facets it sees by a cone.
-bool SmallHull3::add_point(int start_facet) {
-  const int p = furthest_[start_facet];
+// One step: point p, above `start_facet` by more than eps, replaces the facets it sees by a cone.
+bool SmallHull3::add_point(int start_facet, int p) {
   const std::uint32_t step = ++step_;
 
   // The visible facets (apex more than eps above), breadth-first from the start facet, and the
@@ -420,9 +448,10 @@ bool SmallHull3::add_point(int start_facet) {
     points |= outside_[v];
     alive_[v] = 0;
     furthest_distance_[v] = -1.0;  // never chosen again
+    depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest
   }
   points &= ~(std::uint64_t{1} << p);
-  distribute(points, base, n_horizon);
+  pending_points_ = (pending_points_ & ~points & ~(std::uint64_t{1} << p)) | distribute(points, base, n_horizon);
   for (int k = 0; k < n_horizon; ++k) {
     const int f = base + k;
     furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
@@ -431,6 +460,97 @@ bool SmallHull3::add_point(int start_facet) {
   }
   used_ += n_horizon;
   return true;
+}
+
+// The live facet nearest the origin (smallest depth; dead facets' depth is +inf). A minimum in
+// one branch-free pass, then the first facet that has it: no coin-flip jumps.
+int SmallHull3::nearest_facet() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < used_; ++f) m = std::min(m, depth_[f]);
+  for (int f = 0; f < used_; ++f)
+    if (depth_[f] == m) return alive_[f] ? f : -1;
+  return -1;
+}
+
+// The live facet among [first, end) through which the ray from the origin along u leaves, when
+// the origin is inside: the largest (n . u) / -offset (the plane's scale cancels). Two passes as
+// in nearest_facet.
+int SmallHull3::ray_facet(int first, int end, const Eigen::Vector3d& u) const {
+  constexpr int kMaxScan = kMaxFacets;
+  std::array<double, kMaxScan> q;
+  double m = -std::numeric_limits<double>::infinity();
+  for (int f = first; f < end; ++f) {
+    const double v = alive_[f] ? (nx_[f] * u[0] + ny_[f] * u[1] + nz_[f] * u[2]) / -off_[f]
+                               : -std::numeric_limits<double>::infinity();
+    q[f - first] = v;
+    m = std::max(m, v);
+  }
+  for (int f = first; f < end; ++f)
+    if (q[f - first] == m) return alive_[f] ? f : -1;
+  return -1;
+}
+
+// The pending point furthest above `facet` by more than eps, or -1. Being above by eps grows
+// with the distance, so the furthest pending point decides; its search is branch-free (positive
+// distances compare as integers, as in assign).
+int SmallHull3::furthest_pending_above(int facet) const {
+  std::int64_t best = 0;
+  int arg = -1;
+  for (std::uint64_t m = pending_points_; m != 0; m &= m - 1) {
+    const int i = lowest_bit(m);
+    const std::int64_t key = std::bit_cast<std::int64_t>(raw_distance(facet, i));
+    arg = key > best ? i : arg;
+    best = std::max(best, key);
+  }
+  return arg >= 0 && above_by_eps(facet, std::bit_cast<double>(best)) ? arg : -1;
+}
+
+// ConvexHull::build_targets for this hull: 0 when every target facet is final, 1 when the full
+// build must go on (the origin is not strictly inside), -1 when it declines.
+int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
+  const int n_rays = static_cast<int>(rays.size());
+  constexpr int kMaxRays = 64;  // more rays: the full build (each is one more target)
+  if (n_rays > kMaxRays) return 1;
+  std::array<int, kMaxRays> ray_target;
+  std::array<bool, kMaxRays> live_ray;  // zero rays have no exit facet
+  for (int k = 0; k < n_rays; ++k) {
+    ray_target[k] = -1;
+    live_ray[k] = rays[k].squaredNorm() > 0.0;
+  }
+  const double eps = std::sqrt(eps2_);
+  int nearest = nearest_facet();
+  int first_new = used_;  // facets created by the last step: [first_new, used_)
+  for (;;) {
+    if (nearest < 0 || !alive_[nearest]) {
+      nearest = nearest_facet();
+    } else {
+      for (int f = first_new; f < used_; ++f) nearest = depth_[f] < depth_[nearest] ? f : nearest;
+    }
+    if (nearest < 0) return -1;
+    int apex = -1;
+    if (!(depth_[nearest] > eps)) {
+      apex = furthest_pending_above(nearest);
+      if (apex < 0) return 1;
+    } else {
+      for (int k = 0; k < n_rays; ++k) {
+        if (!live_ray[k]) continue;
+        const int t = ray_target[k];
+        if (t < 0) ray_target[k] = ray_facet(0, used_, rays[k]);
+        else if (!alive_[t]) ray_target[k] = ray_facet(first_new, used_, rays[k]);
+        if (ray_target[k] < 0) return -1;
+      }
+      for (int k = -1; k < n_rays && apex < 0; ++k) {
+        if (k >= 0 && !live_ray[k]) continue;
+        const int t = k < 0 ? nearest : ray_target[k];
+        if (final_[t]) continue;
+        apex = furthest_pending_above(t);
+        if (apex < 0) final_[t] = 1;
+      }
+      if (apex < 0) return 0;
+    }
+    first_new = used_;
+    if (!add_point(owner_[apex], apex)) return -1;
+  }
 }
 
 // The live facets into the output arrays (written for every slot, kept when alive).

@@ -37,6 +37,13 @@ class SmallHull3 {
   /// Builds the hull of `points` (at most kMaxPoints, finite) with thickness tolerance eps.
   /// Returns false when it declines; the caller must then use the general build.
   bool build(std::span<const Eigen::Vector3d> points, double eps);
+  /// The same, built only as far as Q_eps and the rays along `rays` need when the origin is
+  /// strictly inside (ConvexHull::build_for_metrics has the rules); complete() says whether it
+  /// stopped early.
+  bool build_for_metrics(std::span<const Eigen::Vector3d> points, double eps, std::span<const Eigen::Vector3d> rays);
+  bool complete() const { return complete_; }
+  /// Facets the last build created, the initial four included (what its time follows).
+  int facets_created() const { return used_; }
 
   /// The last accepted build's simplicial facets, packed: unit outward normal
   /// (normal(0)[f], normal(1)[f], normal(2)[f]) and offset offsets()[f]; inside is a.x + d <= 0.
@@ -57,6 +64,12 @@ class SmallHull3 {
     std::array<std::int32_t, 3> neighbor;  // whole words (16-bit slots measured no faster)
   };
 
+  bool build_impl(std::span<const Eigen::Vector3d> points, double eps, std::span<const Eigen::Vector3d> rays,
+                  bool targeted);
+  int build_targets(std::span<const Eigen::Vector3d> rays);
+  int nearest_facet() const;
+  int ray_facet(int first, int end, const Eigen::Vector3d& u) const;
+  int furthest_pending_above(int facet) const;
   bool initial_simplex(int n, double eps);
   double tetrahedron_width(const std::array<int, 4>& t) const;
   double six_volume(const std::array<int, 4>& t) const;
@@ -66,8 +79,8 @@ class SmallHull3 {
   bool cone_planes(int base, int count, int p);
   void new_facet(int facet);
   void assign(int point, int facet, double raw_distance);
-  void distribute(std::uint64_t points, int base, int count);
-  bool add_point(int start_facet);
+  std::uint64_t distribute(std::uint64_t points, int base, int count);
+  bool add_point(int start_facet, int p);
   void pack();
   // The plane n.x + offset = 0 with n the cross product of two edges: a point is above it by
   // more than eps when d > 0 and d^2 > eps^2 |n|^2, with d = n.x + offset.
@@ -89,11 +102,16 @@ class SmallHull3 {
   alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;  // unnormalised plane
   std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
   std::array<double, kMaxFacets> inv_length_;   // 1 / |n|
+  std::array<double, kMaxFacets> depth_;        // -offset / |n| (+inf once dead)
   std::array<std::uint64_t, kMaxFacets> outside_;  // points assigned to the facet
   std::array<double, kMaxFacets> furthest_raw_;    // the largest of their raw distances
   std::array<double, kMaxFacets> furthest_distance_;  // the same in length units
   std::array<std::uint8_t, kMaxFacets> furthest_;  // and its point
   std::array<std::uint8_t, kMaxFacets> alive_;
+  std::array<std::uint8_t, kMaxFacets> final_;     // targeted build: no pending point above it
+  std::array<std::uint16_t, kMaxPoints> owner_;    // the facet whose outside set holds the point
+  std::uint64_t pending_points_ = 0;               // points in some live facet's outside set
+  bool complete_ = true;
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -153,7 +154,7 @@ TEST(StudyRunner, OneAndTwoThreadsWriteIdenticalFiles) {
   EXPECT_FALSE(fs::exists(checkpoint_path_for(dir.file("one.parquet"))));
 }
 
-TEST(StudyRunner, FacetCountOffChangesOnlyTheFacetColumn) {
+TEST(StudyRunner, FacetCountOffChangesOnlyTheFacetColumnAndRounding) {
   ScratchDir dir;
   const StudySpec on = load_study_spec(write_study(dir, 40));
   const std::string off_path = dir.file("off.toml");
@@ -167,6 +168,18 @@ TEST(StudyRunner, FacetCountOffChangesOnlyTheFacetColumn) {
   int counted = 0;
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
     if (ra.schema()[c].name != "n_facets") {
+      // Without the count only the facets the metrics need are built (ConvexHull::
+      // build_for_metrics): the same metrics up to rounding, everything else identical.
+      if (const auto* x = std::get_if<std::vector<double>>(&a.columns[c])) {
+        const auto& y = b.values<double>(c);
+        ASSERT_EQ(x->size(), y.size());
+        for (std::size_t i = 0; i < y.size(); ++i) {
+          if (std::isinf((*x)[i])) EXPECT_EQ(y[i], (*x)[i]) << "column " << ra.schema()[c].name << " row " << i;
+          else EXPECT_NEAR(y[i], (*x)[i], 1e-10 * std::max(1.0, std::abs((*x)[i])))
+              << "column " << ra.schema()[c].name << " row " << i;
+        }
+        continue;
+      }
       EXPECT_TRUE(a.columns[c] == b.columns[c]) << "column " << ra.schema()[c].name;
       continue;
     }

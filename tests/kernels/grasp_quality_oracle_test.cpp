@@ -24,6 +24,10 @@ namespace {
 constexpr double kOffsetTol = 1e-8;
 constexpr double kQwRelTol = 1e-7;
 constexpr double kQwWellConditioned = 1e4;  // larger Q_w means a ray grazing the cone
+// The metrics with and without the facet count come from hulls built in different orders (the
+// whole hull, or only the facets the metrics need): the same facets, planes that differ by rounding
+// (a rotated plane may be off by up to 1e-3 of the hull tolerance before it is recomputed).
+constexpr double kRoundingTol = 1e-10;
 
 struct Case {
   const char* name;
@@ -132,15 +136,20 @@ void run_case(const Case& c, unsigned seed) {
     std::vector<double> q_w(disturbances.size());
     const QualityResult r = evaluate_quality(wrenches, disturbances, c.space, ws, q_w);
 
-    // Without the facet count every other output is bit-identical, and n_facets says "not counted".
+    // Without the facet count only the facets the metrics need are built (build_for_metrics):
+    // the same status, the same metrics to rounding, and n_facets says "not counted". Both
+    // results are then held against the oracles.
     std::vector<double> q_w_uncounted(disturbances.size());
     const QualityResult u = evaluate_quality(wrenches, disturbances, c.space, ws_uncounted, q_w_uncounted,
                                              QualityOptions{.count_facets = false});
     EXPECT_EQ(u.status, r.status) << c.name << " grasp " << g;
     EXPECT_EQ(u.force_closure, r.force_closure) << c.name << " grasp " << g;
-    EXPECT_EQ(u.q_eps_signed, r.q_eps_signed) << c.name << " grasp " << g;
+    EXPECT_NEAR(u.q_eps_signed, r.q_eps_signed, kRoundingTol) << c.name << " grasp " << g;
     EXPECT_EQ(u.n_facets, r.full_dimensional ? -1 : 0) << c.name << " grasp " << g;
-    for (std::size_t k = 0; k < q_w.size(); ++k) EXPECT_EQ(q_w_uncounted[k], q_w[k]) << c.name << " grasp " << g;
+    for (std::size_t k = 0; k < q_w.size(); ++k) {
+      if (std::isinf(q_w[k])) EXPECT_EQ(q_w_uncounted[k], q_w[k]) << c.name << " grasp " << g;
+      else EXPECT_NEAR(q_w_uncounted[k], q_w[k], kRoundingTol * std::max(1.0, q_w[k])) << c.name << " grasp " << g;
+    }
 
     const auto points = oracle::to_dynamic(wrenches, coords);
     const oracle::QhullResult q = oracle::qhull_hull(points, "");
@@ -152,6 +161,7 @@ void run_case(const Case& c, unsigned seed) {
       const double expected = c.space.kind == SpaceKind::slice ? slice_q_eps_signed(q, c.space)
                                                                : oracle::qhull_q_eps_signed(q);
       EXPECT_NEAR(r.q_eps_signed, expected, kOffsetTol) << "grasp " << g;
+      EXPECT_NEAR(u.q_eps_signed, expected, kOffsetTol) << "uncounted, grasp " << g;
       if (c.space.kind != SpaceKind::slice) {
         EXPECT_EQ(r.n_facets, q.n_facets) << "grasp " << g;
         ++compared_facets;
@@ -167,21 +177,23 @@ void run_case(const Case& c, unsigned seed) {
       Eigen::VectorXd w(coords.size());
       for (std::size_t j = 0; j < coords.size(); ++j) w[j] = disturbances[k][coords[j]];
       const oracle::LpResult lp = reference_q_w(points, w, q_w[k]);
-      if (std::isinf(lp.value) || std::isinf(q_w[k])) {
-        // Both must agree that the disturbance cannot be resisted, except for rays grazing the cone.
-        EXPECT_TRUE(std::isinf(lp.value) == std::isinf(q_w[k]) || (std::isfinite(lp.value) && lp.value > kQwWellConditioned))
-            << "grasp " << g << " disturbance " << k << " ours " << q_w[k] << " lp " << lp.value << " glpk status " << lp.glpk_status;
+      for (const double ours : {q_w[k], q_w_uncounted[k]}) {
+        if (std::isinf(lp.value) || std::isinf(ours)) {
+          // Both must agree that the disturbance cannot be resisted, except for rays grazing the cone.
+          EXPECT_TRUE(std::isinf(lp.value) == std::isinf(ours) || (std::isfinite(lp.value) && lp.value > kQwWellConditioned))
+              << "grasp " << g << " disturbance " << k << " ours " << ours << " lp " << lp.value << " glpk status " << lp.glpk_status;
+          ++compared_q_w;
+          continue;
+        }
+        if (lp.value > kQwWellConditioned) continue;
+        EXPECT_NEAR(ours, lp.value, kQwRelTol * std::max(1.0, lp.value)) << "grasp " << g << " disturbance " << k;
         ++compared_q_w;
-        continue;
       }
-      if (lp.value > kQwWellConditioned) continue;
-      EXPECT_NEAR(q_w[k], lp.value, kQwRelTol * std::max(1.0, lp.value)) << "grasp " << g << " disturbance " << k;
-      ++compared_q_w;
     }
     if (::testing::Test::HasFailure()) return;
   }
   // The cases must exercise what they claim to.
-  EXPECT_GT(compared_q_w, 3 * c.grasps);
+  EXPECT_GT(compared_q_w, 6 * c.grasps);
   if (c.max_contacts >= 3 && c.model.kind != ContactModelKind::frictionless) {
     EXPECT_GT(compared_facets, c.grasps / 2);
     EXPECT_GT(force_closure, 0);

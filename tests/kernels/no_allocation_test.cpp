@@ -1,5 +1,6 @@
 // The hot path does not allocate: once a workspace has seen a grasp of a given size, evaluating
-// grasps of that size (6d, slice, projection; full-dimensional or not) makes no heap allocation.
+// grasps of that size (6d, slice, projection; full-dimensional or not; with or without the facet
+// count, i.e. the whole hull or only what the metrics need) makes no heap allocation.
 // Counted by tests/oracles/allocation_counter (a counting global operator new).
 
 #include <random>
@@ -28,18 +29,22 @@ TEST(NoAllocation, SteadyStateEvaluationDoesNotAllocate) {
   Space slice, projection;
   slice.kind = SpaceKind::slice;
   projection.kind = SpaceKind::projection;
-  for (const Space& space : {Space{}, slice, projection}) {
-    QualityWorkspace ws;
-    // Warm-up: the workspace grows to the largest grasp. Twice, since the order of grasps decides
-    // which buffers reach their high-water mark first.
-    for (int pass = 0; pass < 2; ++pass)
-      for (const auto& w : grasps) evaluate_quality(w, disturbances, space, ws, q_w);
-    const long before = test::heap_allocations();
-    EXPECT_GT(before, 0);  // the counting hook is live: the warm-up did allocate
-    int closures = 0;
-    for (const auto& w : grasps) closures += evaluate_quality(w, disturbances, space, ws, q_w).force_closure;
-    EXPECT_EQ(test::heap_allocations() - before, 0) << "space " << static_cast<int>(space.kind);
-    EXPECT_GT(closures, 0);  // the loop did real work
+  for (const bool count_facets : {true, false}) {  // the whole hull, or only what the metrics need
+    const QualityOptions options{.count_facets = count_facets};
+    for (const Space& space : {Space{}, slice, projection}) {
+      QualityWorkspace ws;
+      // Warm-up: the workspace grows to the largest grasp. Twice, since the order of grasps
+      // decides which buffers reach their high-water mark first.
+      for (int pass = 0; pass < 2; ++pass)
+        for (const auto& w : grasps) evaluate_quality(w, disturbances, space, ws, q_w, options);
+      const long before = test::heap_allocations();
+      EXPECT_GT(before, 0);  // the counting hook is live: the warm-up did allocate
+      int closures = 0;
+      for (const auto& w : grasps) closures += evaluate_quality(w, disturbances, space, ws, q_w, options).force_closure;
+      EXPECT_EQ(test::heap_allocations() - before, 0)
+          << "space " << static_cast<int>(space.kind) << " count_facets " << count_facets;
+      EXPECT_GT(closures, 0);  // the loop did real work
+    }
   }
 }
 
