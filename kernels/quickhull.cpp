@@ -536,7 +536,9 @@ bool ConvexHull<D>::add_point(int start_facet, int apex, double apex_dist) {
   // facets are tested. Points above none are inside and are dropped.
   int* const owner = owner_.data();
   owner[apex] = -1;
-  for (int q = 0; q < n_visible; ++q) {
+  // While targeting (build_targets) no outside sets are kept: the targets' checks test every
+  // pending point, so the reassignment is skipped.
+  for (int q = 0; q < n_visible && !targeting_; ++q) {
     int p = facets_[visible[q]].outside_head;
     while (p >= 0) {
       const int next = next_point_[p];
@@ -577,6 +579,7 @@ HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, 
                                      bool targeted) {
   small_active_ = false;
   partial_ = false;
+  targeting_ = false;
   if constexpr (D == 3) {
     if (linking_ == Linking::automatic && static_cast<int>(points.size()) <= SmallHull3::kMaxPoints &&
         points.size() >= 4) {
@@ -756,6 +759,7 @@ int ConvexHull<D>::ray_facet(const int* ids, int count, const Point& u) {
 // a numerical failure.
 template <int D>
 int ConvexHull<D>::build_targets(std::span<const Point> rays) {
+  targeting_ = true;
   const int n_rays = static_cast<int>(rays.size());
   ray_target_.assign(n_rays, -1);
   int* const ray_target = ray_target_.data();
@@ -775,13 +779,17 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
       }
     }
     if (nearest < 0) return -1;
-    int apex = -1;
+    int apex = -1, target = -1;
     double apex_dist = 0.0;
     if (!(depth_[nearest] > eps_)) {
       // The origin is not strictly inside yet: grow towards it, or stop targeting when the
       // facet that keeps it out is final (no force closure: the full build follows).
       apex = furthest_pending_above(nearest, apex_dist);
-      if (apex < 0) return 1;
+      target = nearest;
+      if (apex < 0) {
+        rebuild_outside_sets();
+        return 1;
+      }
     } else {
       // Ray targets: a ray's exit facet changes only when it is removed, and then the new one is
       // among the facets just created (the old exit point is now inside the hull).
@@ -804,15 +812,40 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
         const int t = k < 0 ? nearest : ray_target[k];
         if (final_[t]) continue;
         apex = furthest_pending_above(t, apex_dist);
+        target = t;
         if (apex < 0) final_[t] = 1;
       }
       if (apex < 0) return 0;
     }
-    const int owner = owner_[apex];
-    // Start the visibility search at the facet that holds the apex (it is above it by > eps).
-    const double d_owner = distance(owner, apex);
-    if (!add_point(owner, apex, d_owner)) return -1;
+    // The visibility search starts at the target, which the apex is above by more than eps.
+    if (!add_point(target, apex, apex_dist)) return -1;
     last_created = n_horizon_;
+  }
+}
+
+// Leaving the targeted build for the full one: every pending point to the first live facet it
+// is above (the targeted steps kept no outside sets); the others are inside.
+template <int D>
+void ConvexHull<D>::rebuild_outside_sets() {
+  targeting_ = false;
+  pending_.clear();
+  for (int id = 0; id < used_facets_; ++id) {
+    facets_[id].outside_head = -1;
+    facets_[id].furthest = -1;
+    facets_[id].furthest_distance = 0.0;
+  }
+  const int n = static_cast<int>(points_.size());
+  for (int p = 0; p < n; ++p) {
+    if (owner_[p] < 0) continue;
+    owner_[p] = -1;
+    for (int id = 0; id < used_facets_; ++id) {
+      if (!alive_[id]) continue;
+      const double d = distance(id, p);
+      if (d > eps_) {
+        add_outside(id, p, d);
+        break;
+      }
+    }
   }
 }
 

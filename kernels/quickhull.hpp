@@ -162,6 +162,7 @@ class ConvexHull {
   int build_targets(std::span<const Point> rays);
   int furthest_pending_above(int facet, double& distance_out);
   int nearest_facet() const;
+  void rebuild_outside_sets();
   int ray_facet(const int* ids, int count, const Point& u);
   bool link_cone_in_order();
   bool link_cone_by_keys();
@@ -199,6 +200,7 @@ class ConvexHull {
   std::vector<double> point_scratch_;
   std::vector<double> depth_;             // -offset of a live facet, +inf once freed
   bool partial_ = false;
+  bool targeting_ = false;                // build_targets' steps keep no outside sets
   int created_ = 0;
   std::vector<double> apex_distance_;     // distance of the current apex, valid when mark_ == stamp_
   std::vector<double> plane_error_;       // bound on the distance of the vertices from the plane

@@ -41,6 +41,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   const int n = static_cast<int>(points.size());
   n_packed_ = 0;
   complete_ = true;
+  targeting_ = false;
   if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
   eps2_ = eps * eps;
   for (int i = 0; i < n; ++i) {
@@ -440,6 +441,18 @@ bool SmallHull3::add_point(int start_facet, int p) {
   }
   if (early || j != 0) return false;
 
+  if (targeting_) {
+    // No outside sets while targeting: the targets' checks test every pending point.
+    for (int q = 0; q < n_visible; ++q) {
+      const int v = visible_list_[q];
+      alive_[v] = 0;
+      depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest
+    }
+    pending_points_ &= ~(std::uint64_t{1} << p);
+    used_ += n_horizon;
+    return true;
+  }
+
   // The visible facets' outside points go to the first new facet they are above (a point above a
   // removed facet and outside the new hull is above one of the new facets); the rest are inside.
   std::uint64_t points = 0;
@@ -520,7 +533,9 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
   const double eps = std::sqrt(eps2_);
   int nearest = nearest_facet();
   int first_new = used_;  // facets created by the last step: [first_new, used_)
+  targeting_ = true;
   for (;;) {
+    int target = -1;
     if (nearest < 0 || !alive_[nearest]) {
       nearest = nearest_facet();
     } else {
@@ -530,7 +545,11 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
     int apex = -1;
     if (!(depth_[nearest] > eps)) {
       apex = furthest_pending_above(nearest);
-      if (apex < 0) return 1;
+      target = nearest;
+      if (apex < 0) {
+        rebuild_outside_sets();
+        return 1;
+      }
     } else {
       for (int k = 0; k < n_rays; ++k) {
         if (!live_ray[k]) continue;
@@ -544,12 +563,40 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         const int t = k < 0 ? nearest : ray_target[k];
         if (final_[t]) continue;
         apex = furthest_pending_above(t);
+        target = t;
         if (apex < 0) final_[t] = 1;
       }
       if (apex < 0) return 0;
     }
     first_new = used_;
-    if (!add_point(owner_[apex], apex)) return -1;
+    if (!add_point(target, apex)) return -1;
+  }
+}
+
+// Leaving the targeted build for the full one: every pending point to the first live facet it
+// is above (the targeted steps kept no outside sets).
+void SmallHull3::rebuild_outside_sets() {
+  targeting_ = false;
+  n_pending_ = 0;
+  for (int f = 0; f < used_; ++f) {
+    outside_[f] = 0;
+    furthest_raw_[f] = 0.0;
+    furthest_[f] = 0;
+  }
+  for (std::uint64_t m = pending_points_; m != 0; m &= m - 1) {
+    const int i = lowest_bit(m);
+    for (int f = 0; f < used_; ++f) {
+      const double d = raw_distance(f, i);
+      if (alive_[f] && above_by_eps(f, d)) {
+        assign(i, f, d);
+        break;
+      }
+    }
+  }
+  for (int f = 0; f < used_; ++f) {
+    furthest_distance_[f] = alive_[f] ? furthest_raw_[f] * inv_length_[f] : -1.0;
+    pending_[n_pending_] = static_cast<std::uint16_t>(f);
+    n_pending_ += alive_[f] && outside_[f] != 0;
   }
 }
 

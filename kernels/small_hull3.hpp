@@ -70,6 +70,7 @@ class SmallHull3 {
   int nearest_facet() const;
   int ray_facet(int first, int end, const Eigen::Vector3d& u) const;
   int furthest_pending_above(int facet) const;
+  void rebuild_outside_sets();
   bool initial_simplex(int n, double eps);
   double tetrahedron_width(const std::array<int, 4>& t) const;
   double six_volume(const std::array<int, 4>& t) const;
@@ -112,6 +113,7 @@ class SmallHull3 {
   std::array<std::uint16_t, kMaxPoints> owner_;    // the facet whose outside set holds the point
   std::uint64_t pending_points_ = 0;               // points in some live facet's outside set
   bool complete_ = true;
+  bool targeting_ = false;  // targeted steps keep no outside sets (rebuild_outside_sets)
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
 
