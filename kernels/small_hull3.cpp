@@ -44,6 +44,9 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   targeting_ = false;
   if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
   eps2_ = eps * eps;
+  n_points_ = n;
+  // The lane past an odd count: a zero point, never pending.
+  px_[n] = py_[n] = pz_[n] = 0.0;
   for (int i = 0; i < n; ++i) {
     px_[i] = points[i][0];
     py_[i] = points[i][1];
@@ -227,6 +230,9 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   std::uint64_t rest = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
   for (int v : t) rest &= ~(std::uint64_t{1} << v);
   pending_points_ = distribute(rest, 0, 4);
+  for (int i = 0; i < n; ++i)
+    pending_bias_[i] = (pending_points_ >> i) & 1 ? 0.0 : -std::numeric_limits<double>::infinity();
+  pending_bias_[n] = -std::numeric_limits<double>::infinity();  // the lane past an odd count
   for (int f = 0; f < 4; ++f) {
     furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
     pending_[n_pending_] = static_cast<std::uint16_t>(f);
@@ -449,6 +455,7 @@ bool SmallHull3::add_point(int start_facet, int p) {
       depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest
     }
     pending_points_ &= ~(std::uint64_t{1} << p);
+    pending_bias_[p] = -std::numeric_limits<double>::infinity();
     used_ += n_horizon;
     return true;
   }
@@ -504,18 +511,38 @@ int SmallHull3::ray_facet(int first, int end, const Eigen::Vector3d& u) const {
 }
 
 // The pending point furthest above `facet` by more than eps, or -1. Being above by eps grows
-// with the distance, so the furthest pending point decides; its search is branch-free (positive
-// distances compare as integers, as in assign).
-int SmallHull3::furthest_pending_above(int facet) const {
-  std::int64_t best = 0;
-  int arg = -1;
+// with the distance, so the furthest pending point decides. Every point's distance, two per SSE2
+// instruction, plus pending_bias_ (0 for a pending point, -inf otherwise); the maximum; then the
+// first pending point that has it.
+int SmallHull3::furthest_pending_above(int facet) {
+  const int n = n_points_;
+#if defined(__SSE2__)
+  const __m128d nx = _mm_set1_pd(nx_[facet]), ny = _mm_set1_pd(ny_[facet]), nz = _mm_set1_pd(nz_[facet]);
+  const __m128d off = _mm_set1_pd(off_[facet]);
+  __m128d best2 = _mm_set1_pd(-std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n; i += 2) {  // the arrays have room for the lane past an odd n
+    const __m128d d = _mm_add_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, _mm_load_pd(&px_[i])), _mm_mul_pd(ny, _mm_load_pd(&py_[i]))),
+                   _mm_mul_pd(nz, _mm_load_pd(&pz_[i]))),
+        off);
+    const __m128d biased = _mm_add_pd(d, _mm_load_pd(&pending_bias_[i]));
+    _mm_store_pd(&point_distance_[i], biased);
+    best2 = _mm_max_pd(best2, biased);
+  }
+  const double best = std::max(_mm_cvtsd_f64(best2), _mm_cvtsd_f64(_mm_unpackhi_pd(best2, best2)));
+#else
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    point_distance_[i] = raw_distance(facet, i) + pending_bias_[i];
+    best = std::max(best, point_distance_[i]);
+  }
+#endif
+  if (!above_by_eps(facet, best)) return -1;
   for (std::uint64_t m = pending_points_; m != 0; m &= m - 1) {
     const int i = lowest_bit(m);
-    const std::int64_t key = std::bit_cast<std::int64_t>(raw_distance(facet, i));
-    arg = key > best ? i : arg;
-    best = std::max(best, key);
+    if (point_distance_[i] == best) return i;
   }
-  return arg >= 0 && above_by_eps(facet, std::bit_cast<double>(best)) ? arg : -1;
+  return -1;
 }
 
 // ConvexHull::build_targets for this hull: 0 when every target facet is final, 1 when the full

@@ -69,7 +69,7 @@ class SmallHull3 {
   int build_targets(std::span<const Eigen::Vector3d> rays);
   int nearest_facet() const;
   int ray_facet(int first, int end, const Eigen::Vector3d& u) const;
-  int furthest_pending_above(int facet) const;
+  int furthest_pending_above(int facet);
   void rebuild_outside_sets();
   bool initial_simplex(int n, double eps);
   double tetrahedron_width(const std::array<int, 4>& t) const;
@@ -99,7 +99,11 @@ class SmallHull3 {
   int used_ = 0;  // facet slots [0, used_) have been handed out
   std::uint32_t step_ = 0;
 
-  alignas(64) std::array<double, kMaxPoints> px_, py_, pz_;
+  int n_points_ = 0;
+  // One slot past kMaxPoints: the two-lane passes over the points read the lane past an odd count.
+  alignas(64) std::array<double, kMaxPoints + 2> px_, py_, pz_;
+  alignas(16) std::array<double, kMaxPoints + 2> pending_bias_;    // 0 pending, -inf not
+  alignas(16) std::array<double, kMaxPoints + 2> point_distance_;  // furthest_pending_above's scratch
   alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;  // unnormalised plane
   std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
   std::array<double, kMaxFacets> inv_length_;   // 1 / |n|
