@@ -179,6 +179,15 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
     return r;
   }
   r.full_dimensional = true;
+  if (!s.hull.complete()) {
+    // Stopped early with the origin strictly inside: the target facets give the metrics.
+    r.q_eps_signed = s.hull.nearest_depth();
+    r.force_closure = r.q_eps_signed > eps;
+    r.q_eps = std::max(0.0, r.q_eps_signed);
+    r.n_facets = -1;
+    for (std::size_t k = 0; k < directions.size(); ++k) q_w[k] = s.hull.ray_exit_ratio(static_cast<int>(k));
+    return r;
+  }
   r.q_eps_signed = min_facet_distance<D>(s.hull);
   r.force_closure = r.q_eps_signed > eps;
   r.q_eps = std::max(0.0, r.q_eps_signed);

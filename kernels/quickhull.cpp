@@ -815,7 +815,14 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
         target = t;
         if (apex < 0) final_[t] = 1;
       }
-      if (apex < 0) return 0;
+      if (apex < 0) {
+        // Every target is final: the metrics are read off them.
+        nearest_depth_ = depth_[nearest];
+        ray_ratio_.resize(n_rays);
+        for (int k = 0; k < n_rays; ++k)
+          ray_ratio_[k] = live_ray[k] ? planes_[ray_target[k]].normal.dot(rays[k]) / depth_[ray_target[k]] : 0.0;
+        return 0;
+      }
     }
     // The visibility search starts at the target, which the apex is above by more than eps.
     if (!add_point(target, apex, apex_dist)) return -1;

@@ -69,6 +69,11 @@ class ConvexHull {
   bool complete() const { return !partial_; }
   /// Simplicial facets the last build created, the initial simplex's included (what its time
   /// follows).
+  /// After a build_for_metrics that stopped early (complete() false), the metrics as the target
+  /// facets give them (equal to the passes of hull_metrics.hpp over all facets up to rounding):
+  /// min over facets of -offset, and for ray k, |u_k| / (its exit distance) (0 for a zero ray).
+  double nearest_depth() const { return small() ? small_->nearest_depth() : nearest_depth_; }
+  double ray_exit_ratio(int k) const { return small() ? small_->ray_exit_ratio(k) : ray_ratio_[k]; }
   int facets_created() const { return small() ? small_->facets_created() : created_; }
 
   HullStatus status() const { return status_; }
@@ -200,6 +205,8 @@ class ConvexHull {
   std::vector<double> point_scratch_;
   std::vector<double> depth_;             // -offset of a live facet, +inf once freed
   bool partial_ = false;
+  double nearest_depth_ = 0.0;
+  std::vector<double> ray_ratio_;
   bool targeting_ = false;                // build_targets' steps keep no outside sets
   int created_ = 0;
   std::vector<double> apex_distance_;     // distance of the current apex, valid when mark_ == stamp_

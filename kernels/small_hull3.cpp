@@ -549,7 +549,6 @@ int SmallHull3::furthest_pending_above(int facet) {
 // build must go on (the origin is not strictly inside), -1 when it declines.
 int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
   const int n_rays = static_cast<int>(rays.size());
-  constexpr int kMaxRays = 64;  // more rays: the full build (each is one more target)
   if (n_rays > kMaxRays) return 1;
   std::array<int, kMaxRays> ray_target;
   std::array<bool, kMaxRays> live_ray;  // zero rays have no exit facet
@@ -593,7 +592,15 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         target = t;
         if (apex < 0) final_[t] = 1;
       }
-      if (apex < 0) return 0;
+      if (apex < 0) {
+        // Every target is final: the metrics are read off them.
+        nearest_depth_ = depth_[nearest];
+        for (int k = 0; k < n_rays; ++k) {
+          const int f = ray_target[k];
+          ray_ratio_[k] = live_ray[k] ? (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) / -off_[f] : 0.0;
+        }
+        return 0;
+      }
     }
     first_new = used_;
     if (!add_point(target, apex)) return -1;

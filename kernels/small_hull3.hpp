@@ -42,6 +42,11 @@ class SmallHull3 {
   /// stopped early.
   bool build_for_metrics(std::span<const Eigen::Vector3d> points, double eps, std::span<const Eigen::Vector3d> rays);
   bool complete() const { return complete_; }
+  /// After a build_for_metrics that stopped early: min over facets of -offset, and for ray k
+  /// |u_k| / (its exit distance) (0 for a zero ray), read off the target facets.
+  double nearest_depth() const { return nearest_depth_; }
+  double ray_exit_ratio(int k) const { return ray_ratio_[k]; }
+  static constexpr int kMaxRays = 64;  // build_for_metrics with more rays builds the whole hull
   /// Facets the last build created, the initial four included (what its time follows).
   int facets_created() const { return used_; }
 
@@ -117,6 +122,8 @@ class SmallHull3 {
   std::array<std::uint16_t, kMaxPoints> owner_;    // the facet whose outside set holds the point
   std::uint64_t pending_points_ = 0;               // points in some live facet's outside set
   bool complete_ = true;
+  double nearest_depth_ = 0.0;
+  std::array<double, kMaxRays> ray_ratio_;
   bool targeting_ = false;  // targeted steps keep no outside sets (rebuild_outside_sets)
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;

@@ -98,6 +98,13 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
   // final: no input point above them. (The hull of a subset may have more simplices than the
   // whole hull; fewer facets overall is checked by the callers.)
   EXPECT_GT(q_full, eps);
+  // The metrics as the target facets give them (what evaluate_quality reads).
+  EXPECT_NEAR(targeted.nearest_depth(), q_full, kRoundingTol * std::max(1.0, std::abs(q_full)));
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    const double norm = rays[k].norm();
+    const double expected = norm == 0.0 ? 0.0 : norm / ray_exit_distance<D>(full, rays[k] / norm, eps);
+    EXPECT_NEAR(targeted.ray_exit_ratio(static_cast<int>(k)), expected, kRoundingTol * std::max(1.0, expected)) << "ray " << k;
+  }
   facets_built[0] += targeted.facet_count();
   facets_built[1] += full.facet_count();
   EXPECT_EQ(targeted.merged_facet_count(), -1);
