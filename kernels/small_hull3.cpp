@@ -56,6 +56,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   used_ = 0;
   n_pending_ = 0;
   step_ = 0;
+  targeting_ = targeted;
   if (!initial_simplex(n, eps)) return false;
   if (targeted) {
     const int outcome = build_targets(rays);
@@ -229,7 +230,9 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   // Every other point to the first facet it is above.
   std::uint64_t rest = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
   for (int v : t) rest &= ~(std::uint64_t{1} << v);
-  pending_points_ = distribute(rest, 0, 4);
+  // The targeted build keeps no outside sets: every other point is pending (its checks pass
+  // over all points anyway; rebuild_outside_sets assigns them if it falls back).
+  pending_points_ = targeting_ ? rest : distribute(rest, 0, 4);
   for (int i = 0; i < n; ++i)
     pending_bias_[i] = (pending_points_ >> i) & 1 ? 0.0 : -std::numeric_limits<double>::infinity();
   pending_bias_[n] = -std::numeric_limits<double>::infinity();  // the lane past an odd count
