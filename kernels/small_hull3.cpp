@@ -40,6 +40,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
                             bool targeted) {
   const int n = static_cast<int>(points.size());
   n_packed_ = 0;
+  packed_ = true;
   complete_ = true;
   targeting_ = false;
   if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
@@ -63,7 +64,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
     if (outcome < 0) return false;
     if (outcome == 0) {
       complete_ = false;
-      pack();
+      packed_ = false;  // packed on first use
       return true;
     }
   }
@@ -489,7 +490,19 @@ bool SmallHull3::add_point(int start_facet, int p) {
 // one branch-free pass, then the first facet that has it: no coin-flip jumps.
 int SmallHull3::nearest_facet() const {
   double m = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < used_; ++f) m = std::min(m, depth_[f]);
+  int f = 0;
+#if defined(__SSE2__)
+  // Four running minima, two per instruction: one chain of dependent minimums would cost their
+  // latency per facet.
+  __m128d m0 = _mm_set1_pd(m), m1 = m0;
+  for (; f + 4 <= used_; f += 4) {
+    m0 = _mm_min_pd(m0, _mm_loadu_pd(&depth_[f]));
+    m1 = _mm_min_pd(m1, _mm_loadu_pd(&depth_[f + 2]));
+  }
+  m0 = _mm_min_pd(m0, m1);
+  m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
+#endif
+  for (; f < used_; ++f) m = std::min(m, depth_[f]);
   for (int f = 0; f < used_; ++f)
     if (depth_[f] == m) return alive_[f] ? f : -1;
   return -1;
@@ -638,7 +651,8 @@ void SmallHull3::rebuild_outside_sets() {
 }
 
 // The live facets into the output arrays (written for every slot, kept when alive).
-void SmallHull3::pack() {
+void SmallHull3::pack() const {
+  packed_ = true;
   int k = 0;
   for (int f = 0; f < used_; ++f) {
     const double inv = inv_length_[f];

@@ -52,10 +52,12 @@ class SmallHull3 {
 
   /// The last accepted build's simplicial facets, packed: unit outward normal
   /// (normal(0)[f], normal(1)[f], normal(2)[f]) and offset offsets()[f]; inside is a.x + d <= 0.
-  int facet_count() const { return n_packed_; }
-  const double* normal(int coord) const { return packed_normal_[coord].data(); }
-  const double* offsets() const { return packed_offset_.data(); }
-  const std::array<int, 3>& facet_vertices(int f) const { return packed_vertices_[f]; }
+  /// (A build that stopped early packs them on first use: evaluate_quality reads its metrics off
+  /// the target facets and never needs them.)
+  int facet_count() const { ensure_packed(); return n_packed_; }
+  const double* normal(int coord) const { ensure_packed(); return packed_normal_[coord].data(); }
+  const double* offsets() const { ensure_packed(); return packed_offset_.data(); }
+  const std::array<int, 3>& facet_vertices(int f) const { ensure_packed(); return packed_vertices_[f]; }
   /// Facets after merging adjacent coplanar simplices (within eps), as ConvexHull counts them.
   int merged_facet_count();
 
@@ -87,7 +89,10 @@ class SmallHull3 {
   void assign(int point, int facet, double raw_distance);
   std::uint64_t distribute(std::uint64_t points, int base, int count);
   bool add_point(int start_facet, int p);
-  void pack();
+  void pack() const;
+  void ensure_packed() const {
+    if (!packed_) pack();
+  }
   // The plane n.x + offset = 0 with n the cross product of two edges: a point is above it by
   // more than eps when d > 0 and d^2 > eps^2 |n|^2, with d = n.x + offset.
   double raw_distance(int facet, int point) const {
@@ -141,11 +146,12 @@ class SmallHull3 {
   std::array<std::uint8_t, kMaxPoints> chain_start_;  // vertex -> horizon edge starting there
 
   // Output.
-  int n_packed_ = 0;
-  std::array<std::array<double, kMaxAlive + 1>, 3> packed_normal_;
-  std::array<double, kMaxAlive + 1> packed_offset_;
-  std::array<std::array<int, 3>, kMaxAlive + 1> packed_vertices_;
-  std::array<std::uint16_t, kMaxAlive + 1> packed_slot_;
+  mutable bool packed_ = true;
+  mutable int n_packed_ = 0;
+  mutable std::array<std::array<double, kMaxAlive + 1>, 3> packed_normal_;
+  mutable std::array<double, kMaxAlive + 1> packed_offset_;
+  mutable std::array<std::array<int, 3>, kMaxAlive + 1> packed_vertices_;
+  mutable std::array<std::uint16_t, kMaxAlive + 1> packed_slot_;
   std::array<std::uint16_t, kMaxFacets> union_parent_;
   std::array<std::array<std::uint16_t, 2>, 3 * kMaxAlive> merge_pairs_;
 };
