@@ -30,8 +30,9 @@
 //   [sweep]    mu = [...], marker_sigma = [...], mass_rel_sd = [...]
 //              the grid is their Cartesian product (first key slowest, in file order); a swept
 //              key replaces the [perturb] value (mu becomes fixed for every finger).
-//   [output]   facet_count = true    false skips the merged facet count (n_facets = -1), about a
-//                                    fifth of a 6-D evaluation
+//   [output]   facet_count = true    false skips the merged facet count (n_facets = -1); the
+//                                    hull is then built only as far as the metrics need
+//                                    (3.4x faster in 6-D, 1.6x in projection)
 
 #include <cstdint>
 #include <filesystem>
