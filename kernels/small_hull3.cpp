@@ -174,14 +174,58 @@ double SmallHull3::six_volume(const std::array<int, 4>& t) const {
 }
 
 // The initial tetrahedron, then its four facets counter-clockwise seen from outside and the
-// points above each. First try: the largest of the 15 tetrahedra on the six axis-extreme points
-// (one pass over the points). When that is not clearly full-dimensional, the general hull's
+// points above each. First try: the extremes of the axis of largest extent and the two of the
+// other four axis extremes that make the largest tetrahedron with them (one pass over the points). When that is not clearly full-dimensional, the general hull's
 // greedy simplex (affine_basis.hpp): the minimum along the axis of largest extent, the point
 // farthest from it, the point farthest from their line, the point farthest from their plane.
 bool SmallHull3::initial_simplex(int n, double eps) {
-  // The extremes of the three axes in one pass (six independent chains of conditional moves).
+  // The extremes of the three axes in one pass.
   std::array<int, 3> lo = {0, 0, 0}, hi = {0, 0, 0};
   std::array<double, 3> lo_v = {px_[0], py_[0], pz_[0]}, hi_v = lo_v;
+#if defined(__SSE2__)
+  {
+    // Two points per instruction (even and odd lanes), each axis's minimum and maximum with
+    // their indices (as doubles) kept by masks; the lanes are combined at the end. An odd n
+    // repeats point 0 in the last odd lane (it cannot change an extreme's value).
+    const double* const coord[3] = {px_.data(), py_.data(), pz_.data()};
+    __m128d lov[3], hiv[3], loi[3], hii[3];
+    for (int a = 0; a < 3; ++a) {
+      lov[a] = hiv[a] = _mm_set1_pd(coord[a][0]);
+      loi[a] = hii[a] = _mm_setzero_pd();
+    }
+    __m128d index = _mm_set_pd(1.0, 0.0);
+    const __m128d two = _mm_set1_pd(2.0);
+    const int pairs = n / 2;
+    for (int k = 0; k < pairs; ++k) {
+      for (int a = 0; a < 3; ++a) {
+        const __m128d c = _mm_loadu_pd(coord[a] + 2 * k);
+        const __m128d below = _mm_cmplt_pd(c, lov[a]), above = _mm_cmpgt_pd(c, hiv[a]);
+        lov[a] = _mm_min_pd(lov[a], c);
+        hiv[a] = _mm_max_pd(hiv[a], c);
+        loi[a] = _mm_or_pd(_mm_and_pd(below, index), _mm_andnot_pd(below, loi[a]));
+        hii[a] = _mm_or_pd(_mm_and_pd(above, index), _mm_andnot_pd(above, hii[a]));
+      }
+      index = _mm_add_pd(index, two);
+    }
+    for (int a = 0; a < 3; ++a) {
+      double lv[2], hv[2], li[2], hj[2];
+      _mm_storeu_pd(lv, lov[a]);
+      _mm_storeu_pd(hv, hiv[a]);
+      _mm_storeu_pd(li, loi[a]);
+      _mm_storeu_pd(hj, hii[a]);
+      const bool low1 = lv[1] < lv[0], high1 = hv[1] > hv[0];
+      lo_v[a] = low1 ? lv[1] : lv[0];
+      lo[a] = static_cast<int>(low1 ? li[1] : li[0]);
+      hi_v[a] = high1 ? hv[1] : hv[0];
+      hi[a] = static_cast<int>(high1 ? hj[1] : hj[0]);
+      if (n % 2) {
+        const double c = coord[a][n - 1];
+        if (c < lo_v[a]) { lo_v[a] = c; lo[a] = n - 1; }
+        if (c > hi_v[a]) { hi_v[a] = c; hi[a] = n - 1; }
+      }
+    }
+  }
+#else
   for (int i = 1; i < n; ++i) {
     const double c[3] = {px_[i], py_[i], pz_[i]};
     for (int axis = 0; axis < 3; ++axis) {
@@ -191,21 +235,29 @@ bool SmallHull3::initial_simplex(int n, double eps) {
       hi_v[axis] = std::max(hi_v[axis], c[axis]);
     }
   }
+#endif
   std::array<int, 4> t{};
   {
-    const int e[6] = {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]};
+    // The axis of largest extent gives the first edge; the largest of the six tetrahedra on it
+    // and two of the other four extremes is the start.
+    int axis = 0;
+    for (int a = 1; a < 3; ++a) axis = hi_v[a] - lo_v[a] > hi_v[axis] - lo_v[axis] ? a : axis;
+    int others[4], k = 0;
+    for (int a = 0; a < 3; ++a)
+      if (a != axis) {
+        others[k++] = lo[a];
+        others[k++] = hi[a];
+      }
     double best = -1.0;
-    for (int a = 0; a < 6; ++a)
-      for (int b = a + 1; b < 6; ++b)
-        for (int c = b + 1; c < 6; ++c)
-          for (int d = c + 1; d < 6; ++d) {
-            const std::array<int, 4> q = {e[a], e[b], e[c], e[d]};
-            const double v = std::abs(six_volume(q));
-            if (v > best) {
-              best = v;
-              t = q;
-            }
-          }
+    for (int c = 0; c < 4; ++c)
+      for (int d = c + 1; d < 4; ++d) {
+        const std::array<int, 4> q = {lo[axis], hi[axis], others[c], others[d]};
+        const double v = std::abs(six_volume(q));
+        if (v > best) {
+          best = v;
+          t = q;
+        }
+      }
   }
   if (!(tetrahedron_width(t) > kMargin * eps) && !greedy_simplex(n, eps, lo, lo_v, hi_v, t)) return false;
 
