@@ -5,6 +5,8 @@
 //   parts/<space>/kernel      GraspEvaluator::evaluate alone, on pre-drawn samples (1 thread)
 //   parts/<space>/draw        draw_sample alone: streams, marker noise, projection (1 thread)
 //   parts/<space>/write       rows appended to a ParquetWriter and closed (1 thread)
+// <space>/no_facet_count: the same study with [output] facet_count = false (the hull built only
+// as far as the metrics need); run and kernel only.
 // The runner's overhead on one thread is run/threads:1 time per sample minus kernel time.
 //
 //   bench/runner_bench --benchmark_min_time=2
@@ -12,6 +14,7 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -38,11 +41,18 @@ std::string study_text(const std::string& space, std::uint64_t samples) {
 
 std::uint64_t samples_for(const std::string& space) { return space == "6d" ? 4000 : 40000; }
 
-StudySpec make_spec(const std::string& space) {
-  return parse_study_spec(study_text(space, samples_for(space)), "bench_study.toml");
+// A case is a space, optionally with "/no_facet_count": the study then sets
+// [output] facet_count = false, so only the facets the metrics need are built.
+StudySpec make_spec(const std::string& space_case) {
+  const std::size_t slash = space_case.find('/');
+  const std::string space = space_case.substr(0, slash);
+  std::string text = study_text(space, samples_for(space));
+  if (slash != std::string::npos) text += "[output]\nfacet_count = false\n";
+  return parse_study_spec(text, "bench_study.toml");
 }
 
-std::string out_path(const std::string& tag) {
+std::string out_path(std::string tag) {
+  std::replace(tag.begin(), tag.end(), '/', '_');
   return (std::filesystem::temp_directory_path() /
           ("gwsweep_runner_bench_" + std::to_string(::getpid()) + "_" + tag + ".parquet"))
       .string();
@@ -116,7 +126,7 @@ void write(benchmark::State& state, const std::string& space) {
 }
 
 void register_all() {
-  for (const std::string space : {"projection", "6d"}) {
+  for (const std::string space : {"projection", "6d", "projection/no_facet_count", "6d/no_facet_count"}) {
     benchmark::RegisterBenchmark(("run/" + space).c_str(), run, space)
         ->ArgName("threads")
         ->Arg(1)
@@ -125,6 +135,7 @@ void register_all() {
         ->UseRealTime();
     benchmark::RegisterBenchmark(("parts/" + space + "/kernel").c_str(), kernel, space)
         ->Unit(benchmark::kMillisecond);
+    if (space.find('/') != std::string::npos) continue;  // drawing and writing do not change
     benchmark::RegisterBenchmark(("parts/" + space + "/draw").c_str(), draw, space)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("parts/" + space + "/write").c_str(), write, space)
