@@ -666,6 +666,11 @@ HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, 
     }
   }
 
+  // Targeting needs finite rays (a ray with an infinite or NaN coordinate has no exit facet to
+  // aim at); otherwise, and beyond kMaxTargetedPoints, the whole hull.
+  if (targeted) {
+    for (const Point& u : rays) targeted &= u.allFinite();
+  }
   if (targeted && n <= kMaxTargetedPoints) {
     const int outcome = build_targets(rays);
     if (outcome < 0) return status_ = HullStatus::numerical_failure;

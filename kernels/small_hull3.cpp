@@ -57,7 +57,12 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   used_ = 0;
   n_pending_ = 0;
   step_ = 0;
-  targeting_ = targeted;
+  // Targeting needs every ray finite, and at most kMaxRays of them; otherwise the whole hull.
+  if (targeted) {
+    targeted = rays.size() <= static_cast<std::size_t>(kMaxRays);
+    for (const Eigen::Vector3d& u : rays) targeted &= u.allFinite();
+  }
+  targeting_ = targeted;  // before initial_simplex: the targeted build keeps no outside sets
   if (!initial_simplex(n, eps)) return false;
   if (targeted) {
     const int outcome = build_targets(rays);
@@ -616,8 +621,7 @@ int SmallHull3::furthest_pending_above(int facet) {
 // ConvexHull::build_targets for this hull: 0 when every target facet is final, 1 when the full
 // build must go on (the origin is not strictly inside), -1 when it declines.
 int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
-  const int n_rays = static_cast<int>(rays.size());
-  if (n_rays > kMaxRays) return 1;
+  const int n_rays = static_cast<int>(rays.size());  // at most kMaxRays, finite (build_impl)
   std::array<int, kMaxRays> ray_target;
   std::array<bool, kMaxRays> live_ray;  // zero rays have no exit facet
   for (int k = 0; k < n_rays; ++k) {

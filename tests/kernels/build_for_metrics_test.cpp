@@ -215,6 +215,42 @@ TEST(BuildForMetrics, TripodWrenchSetsAgainstQhull) {
               early3, facets_built[0], facets_built[1]);
 }
 
+// More rays than SmallHull3 targets (kMaxRays: it builds the whole hull; the general build targets
+// any number), and rays with an infinite or NaN coordinate (the whole hull): the metrics equal
+// the whole hull's.
+template <int D>
+void many_or_non_finite_rays(typename ConvexHull<D>::Linking linking, unsigned seed, bool many_build_whole) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  ConvexHull<D> full, targeted;
+  full.set_linking(linking);
+  targeted.set_linking(linking);
+  std::vector<P<D>> pts(30);
+  for (auto& p : pts)
+    for (int c = 0; c < D; ++c) p[c] = g(rng);
+  const double eps = eps_for<D>(pts);
+  std::vector<P<D>> many = random_rays<D>(rng, SmallHull3::kMaxRays + 6);
+  std::vector<P<D>> odd = random_rays<D>(rng, 3);
+  odd[1][0] = std::numeric_limits<double>::infinity();
+  odd[2][D - 1] = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_EQ(full.build(pts, eps), HullStatus::ok);
+  for (const auto* rays : {&many, &odd}) {
+    ASSERT_EQ(targeted.build_for_metrics(pts, eps, *rays), HullStatus::ok);
+    if (many_build_whole || rays == &odd) EXPECT_TRUE(targeted.complete());
+    if (targeted.complete()) {
+      EXPECT_EQ(targeted.merged_facet_count(), full.merged_facet_count());
+    }
+    EXPECT_NEAR(min_facet_distance<D>(targeted), min_facet_distance<D>(full), kRoundingTol);
+    for (const P<D>& u : many)
+      EXPECT_NEAR(ray_exit_distance<D>(targeted, u.normalized(), eps), ray_exit_distance<D>(full, u.normalized(), eps),
+                  kRoundingTol);
+  }
+}
+
+TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3D) { many_or_non_finite_rays<3>(ConvexHull<3>::Linking::automatic, 10, true); }
+TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3DGeneralBuild) { many_or_non_finite_rays<3>(ConvexHull<3>::Linking::keys, 11, false); }
+TEST(BuildForMetrics, ManyOrNonFiniteRaysIn6D) { many_or_non_finite_rays<6>(ConvexHull<6>::Linking::automatic, 12, false); }
+
 // The origin exactly on the boundary (a face, an edge, a vertex of a cube): not strictly inside,
 // so the whole hull is built.
 TEST(BuildForMetrics, OriginOnTheBoundaryBuildsTheWholeHull) {
