@@ -19,7 +19,7 @@
 // Only what the metrics need (build_for_metrics): when the origin is strictly inside, the build
 // refines just the facet nearest the origin and the rays' exit facets until no pending point is
 // above them, and stops; Q_eps and Q_w are then exact (the argument is at build_for_metrics) from
-// a hull with a quarter of the facets (6-D pcwf-8 tripod: 184 created instead of 811).
+// a hull with a quarter of the facets (6-D pcwf-8 tripod: 211 created instead of 811).
 //
 // Small 3-D inputs (4 to 64 points, the projection space's usual size) go first to SmallHull3
 // (small_hull3.hpp), a leaner build of the same hull under the same tolerance rules that declines
