@@ -32,7 +32,7 @@
 //              key replaces the [perturb] value (mu becomes fixed for every finger).
 //   [output]   facet_count = true    false skips the merged facet count (n_facets = -1); the
 //                                    hull is then built only as far as the metrics need
-//                                    (3.9x faster in 6-D, 2.2x in projection)
+//                                    (3.9x faster in 6-D, 2.3x in projection, per grasp)
 
 #include <cstdint>
 #include <filesystem>
