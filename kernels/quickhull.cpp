@@ -788,7 +788,9 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
     double apex_dist = 0.0;
     if (!(depth_[nearest] > eps_)) {
       // The origin is not strictly inside yet: grow towards it, or stop targeting when the
-      // facet that keeps it out is final (no force closure: the full build follows).
+      // facet that keeps it out is final (no force closure: the full build follows). The rays'
+      // exit facets are found afresh once it is inside.
+      for (int k = 0; k < n_rays; ++k) ray_target[k] = -1;
       apex = furthest_pending_above(nearest, apex_dist);
       target = nearest;
       if (apex < 0) {
@@ -798,14 +800,18 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
     } else {
       // Ray targets: a ray's exit facet changes only when it is removed, and then the new one is
       // among the facets just created (the old exit point is now inside the hull).
+      int n_live = -1;  // live facets listed in target_scratch_ (-1: not listed this step)
       for (int k = 0; k < n_rays; ++k) {
         if (!live_ray[k]) continue;
         const int t = ray_target[k];
         if (t < 0) {
-          int live = 0;
-          int* const ids = at_least(target_scratch_, static_cast<std::size_t>(used_facets_));
-          for (int id = 0; id < used_facets_; ++id) { ids[live] = id; live += alive_[id]; }
-          ray_target[k] = ray_facet(ids, live, rays[k]);
+          // First time inside: the exit facet among all live facets.
+          if (n_live < 0) {
+            n_live = 0;
+            int* const ids = at_least(target_scratch_, static_cast<std::size_t>(used_facets_));
+            for (int id = 0; id < used_facets_; ++id) { ids[n_live] = id; n_live += alive_[id]; }
+          }
+          ray_target[k] = ray_facet(target_scratch_.data(), n_live, rays[k]);
         } else if (!alive_[t]) {
           ray_target[k] = ray_facet(new_facets_.data(), last_created, rays[k]);
         }

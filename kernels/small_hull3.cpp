@@ -180,7 +180,8 @@ double SmallHull3::six_volume(const std::array<int, 4>& t) const {
 
 // The initial tetrahedron, then its four facets counter-clockwise seen from outside and the
 // points above each. First try: the extremes of the axis of largest extent and the two of the
-// other four axis extremes that make the largest tetrahedron with them (one pass over the points). When that is not clearly full-dimensional, the general hull's
+// other four axis extremes that make the largest tetrahedron with them (one pass over the
+// points). When that is not clearly full-dimensional, the general hull's
 // greedy simplex (affine_basis.hpp): the minimum along the axis of largest extent, the point
 // farthest from it, the point farthest from their line, the point farthest from their plane.
 bool SmallHull3::initial_simplex(int n, double eps) {
@@ -190,8 +191,8 @@ bool SmallHull3::initial_simplex(int n, double eps) {
 #if defined(__SSE2__)
   {
     // Two points per instruction (even and odd lanes), each axis's minimum and maximum with
-    // their indices (as doubles) kept by masks; the lanes are combined at the end. An odd n
-    // repeats point 0 in the last odd lane (it cannot change an extreme's value).
+    // their indices (as doubles) kept by masks; the lanes are combined at the end, and the last
+    // point of an odd count is taken after them.
     const double* const coord[3] = {px_.data(), py_.data(), pz_.data()};
     __m128d lov[3], hiv[3], loi[3], hii[3];
     for (int a = 0; a < 3; ++a) {
@@ -339,7 +340,6 @@ bool SmallHull3::initial_simplex(int n, double eps) {
 
 [[gnu::always_inline]] inline void SmallHull3::assign(int point, int facet, double raw_distance) {
   outside_[facet] |= std::uint64_t{1} << point;
-  owner_[point] = static_cast<std::uint16_t>(facet);
   // Both distances are positive (or the initial 0), so their bits compare as integers: a
   // conditional move instead of a jump.
   const std::int64_t current = std::bit_cast<std::int64_t>(furthest_raw_[facet]);
@@ -642,6 +642,8 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
     if (nearest < 0) return -1;
     int apex = -1;
     if (!(depth_[nearest] > eps)) {
+      // Not strictly inside yet: the rays' exit facets are found afresh once it is.
+      for (int k = 0; k < n_rays; ++k) ray_target[k] = -1;
       apex = furthest_pending_above(nearest);
       target = nearest;
       if (apex < 0) {

@@ -124,7 +124,6 @@ class SmallHull3 {
   std::array<std::uint8_t, kMaxFacets> furthest_;  // and its point
   std::array<std::uint8_t, kMaxFacets> alive_;
   std::array<std::uint8_t, kMaxFacets> final_;     // targeted build: no pending point above it
-  std::array<std::uint16_t, kMaxPoints> owner_;    // the facet whose outside set holds the point
   std::uint64_t pending_points_ = 0;               // points in some live facet's outside set
   bool complete_ = true;
   double nearest_depth_ = 0.0;

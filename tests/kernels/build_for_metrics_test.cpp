@@ -16,6 +16,7 @@
 
 #include "kernels/hull_metrics.hpp"
 #include "kernels/tolerances.hpp"
+#include "tests/oracles/hull_eps.hpp"
 #include "tests/oracles/qhull_oracle.hpp"
 #include "tests/oracles/random_grasps.hpp"
 
@@ -24,13 +25,6 @@ namespace {
 
 template <int D>
 using P = Eigen::Matrix<double, D, 1>;
-
-template <int D>
-double eps_for(const std::vector<P<D>>& pts) {
-  double s = 0;
-  for (const auto& p : pts) s = std::max(s, p.norm());
-  return tol::kRelative * s;
-}
 
 // The partial and the full hull come from different insertion orders: the same facets, planes
 // equal to rounding (a rotated plane may be off by up to 1e-3 of eps before it is recomputed).
@@ -73,7 +67,7 @@ template <int D>
 bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vector<P<D>>& pts,
                     const std::vector<P<D>>& rays, const char* what, int trial) {
   SCOPED_TRACE(testing::Message() << what << " trial " << trial);
-  const double eps = eps_for<D>(pts);
+  const double eps = oracle::hull_eps<D>(pts);
   const HullStatus fs = full.build(pts, eps);
   const HullStatus ts = targeted.build_for_metrics(pts, eps, rays);
   EXPECT_EQ(ts, fs);
@@ -198,7 +192,7 @@ TEST(BuildForMetrics, TripodWrenchSetsAgainstQhull) {
       const oracle::QhullResult q = oracle::qhull_hull(dyn6, "");
       ASSERT_TRUE(q.ok) << q.error;
       EXPECT_NEAR(min_facet_distance<6>(part6), oracle::qhull_q_eps_signed(q), kOracleTol);
-      const double eps = eps_for<6>(pts6);
+      const double eps = oracle::hull_eps<6>(pts6);
       for (const P<6>& u : rays6) {
         const double ours = q_w_from_exit(1.0, ray_exit_distance<6>(part6, u.normalized(), eps), eps);
         const double theirs = oracle::qhull_q_w(q, -u.normalized(), eps);
@@ -228,7 +222,7 @@ void many_or_non_finite_rays(typename ConvexHull<D>::Linking linking, unsigned s
   std::vector<P<D>> pts(30);
   for (auto& p : pts)
     for (int c = 0; c < D; ++c) p[c] = g(rng);
-  const double eps = eps_for<D>(pts);
+  const double eps = oracle::hull_eps<D>(pts);
   std::vector<P<D>> many = random_rays<D>(rng, SmallHull3::kMaxRays + 6);
   std::vector<P<D>> odd = random_rays<D>(rng, 3);
   odd[1][0] = std::numeric_limits<double>::infinity();
@@ -236,7 +230,9 @@ void many_or_non_finite_rays(typename ConvexHull<D>::Linking linking, unsigned s
   ASSERT_EQ(full.build(pts, eps), HullStatus::ok);
   for (const auto* rays : {&many, &odd}) {
     ASSERT_EQ(targeted.build_for_metrics(pts, eps, *rays), HullStatus::ok);
-    if (many_build_whole || rays == &odd) EXPECT_TRUE(targeted.complete());
+    if (many_build_whole || rays == &odd) {
+      EXPECT_TRUE(targeted.complete());
+    }
     if (targeted.complete()) {
       EXPECT_EQ(targeted.merged_facet_count(), full.merged_facet_count());
     }
@@ -261,7 +257,7 @@ TEST(BuildForMetrics, OriginOnTheBoundaryBuildsTheWholeHull) {
     std::vector<P<3>> pts;
     for (int i = 0; i < 8; ++i) pts.push_back(P<3>(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1) + shift);
     const std::vector<P<3>> rays = {P<3>(-1, 0.2, 0.1)};
-    ASSERT_EQ(hull.build_for_metrics(pts, eps_for<3>(pts), rays), HullStatus::ok);
+    ASSERT_EQ(hull.build_for_metrics(pts, oracle::hull_eps<3>(pts), rays), HullStatus::ok);
     EXPECT_TRUE(hull.complete());
     EXPECT_EQ(hull.merged_facet_count(), 6);
     EXPECT_NEAR(min_facet_distance<3>(hull), 0.0, 1e-12);
@@ -287,9 +283,9 @@ TEST(BuildForMetrics, CrossPolytopeKnownAnswer) {
   }
   ConvexHull<6> hull;
   const std::vector<P<6>> rays = {P<6>::Unit(0), P<6>::Zero()};
-  ASSERT_EQ(hull.build_for_metrics(pts, eps_for<6>(pts), rays), HullStatus::ok);
+  ASSERT_EQ(hull.build_for_metrics(pts, oracle::hull_eps<6>(pts), rays), HullStatus::ok);
   EXPECT_NEAR(min_facet_distance<6>(hull), 1.0 / std::sqrt(6.0), 1e-14);
-  EXPECT_NEAR(ray_exit_distance<6>(hull, P<6>::Unit(0), eps_for<6>(pts)), 1.0, 1e-14);
+  EXPECT_NEAR(ray_exit_distance<6>(hull, P<6>::Unit(0), oracle::hull_eps<6>(pts)), 1.0, 1e-14);
 }
 
 }  // namespace

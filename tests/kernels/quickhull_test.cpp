@@ -13,6 +13,7 @@
 
 #include "kernels/hull_metrics.hpp"
 #include "kernels/tolerances.hpp"
+#include "tests/oracles/hull_eps.hpp"
 #include "tests/oracles/qhull_oracle.hpp"
 #include "tests/oracles/random_grasps.hpp"
 
@@ -21,14 +22,6 @@ namespace {
 
 template <int D>
 using P = Eigen::Matrix<double, D, 1>;
-
-// Absolute tolerance the tests give the hull: the kernel's own rule (relative to the largest norm).
-template <int D>
-double eps_for(const std::vector<P<D>>& pts) {
-  double s = 0;
-  for (const auto& p : pts) s = std::max(s, p.norm());
-  return tol::kRelative * s;
-}
 
 // Allowed disagreement with Qhull on offsets: both hulls are exact up to their tolerances.
 constexpr double kOracleTol = 1e-8;
@@ -71,11 +64,11 @@ std::vector<P<3>> cube_points() {
 TEST(QuickhullExact, CubeHasTwelveTrianglesAndSixFaces) {
   const auto pts = cube_points();
   ConvexHull<3> hull;
-  ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
+  ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
   EXPECT_EQ(hull.facet_count(), 12);
   EXPECT_EQ(hull.merged_facet_count(), 6);
   EXPECT_NEAR(min_facet_distance<3>(hull), 1.0, 1e-15);
-  expect_hull_properties<3>(hull, pts, eps_for<3>(pts));
+  expect_hull_properties<3>(hull, pts, oracle::hull_eps<3>(pts));
 }
 
 TEST(QuickhullExact, CubeWithFacePointsDuplicatesAndInteriorPoints) {
@@ -88,10 +81,10 @@ TEST(QuickhullExact, CubeWithFacePointsDuplicatesAndInteriorPoints) {
   pts.push_back(P<3>(0.1, -0.2, 0.3));                          // interior
   pts.push_back(P<3>(1, 1, 0));                                 // on an edge
   ConvexHull<3> hull;
-  ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
+  ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
   EXPECT_EQ(hull.merged_facet_count(), 6);
   EXPECT_NEAR(min_facet_distance<3>(hull), 1.0, 1e-15);
-  expect_hull_properties<3>(hull, pts, eps_for<3>(pts));
+  expect_hull_properties<3>(hull, pts, oracle::hull_eps<3>(pts));
 }
 
 TEST(QuickhullExact, SixDimensionalHypercubeAndCrossPolytope) {
@@ -106,12 +99,12 @@ TEST(QuickhullExact, SixDimensionalHypercubeAndCrossPolytope) {
     cross.push_back(-P<6>::Unit(c));
   }
   ConvexHull<6> hull;
-  ASSERT_EQ(hull.build(cube, eps_for<6>(cube)), HullStatus::ok);
+  ASSERT_EQ(hull.build(cube, oracle::hull_eps<6>(cube)), HullStatus::ok);
   EXPECT_EQ(hull.merged_facet_count(), 12);  // 2 * 6 facets
   EXPECT_NEAR(min_facet_distance<6>(hull), 1.0, 1e-14);
-  expect_hull_properties<6>(hull, cube, eps_for<6>(cube));
+  expect_hull_properties<6>(hull, cube, oracle::hull_eps<6>(cube));
 
-  ASSERT_EQ(hull.build(cross, eps_for<6>(cross)), HullStatus::ok);
+  ASSERT_EQ(hull.build(cross, oracle::hull_eps<6>(cross)), HullStatus::ok);
   EXPECT_EQ(hull.facet_count(), 64);  // 2^6 simplices, none coplanar
   EXPECT_EQ(hull.merged_facet_count(), 64);
   EXPECT_NEAR(min_facet_distance<6>(hull), 1.0 / std::sqrt(6.0), 1e-14);
@@ -120,9 +113,9 @@ TEST(QuickhullExact, SixDimensionalHypercubeAndCrossPolytope) {
 TEST(QuickhullExact, SquareInTwoDimensions) {
   std::vector<P<2>> pts = {P<2>(0, 0), P<2>(2, 0), P<2>(2, 2), P<2>(0, 2), P<2>(1, 1), P<2>(1, 0)};
   ConvexHull<2> hull;
-  ASSERT_EQ(hull.build(pts, eps_for<2>(pts)), HullStatus::ok);
+  ASSERT_EQ(hull.build(pts, oracle::hull_eps<2>(pts)), HullStatus::ok);
   EXPECT_EQ(hull.merged_facet_count(), 4);
-  expect_hull_properties<2>(hull, pts, eps_for<2>(pts));
+  expect_hull_properties<2>(hull, pts, oracle::hull_eps<2>(pts));
 }
 
 TEST(QuickhullDegenerate, LowerDimensionalInputIsReportedNotBuilt) {
@@ -150,7 +143,7 @@ TEST(QuickhullDegenerate, PointsOnASphereGreatCircleAreFlatIn3D) {
   std::vector<P<3>> pts;
   for (int i = 0; i < 50; ++i) pts.push_back(P<3>(std::cos(i * 0.3), std::sin(i * 0.3), 0));
   ConvexHull<3> hull;
-  EXPECT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::not_full_dimensional);
+  EXPECT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::not_full_dimensional);
   EXPECT_EQ(hull.affine_dim(), 2);
 }
 
@@ -168,7 +161,7 @@ void random_cloud_against_qhull(int trials, int n, bool rounded, unsigned seed,
     std::vector<P<D>> pts(n);
     for (auto& p : pts)
       for (int c = 0; c < D; ++c) p[c] = rounded ? grid(rng) : g(rng);
-    const double eps = eps_for<D>(pts);
+    const double eps = oracle::hull_eps<D>(pts);
     if (hull.build(pts, eps) != HullStatus::ok) {
       ADD_FAILURE() << "trial " << t << " status " << static_cast<int>(hull.status());
       continue;
@@ -213,11 +206,11 @@ TEST(QuickhullGraspWrenchSets, TripodsIn6DAndTheirForceProjections) {
       std::vector<P<6>> pts6(wrenches.begin(), wrenches.end());
       std::vector<P<3>> pts3;
       for (const Wrench& w : wrenches) pts3.push_back(w.head<3>());
-      ASSERT_EQ(hull6.build(pts6, eps_for<6>(pts6)), HullStatus::ok);
-      expect_hull_properties<6>(hull6, pts6, eps_for<6>(pts6));
+      ASSERT_EQ(hull6.build(pts6, oracle::hull_eps<6>(pts6)), HullStatus::ok);
+      expect_hull_properties<6>(hull6, pts6, oracle::hull_eps<6>(pts6));
       expect_matches_qhull<6>(hull6, pts6);
-      ASSERT_EQ(hull3.build(pts3, eps_for<3>(pts3)), HullStatus::ok);
-      expect_hull_properties<3>(hull3, pts3, eps_for<3>(pts3));
+      ASSERT_EQ(hull3.build(pts3, oracle::hull_eps<3>(pts3)), HullStatus::ok);
+      expect_hull_properties<3>(hull3, pts3, oracle::hull_eps<3>(pts3));
       expect_matches_qhull<3>(hull3, pts3);
       if (::testing::Test::HasFailure()) return;
     }
@@ -278,7 +271,7 @@ TEST(QuickhullLinking, GraspWrenchSetsAreTheSameHullWhicheverWay) {
     const auto contacts = g % 4 == 3 ? oracle::random_sphere_grasp(rng, 5, 40, 0.5) : oracle::random_tripod(rng, 40, 0.5);
     const auto wrenches = oracle::grasp_wrenches(contacts, g % 2 == 0 ? pcwf : sfc, frame);
     std::vector<P<6>> pts(wrenches.begin(), wrenches.end());
-    const double eps = eps_for<6>(pts);
+    const double eps = oracle::hull_eps<6>(pts);
     ASSERT_EQ(automatic.build(pts, eps), HullStatus::ok) << "grasp " << g;
     ASSERT_EQ(hashed.build(pts, eps), HullStatus::ok) << "grasp " << g;
     ASSERT_EQ(walks.build(pts, eps), HullStatus::ok) << "grasp " << g;
@@ -314,7 +307,7 @@ bool expect_small_hull_matches_general(const std::vector<P<3>>& pts, const std::
   SCOPED_TRACE(what);
   ConvexHull<3> hull, general;
   general.set_linking(ConvexHull<3>::Linking::keys);
-  const double eps = eps_for<3>(pts);
+  const double eps = oracle::hull_eps<3>(pts);
   const HullStatus status = hull.build(pts, eps);
   EXPECT_EQ(status, general.build(pts, eps));
   EXPECT_FALSE(general.used_small_hull());
@@ -352,7 +345,7 @@ TEST(QuickhullSmall3D, PointsOnASphereAreAllVertices) {
     for (auto& p : pts) p = 3.0 * oracle::random_unit_vector(rng);
     EXPECT_TRUE(expect_small_hull_matches_general(pts, "trial " + std::to_string(t)));
     ConvexHull<3> hull;
-    ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
+    ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
     EXPECT_EQ(hull.facet_count(), 2 * 64 - 4);
     if (::testing::Test::HasFailure()) return;
   }
@@ -417,7 +410,7 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
       for (const auto& p : pts)
         worst = std::max(worst, hull.normal(0)[f] * p[0] + hull.normal(1)[f] * p[1] + hull.normal(2)[f] * p[2] +
                                     hull.offsets()[f]);
-    return worst / eps_for<3>(pts);
+    return worst / oracle::hull_eps<3>(pts);
   };
   for (double thickness : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 512.0, 4096.0}) {
     int used = 0;
@@ -425,7 +418,7 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
     for (int t = 0; t < 40; ++t) {
       std::vector<P<3>> pts(30);
       for (auto& p : pts) p = P<3>(unit(rng), unit(rng), 0.0);
-      const double eps = eps_for<3>(pts);
+      const double eps = oracle::hull_eps<3>(pts);
       for (auto& p : pts) p[2] = 0.5 * thickness * eps * unit(rng);
       for (auto& p : pts) p = turn * p;  // a tilted slab, so that no coordinate is special
       const std::string what = "thickness " + std::to_string(thickness) + " trial " + std::to_string(t);
@@ -433,15 +426,15 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
       used += small;
       ConvexHull<3> general_only;
       general_only.set_linking(ConvexHull<3>::Linking::keys);
-      if (general_only.build(pts, eps_for<3>(pts)) == HullStatus::ok)
+      if (general_only.build(pts, oracle::hull_eps<3>(pts)) == HullStatus::ok)
         general_worst = std::max(general_worst, worst_outside(general_only, pts));
       if (small && thickness >= 512.0) {
         ConvexHull<3> hull, general;
         general.set_linking(ConvexHull<3>::Linking::keys);
-        ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
-        ASSERT_EQ(general.build(pts, eps_for<3>(pts)), HullStatus::ok);
-        if (thickness >= 4096.0) expect_hull_properties<3>(hull, pts, eps_for<3>(pts));
-        EXPECT_NEAR(min_facet_distance<3>(hull), min_facet_distance<3>(general), 4 * eps_for<3>(pts)) << what;
+        ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
+        ASSERT_EQ(general.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
+        if (thickness >= 4096.0) expect_hull_properties<3>(hull, pts, oracle::hull_eps<3>(pts));
+        EXPECT_NEAR(min_facet_distance<3>(hull), min_facet_distance<3>(general), 4 * oracle::hull_eps<3>(pts)) << what;
       }
       if (::testing::Test::HasFailure()) return;
     }
@@ -471,7 +464,7 @@ TEST(QuickhullSmall3D, AxisExtremesOnOnePlaneUseTheGreedySimplex) {
   pts.push_back(P<3>(-0.05, 0.1, -0.05));  // on the plane, inside
   EXPECT_TRUE(expect_small_hull_matches_general(pts, "extremes on a plane"));
   ConvexHull<3> hull;
-  ASSERT_EQ(hull.build(pts, eps_for<3>(pts)), HullStatus::ok);
+  ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
   EXPECT_EQ(hull.facet_count(), 10);  // a pyramid over the hexagon: 6 sides, 4 base triangles
   EXPECT_EQ(hull.merged_facet_count(), 7);
 }
