@@ -43,6 +43,7 @@ struct EvalArguments {
   std::string slice_at = "0,0,0";
   std::vector<std::string> disturbances;
   std::string out = "-";
+  bool no_facet_count = false;
 };
 
 // The options whose presence matters after parsing: required without a default, or only
@@ -352,6 +353,7 @@ void run_eval(const EvalArguments& args, const EvalOptions& options) {
   GraspEvalOptions eval_options;
   eval_options.model = contact_model(args, options);
   eval_options.space = metric_space(args, options);
+  eval_options.quality.count_facets = !args.no_facet_count;
   const double mu = parse_finite_number(args.mu, "--mu");
   const std::vector<DisturbanceRequest> requests = disturbance_requests(args, markers);
   if (markers)
@@ -447,6 +449,9 @@ void add_eval_command(CLI::App& app) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  eval->add_flag("--no-facet-count", args->no_facet_count,
+                 "Skip the merged facet count (n_facets = -1); the hull of a grasp in force "
+                 "closure is then built only as far as Q_eps and Q_w need");
   eval->add_option("--out", args->out, "Output CSV file, written atomically; - for stdout")
       ->check(CLI::Validator(
           [](std::string& text) { return text.empty() ? std::string("empty file name") : ""; },

@@ -167,6 +167,31 @@ TEST_F(EvalCli, ExampleValuesMatchThePhysics) {
               kQwRelativeTolerance * kExampleWeightQw);
 }
 
+// --no-facet-count: n_facets is -1 on full-dimensional hulls (0 stays 0), every other column the
+// same up to rounding (only the facets the metrics read are built).
+TEST_F(EvalCli, NoFacetCountChangesOnlyTheFacetColumn) {
+  const Result counted = run("eval " + quoted(kExample) + " " + kExampleOptions);
+  const Result uncounted = run("eval " + quoted(kExample) + " " + kExampleOptions + " --no-facet-count");
+  ASSERT_EQ(counted.status, 0) << counted.err;
+  ASSERT_EQ(uncounted.status, 0) << uncounted.err;
+  const auto a = table_of(counted.out), b = table_of(uncounted.out);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (const auto& [column, value] : a[i]) {
+      const std::string& other = b[i].at(column);
+      if (column == "n_facets") {
+        EXPECT_EQ(other, value == "0" ? "0" : "-1") << "row " << i;
+      } else if (column == "grasp" || column == "force_closure" || value == "inf") {
+        EXPECT_EQ(other, value) << column << " row " << i;
+      } else {
+        EXPECT_NEAR(number(other), number(value), 1e-10 * std::max(1.0, std::abs(number(value))))
+            << column << " row " << i;
+      }
+    }
+  }
+  EXPECT_EQ(b[0].at("n_facets"), "-1");  // the equator tripod: full-dimensional, not counted
+}
+
 TEST_F(EvalCli, MoreFrictionLetsTheUpperTripodHoldTheWeight) {
   const Result r = run("eval " + quoted(kExample) + " " + kExampleOptions + " --mu 0.7");
   ASSERT_EQ(r.status, 0) << r.err;
