@@ -68,17 +68,20 @@ class ConvexHull {
   /// full hull; min over facets of -offset and each ray's exit are the full hull's (every facet a
   /// later step would create is a combination of two existing ones with positive weights, so it
   /// is no nearer the origin than the nearest existing one, and an exit facet that is final stays
-  /// the exit facet). Otherwise the full hull is built, as by build().
+  /// the exit facet; with eps-thick visibility both hold to rounding, and the tests hold the
+  /// result to the full build within 1e-10 relative). Otherwise (the origin not strictly inside, a
+  /// ray with a non-finite coordinate, more than kMaxTargetedPoints points, or in 3-D more than
+  /// SmallHull3::kMaxRays rays for a SmallHull3 build) the full hull is built, as by build().
   HullStatus build_for_metrics(std::span<const Point> points, double eps, std::span<const Point> rays);
   /// False when the last build stopped early (build_for_metrics): merged_facet_count() is then -1.
   bool complete() const { return !partial_; }
-  /// Simplicial facets the last build created, the initial simplex's included (what its time
-  /// follows).
   /// After a build_for_metrics that stopped early (complete() false), the metrics as the target
   /// facets give them (equal to the passes of hull_metrics.hpp over all facets up to rounding):
   /// min over facets of -offset, and for ray k, |u_k| / (its exit distance) (0 for a zero ray).
   double nearest_depth() const { return small() ? small_->nearest_depth() : nearest_depth_; }
   double ray_exit_ratio(int k) const { return small() ? small_->ray_exit_ratio(k) : ray_ratio_[k]; }
+  /// Simplicial facets the last build created, the initial simplex's included (what its time
+  /// follows).
   int facets_created() const { return small() ? small_->facets_created() : created_; }
 
   HullStatus status() const { return status_; }
