@@ -49,7 +49,7 @@ struct QualityOptions {
   /// n_facets is -1 and, in `6d` and `projection` space, only the facets that Q_eps and the Q_w
   /// rays read are built when the origin is strictly inside (ConvexHull::build_for_metrics):
   /// 3.9x faster on a 6-D pcwf-8 tripod, 2.3x in 3-D; the other outputs are the same up to
-  /// rounding (within 1e-10 relative; the tests hold both to Qhull and the LP).
+  /// rounding (within 1e-9 relative; the tests hold both to Qhull and the LP).
   bool count_facets = true;
 };
 

@@ -69,7 +69,7 @@ class ConvexHull {
   /// later step would create is a combination of two existing ones with positive weights, so it
   /// is no nearer the origin than the nearest existing one, and an exit facet that is final stays
   /// the exit facet; with eps-thick visibility both hold to rounding, and the tests hold the
-  /// result to the full build within 1e-10 relative). Otherwise (the origin not strictly inside, a
+  /// result to the full build within 1e-9 relative). Otherwise (the origin not strictly inside, a
   /// ray with a non-finite coordinate, more than kMaxTargetedPoints points, or in 3-D more than
   /// SmallHull3::kMaxRays rays for a SmallHull3 build) the full hull is built, as by build().
   HullStatus build_for_metrics(std::span<const Point> points, double eps, std::span<const Point> rays);

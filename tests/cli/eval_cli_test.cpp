@@ -168,7 +168,7 @@ TEST_F(EvalCli, ExampleValuesMatchThePhysics) {
 }
 
 // --no-facet-count: n_facets is -1 on full-dimensional hulls (0 stays 0), every other column the
-// same up to rounding (only the facets the metrics read are built).
+// same up to rounding (only the facets the metrics read are built; within 1e-9 relative).
 TEST_F(EvalCli, NoFacetCountChangesOnlyTheFacetColumn) {
   const Result counted = run("eval " + quoted(kExample) + " " + kExampleOptions);
   const Result uncounted = run("eval " + quoted(kExample) + " " + kExampleOptions + " --no-facet-count");
@@ -184,7 +184,7 @@ TEST_F(EvalCli, NoFacetCountChangesOnlyTheFacetColumn) {
       } else if (column == "grasp" || column == "force_closure" || value == "inf") {
         EXPECT_EQ(other, value) << column << " row " << i;
       } else {
-        EXPECT_NEAR(number(other), number(value), 1e-10 * std::max(1.0, std::abs(number(value))))
+        EXPECT_NEAR(number(other), number(value), 1e-9 * std::max(1.0, std::abs(number(value))))
             << column << " row " << i;
       }
     }

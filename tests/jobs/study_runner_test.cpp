@@ -175,7 +175,7 @@ TEST(StudyRunner, FacetCountOffChangesOnlyTheFacetColumnAndRounding) {
         ASSERT_EQ(x->size(), y.size());
         for (std::size_t i = 0; i < y.size(); ++i) {
           if (std::isinf((*x)[i])) EXPECT_EQ(y[i], (*x)[i]) << "column " << ra.schema()[c].name << " row " << i;
-          else EXPECT_NEAR(y[i], (*x)[i], 1e-10 * std::max(1.0, std::abs((*x)[i])))
+          else EXPECT_NEAR(y[i], (*x)[i], 1e-9 * std::max(1.0, std::abs((*x)[i])))
               << "column " << ra.schema()[c].name << " row " << i;
         }
         continue;

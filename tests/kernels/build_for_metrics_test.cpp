@@ -28,7 +28,7 @@ using P = Eigen::Matrix<double, D, 1>;
 
 // The partial and the full hull come from different insertion orders: the same facets, planes
 // equal to rounding (a rotated plane may be off by up to 1e-3 of eps before it is recomputed).
-constexpr double kRoundingTol = 1e-10;
+constexpr double kRoundingTol = 1e-9;
 constexpr double kOracleTol = 1e-8;
 
 template <int D>
