@@ -325,6 +325,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   threshold2_[facet] = eps2_ * len2;
   inv_length_[facet] = 1.0 / std::sqrt(len2);
   depth_[facet] = -offset * inv_length_[facet];
+  inv_neg_offset_[facet] = 1.0 / -offset;
   const double inside = ax * interior_[0] + ay * interior_[1] + az * interior_[2] + offset;
   return (len2 > 0.0) & (len2 <= std::numeric_limits<double>::max()) & (inside < 0.0);
 }
@@ -384,6 +385,7 @@ bool SmallHull3::cone_planes(int base, int count, int p) {
     const __m128d inv_length = _mm_div_pd(one, _mm_sqrt_pd(len2));
     _mm_storeu_pd(&inv_length_[f], inv_length);
     _mm_storeu_pd(&depth_[f], _mm_mul_pd(_mm_sub_pd(zero, offset), inv_length));
+    _mm_storeu_pd(&inv_neg_offset_[f], _mm_div_pd(one, _mm_sub_pd(zero, offset)));
     const __m128d inside = _mm_add_pd(
         _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, ix), _mm_mul_pd(ny, iy)), _mm_mul_pd(nz, iz)), offset);
     const __m128d fine = _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(len2, zero), _mm_cmple_pd(len2, largest)),
@@ -573,7 +575,7 @@ int SmallHull3::ray_facet(int first, int end, const Eigen::Vector3d& u) const {
   std::array<double, kMaxScan> q;
   double m = -std::numeric_limits<double>::infinity();
   for (int f = first; f < end; ++f) {
-    const double v = alive_[f] ? (nx_[f] * u[0] + ny_[f] * u[1] + nz_[f] * u[2]) / -off_[f]
+    const double v = alive_[f] ? (nx_[f] * u[0] + ny_[f] * u[1] + nz_[f] * u[2]) * inv_neg_offset_[f]
                                : -std::numeric_limits<double>::infinity();
     q[f - first] = v;
     m = std::max(m, v);

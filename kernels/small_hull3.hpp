@@ -118,6 +118,7 @@ class SmallHull3 {
   std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
   std::array<double, kMaxFacets> inv_length_;   // 1 / |n|
   std::array<double, kMaxFacets> depth_;        // -offset / |n| (+inf once dead)
+  std::array<double, kMaxFacets> inv_neg_offset_;  // 1 / -offset: a ray's exit ratio is (n . u) times it
   std::array<std::uint64_t, kMaxFacets> outside_;  // points assigned to the facet
   std::array<double, kMaxFacets> furthest_raw_;    // the largest of their raw distances
   std::array<double, kMaxFacets> furthest_distance_;  // the same in length units
