@@ -23,7 +23,7 @@ endforeach()
 # bench/tools/kernel_profile: the same kind of grasps in a plain loop, for perf, callgrind and A/B
 # timing of two builds (bench/README.md). Smoke-tested like the benchmarks.
 add_executable(kernel_profile ${CMAKE_CURRENT_SOURCE_DIR}/tools/kernel_profile.cpp)
-target_link_libraries(kernel_profile PRIVATE gwsweep_kernels gwsweep_oracles)
+target_link_libraries(kernel_profile PRIVATE gwsweep_bench_support gwsweep_oracles)
 if(GWSWEEP_BUILD_TESTS)
   add_test(NAME kernel_profile_smoke COMMAND kernel_profile projection 64)
   set_tests_properties(kernel_profile_smoke PROPERTIES LABELS bench_smoke TIMEOUT 60)

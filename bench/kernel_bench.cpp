@@ -16,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/qhull_baseline.hpp"
+#include "bench/ring_disturbances.hpp"
 #include "kernels/grasp_quality.hpp"
 #include "tests/oracles/lp_oracle.hpp"
 #include "tests/oracles/random_grasps.hpp"
@@ -59,18 +60,7 @@ Prepared prepare(const Case& c) {
                                     : oracle::random_sphere_grasp(rng, c.contacts, kRadius, 0.5);
     p.wrenches.push_back(oracle::grasp_wrenches(contacts, c.model, frame));
     // Two 100 g weights in bins on a base ring below the sphere (the reference apparatus).
-    std::vector<Wrench> d;
-    for (int k = 0; k < kDisturbances; ++k) {
-      Vec3 torque = Vec3::Zero(), force = Vec3::Zero();
-      for (int bin : {k, k + 3 + k % 3}) {
-        const double a = 2 * M_PI * bin / 10;
-        const Vec3 at(60 * std::cos(a), 60 * std::sin(a), -kRadius);
-        const Vec3 f(0, 0, -0.981);
-        force += f;
-        torque += (at - frame.reference).cross(f);
-      }
-      d.push_back(to_wrench(force, torque, frame));
-    }
+    const std::vector<Wrench> d = ring_disturbances(frame, kRadius, kDisturbances);
     p.disturbances.push_back(d);
     std::vector<double> flat, dirs;
     std::vector<Eigen::VectorXd> lp_pts, lp_d;

@@ -22,6 +22,7 @@
 
 #include <Eigen/Geometry>
 
+#include "bench/ring_disturbances.hpp"
 #include "kernels/grasp_quality.hpp"
 #include "kernels/quickhull.hpp"
 #include "tests/oracles/random_grasps.hpp"
@@ -121,19 +122,7 @@ int main(int argc, char** argv) {
   std::vector<std::vector<Wrench>> wrenches, disturbances;
   for (int g = 0; g < 64; ++g) {
     wrenches.push_back(oracle::grasp_wrenches(oracle::random_tripod(rng, kRadius, 0.5), model, frame));
-    std::vector<Wrench> d;
-    for (int k = 0; k < 4; ++k) {
-      Vec3 torque = Vec3::Zero(), force = Vec3::Zero();
-      for (int bin : {k, k + 3 + k % 3}) {
-        const double a = 2 * M_PI * bin / 10;
-        const Vec3 at(60 * std::cos(a), 60 * std::sin(a), -kRadius);
-        const Vec3 f(0, 0, -0.981);
-        force += f;
-        torque += (at - frame.reference).cross(f);
-      }
-      d.push_back(to_wrench(force, torque, frame));
-    }
-    disturbances.push_back(d);
+    disturbances.push_back(bench::ring_disturbances(frame, kRadius, 4));
   }
 
   if (facets_mode) return count_facets_built(wrenches, disturbances, space.free);
