@@ -157,7 +157,6 @@ template <int D>
 void ConvexHull<D>::add_outside(int facet, int point, double dist) {
   Facet& f = facets_[facet];
   if (f.outside_head < 0) pending_.push_back(facet);
-  owner_[point] = facet;
   next_point_[point] = f.outside_head;
   f.outside_head = point;
   if (dist > f.furthest_distance) {
@@ -534,8 +533,7 @@ bool ConvexHull<D>::add_point(int start_facet, int apex, double apex_dist) {
   // Reassign the visible facets' outside points: a point above a removed facet and outside the
   // new hull is above one of the new facets (Barber, Dobkin & Huhdanpaa 1996), so only new
   // facets are tested. Points above none are inside and are dropped.
-  int* const owner = owner_.data();
-  owner[apex] = -1;
+  point_pending_[apex] = 0;
   // While targeting (build_targets) no outside sets are kept: the targets' checks test every
   // pending point, so the reassignment is skipped.
   for (int q = 0; q < n_visible && !targeting_; ++q) {
@@ -543,7 +541,6 @@ bool ConvexHull<D>::add_point(int start_facet, int apex, double apex_dist) {
     while (p >= 0) {
       const int next = next_point_[p];
       if (p != apex) {
-        owner[p] = -1;  // until add_outside gives it a new facet
         for (int i = 0; i < n_horizon; ++i) {
           const double dist = distance(created[i], p);
           if (dist > eps) { add_outside(created[i], p, dist); break; }
@@ -656,13 +653,17 @@ HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, 
 
   // Assign every other point to the first initial facet it is above.
   next_point_.assign(n, -1);
-  owner_.assign(n, -1);
+  point_pending_.assign(n, 0);
   for (int v : basis_.simplex) next_point_[v] = -2;  // the simplex's own points are not assigned
   for (int i = 0; i < n; ++i) {
     if (next_point_[i] == -2) continue;
     for (int f = 0; f <= D; ++f) {
       const double dist = distance(f, i);
-      if (dist > eps_) { add_outside(f, i, dist); break; }
+      if (dist > eps_) {
+        add_outside(f, i, dist);
+        point_pending_[i] = 1;
+        break;
+      }
     }
   }
 
@@ -715,12 +716,12 @@ HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, 
 template <int D>
 int ConvexHull<D>::furthest_pending_above(int facet, double& distance_out) {
   const int n = static_cast<int>(points_.size());
-  const int* const owner = owner_.data();
+  const unsigned char* const pending = point_pending_.data();
   const Plane& plane = planes_[facet];
   double* const d = at_least(point_scratch_, static_cast<std::size_t>(n));
   double best = eps_;
   for (int p = 0; p < n; ++p) {
-    d[p] = owner[p] >= 0 ? plane.normal.dot(points_[p]) + plane.offset : -1.0;
+    d[p] = pending[p] ? plane.normal.dot(points_[p]) + plane.offset : -1.0;
     best = std::max(best, d[p]);
   }
   distance_out = best;
@@ -854,8 +855,8 @@ void ConvexHull<D>::rebuild_outside_sets() {
   }
   const int n = static_cast<int>(points_.size());
   for (int p = 0; p < n; ++p) {
-    if (owner_[p] < 0) continue;
-    owner_[p] = -1;
+    if (!point_pending_[p]) continue;
+    point_pending_[p] = 0;
     for (int id = 0; id < used_facets_; ++id) {
       if (!alive_[id]) continue;
       const double d = distance(id, p);

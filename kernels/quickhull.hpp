@@ -206,7 +206,7 @@ class ConvexHull {
   std::vector<unsigned char> visible_flag_;
   std::vector<unsigned char> alive_;
   std::vector<unsigned char> final_;      // targeted build: no pending point is above the facet
-  std::vector<int> owner_;                // per point: the facet whose outside set holds it, or -1
+  std::vector<unsigned char> point_pending_;  // targeted build: above some facet, not added yet
   std::vector<int> ray_target_;           // targeted build: each ray's exit facet
   std::vector<int> target_scratch_;
   std::vector<unsigned char> live_ray_;

@@ -291,10 +291,14 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   for (int v : t) rest &= ~(std::uint64_t{1} << v);
   // The targeted build keeps no outside sets: every other point is pending (its checks pass
   // over all points anyway; rebuild_outside_sets assigns them if it falls back).
-  pending_points_ = targeting_ ? rest : distribute(rest, 0, 4);
-  for (int i = 0; i < n; ++i)
-    pending_bias_[i] = (pending_points_ >> i) & 1 ? 0.0 : -std::numeric_limits<double>::infinity();
-  pending_bias_[n] = -std::numeric_limits<double>::infinity();  // the lane past an odd count
+  if (targeting_) {
+    pending_points_ = rest;
+    for (int i = 0; i < n; ++i)
+      pending_bias_[i] = (rest >> i) & 1 ? 0.0 : -std::numeric_limits<double>::infinity();
+    pending_bias_[n] = -std::numeric_limits<double>::infinity();  // the lane past an odd count
+  } else {
+    distribute(rest, 0, 4);
+  }
   for (int f = 0; f < 4; ++f) {
     furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
     pending_[n_pending_] = static_cast<std::uint16_t>(f);
@@ -404,10 +408,8 @@ bool SmallHull3::cone_planes(int base, int count, int p) {
 // Each of `points` to the first of the facets [base, base + count) it is above by more than
 // eps; a point above none is inside and dropped. Every facet is tested (two per instruction),
 // so the inner loop's trip count is fixed within a step and the choice is a bit scan, not a jump.
-// Returns the points that were assigned.
-std::uint64_t SmallHull3::distribute(std::uint64_t points, int base, int count) {
+void SmallHull3::distribute(std::uint64_t points, int base, int count) {
   const std::uint64_t facets = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
-  std::uint64_t assigned = 0;
   for (; points != 0; points &= points - 1) {
     const int i = lowest_bit(points);
     std::uint64_t hits = 0;  // bit k: the point is above facet base + k
@@ -431,10 +433,8 @@ std::uint64_t SmallHull3::distribute(std::uint64_t points, int base, int count) 
     if (hits != 0) {
       const int f = base + lowest_bit(hits);
       assign(i, f, raw_distance(f, i));
-      assigned |= std::uint64_t{1} << i;
     }
   }
-  return assigned;
 }
 
 // One step: point p, above `start_facet` by more than eps, replaces the facets it sees by a cone.
@@ -534,7 +534,7 @@ bool SmallHull3::add_point(int start_facet, int p) {
     depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest
   }
   points &= ~(std::uint64_t{1} << p);
-  pending_points_ = (pending_points_ & ~points & ~(std::uint64_t{1} << p)) | distribute(points, base, n_horizon);
+  distribute(points, base, n_horizon);
   for (int k = 0; k < n_horizon; ++k) {
     const int f = base + k;
     furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];

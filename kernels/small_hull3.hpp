@@ -87,7 +87,7 @@ class SmallHull3 {
   bool cone_planes(int base, int count, int p);
   void new_facet(int facet);
   void assign(int point, int facet, double raw_distance);
-  std::uint64_t distribute(std::uint64_t points, int base, int count);
+  void distribute(std::uint64_t points, int base, int count);
   bool add_point(int start_facet, int p);
   void pack() const;
   void ensure_packed() const {
@@ -125,7 +125,7 @@ class SmallHull3 {
   std::array<std::uint8_t, kMaxFacets> furthest_;  // and its point
   std::array<std::uint8_t, kMaxFacets> alive_;
   std::array<std::uint8_t, kMaxFacets> final_;     // targeted build: no pending point above it
-  std::uint64_t pending_points_ = 0;               // points in some live facet's outside set
+  std::uint64_t pending_points_ = 0;  // targeted build: points not added yet (none is dropped)
   bool complete_ = true;
   double nearest_depth_ = 0.0;
   std::array<double, kMaxRays> ray_ratio_;
