@@ -46,8 +46,8 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
   eps2_ = eps * eps;
   n_points_ = n;
-  // The lane past an odd count: a zero point, never pending.
-  px_[n] = py_[n] = pz_[n] = 0.0;
+  // The lanes past the last point (the passes take four at a time): zero points, never pending.
+  for (int i = n; i < n + 4; ++i) px_[i] = py_[i] = pz_[i] = 0.0;
   for (int i = 0; i < n; ++i) {
     px_[i] = points[i][0];
     py_[i] = points[i][1];
@@ -295,7 +295,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
     pending_points_ = rest;
     for (int i = 0; i < n; ++i)
       pending_bias_[i] = (rest >> i) & 1 ? 0.0 : -std::numeric_limits<double>::infinity();
-    pending_bias_[n] = -std::numeric_limits<double>::infinity();  // the lane past an odd count
+    for (int i = n; i < n + 4; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
   } else {
     distribute(rest, 0, 4);
   }
@@ -516,6 +516,7 @@ bool SmallHull3::add_point(int start_facet, int p) {
       const int v = visible_list_[q];
       alive_[v] = 0;
       depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest
+      inv_neg_offset_[v] = 0.0;                             // never a ray's exit (ray_facet)
     }
     pending_points_ &= ~(std::uint64_t{1} << p);
     pending_bias_[p] = -std::numeric_limits<double>::infinity();
@@ -532,6 +533,7 @@ bool SmallHull3::add_point(int start_facet, int p) {
     alive_[v] = 0;
     furthest_distance_[v] = -1.0;  // never chosen again
     depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest
+    inv_neg_offset_[v] = 0.0;                             // never a ray's exit (ray_facet)
   }
   points &= ~(std::uint64_t{1} << p);
   distribute(points, base, n_horizon);
@@ -568,71 +570,171 @@ int SmallHull3::nearest_facet() const {
 }
 
 // The live facet among [first, end) through which the ray from the origin along u leaves, when
-// the origin is inside: the largest (n . u) / -offset (the plane's scale cancels). Two passes as
-// in nearest_facet.
+// the origin is inside: the largest (n . u) / -offset (the plane's scale cancels), which is
+// positive. A dead facet's 1 / -offset is 0, so it scores 0 and the pass needs no test of
+// alive_: two facets per SSE2 instruction, then the first facet with the maximum.
 int SmallHull3::ray_facet(int first, int end, const Eigen::Vector3d& u) const {
-  constexpr int kMaxScan = kMaxFacets;
-  std::array<double, kMaxScan> q;
-  double m = -std::numeric_limits<double>::infinity();
-  for (int f = first; f < end; ++f) {
-    const double v = alive_[f] ? (nx_[f] * u[0] + ny_[f] * u[1] + nz_[f] * u[2]) * inv_neg_offset_[f]
-                               : -std::numeric_limits<double>::infinity();
-    q[f - first] = v;
-    m = std::max(m, v);
+  std::array<double, kMaxFacets> q;
+  double m = 0.0;
+  int f = first;
+#if defined(__SSE2__)
+  const __m128d ux = _mm_set1_pd(u[0]), uy = _mm_set1_pd(u[1]), uz = _mm_set1_pd(u[2]);
+  __m128d best = _mm_setzero_pd();
+  for (; f + 2 <= end; f += 2) {
+    const __m128d v = _mm_mul_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&nx_[f]), ux), _mm_mul_pd(_mm_loadu_pd(&ny_[f]), uy)),
+                   _mm_mul_pd(_mm_loadu_pd(&nz_[f]), uz)),
+        _mm_loadu_pd(&inv_neg_offset_[f]));
+    _mm_storeu_pd(&q[f - first], v);
+    best = _mm_max_pd(best, v);
   }
-  for (int f = first; f < end; ++f)
-    if (q[f - first] == m) return alive_[f] ? f : -1;
+  m = std::max(_mm_cvtsd_f64(best), _mm_cvtsd_f64(_mm_unpackhi_pd(best, best)));
+#endif
+  for (; f < end; ++f) {
+    q[f - first] = (nx_[f] * u[0] + ny_[f] * u[1] + nz_[f] * u[2]) * inv_neg_offset_[f];
+    m = std::max(m, q[f - first]);
+  }
+  if (!(m > 0.0)) return -1;
+  for (f = first; f < end; ++f)
+    if (q[f - first] == m) return f;
   return -1;
 }
 
-// The pending point furthest above `facet` by more than eps, or -1. Being above by eps grows
-// with the distance, so the furthest pending point decides. Every point's distance, two per SSE2
-// instruction, plus pending_bias_ (0 for a pending point, -inf otherwise); the maximum; then the
-// first pending point that has it.
+// The pending point furthest above `facet` by more than eps, or -1 (the targets' checks).
 int SmallHull3::furthest_pending_above(int facet) {
+  return furthest_above<true>(nx_[facet], ny_[facet], nz_[facet], off_[facet], threshold2_[facet]);
+}
+
+// The point furthest above the plane n.x + offset = 0 by more than eps (threshold2 = eps^2 |n|^2),
+// or -1; only pending points when kPendingOnly. Being above by eps grows with the distance, so the
+// furthest point decides. Every point's distance, four per iteration in two SSE2 pairs with their
+// own running maxima (one chain of dependent maximums would cost their latency per pair), plus
+// pending_bias_ (0 for a pending point, -inf otherwise) when kPendingOnly; the maximum; then the
+// first point that has it. The four lanes past the last point are zero points, never pending,
+// and the origin is inside every plane passed here, so they never win above the plane.
+template <bool kPendingOnly>
+int SmallHull3::furthest_above(double nx, double ny, double nz, double offset, double threshold2) {
   const int n = n_points_;
 #if defined(__SSE2__)
-  const __m128d nx = _mm_set1_pd(nx_[facet]), ny = _mm_set1_pd(ny_[facet]), nz = _mm_set1_pd(nz_[facet]);
-  const __m128d off = _mm_set1_pd(off_[facet]);
-  __m128d best2 = _mm_set1_pd(-std::numeric_limits<double>::infinity());
-  for (int i = 0; i < n; i += 2) {  // the arrays have room for the lane past an odd n
+  const __m128d vx = _mm_set1_pd(nx), vy = _mm_set1_pd(ny), vz = _mm_set1_pd(nz), off = _mm_set1_pd(offset);
+  __m128d best0 = _mm_set1_pd(-std::numeric_limits<double>::infinity()), best1 = best0;
+  auto distance = [&](int i) {
     const __m128d d = _mm_add_pd(
-        _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, _mm_load_pd(&px_[i])), _mm_mul_pd(ny, _mm_load_pd(&py_[i]))),
-                   _mm_mul_pd(nz, _mm_load_pd(&pz_[i]))),
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, _mm_load_pd(&px_[i])), _mm_mul_pd(vy, _mm_load_pd(&py_[i]))),
+                   _mm_mul_pd(vz, _mm_load_pd(&pz_[i]))),
         off);
-    const __m128d biased = _mm_add_pd(d, _mm_load_pd(&pending_bias_[i]));
+    const __m128d biased = kPendingOnly ? _mm_add_pd(d, _mm_load_pd(&pending_bias_[i])) : d;
     _mm_store_pd(&point_distance_[i], biased);
-    best2 = _mm_max_pd(best2, biased);
+    return biased;
+  };
+  for (int i = 0; i < n; i += 4) {
+    best0 = _mm_max_pd(best0, distance(i));
+    best1 = _mm_max_pd(best1, distance(i + 2));
   }
-  const double best = std::max(_mm_cvtsd_f64(best2), _mm_cvtsd_f64(_mm_unpackhi_pd(best2, best2)));
+  best0 = _mm_max_pd(best0, best1);
+  const double best = std::max(_mm_cvtsd_f64(best0), _mm_cvtsd_f64(_mm_unpackhi_pd(best0, best0)));
 #else
   double best = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
-    point_distance_[i] = raw_distance(facet, i) + pending_bias_[i];
+    point_distance_[i] = nx * px_[i] + ny * py_[i] + nz * pz_[i] + offset + (kPendingOnly ? pending_bias_[i] : 0.0);
     best = std::max(best, point_distance_[i]);
   }
 #endif
-  if (!above_by_eps(facet, best)) return -1;
-  for (std::uint64_t m = pending_points_; m != 0; m &= m - 1) {
-    const int i = lowest_bit(m);
-    if (point_distance_[i] == best) return i;
+  if (!((best > 0.0) & (best * best > threshold2))) return -1;
+  if constexpr (kPendingOnly) {
+    for (std::uint64_t m = pending_points_; m != 0; m &= m - 1) {
+      const int i = lowest_bit(m);
+      if (point_distance_[i] == best) return i;
+    }
+  } else {
+    for (int i = 0; i < n; ++i)
+      if (point_distance_[i] == best) return i;
   }
   return -1;
+}
+
+// Q_w's ray by the simplex method, from the exit facet `start` of the hull built so far (the
+// origin strictly inside it). The ray along u leaves conv(points) at t u with
+//   1 / t = min sum(s) over s >= 0 with sum_i s_i p_i = u,
+// a linear program of three rows whose bases are triangles (a, b, c) of input points that the
+// ray passes through: s = M^-1 u for M = [a b c], and sum(s) = (n . u) / det(M), n the normal of
+// the plane through a, b and c (the plane {x : n . x = det(M)}). A point's reduced cost is negative
+// exactly when it is above that plane, so the basis is optimal when no point is above it by more
+// than eps: the plane then supports the hull and the ray crosses it inside the triangle, at the
+// exit. Otherwise the furthest point above enters and the ratio test (the smallest s_j / pi_j over
+// pi = M^-1 p > 0) says which vertex it replaces; the ray still crosses the new triangle and the
+// sum does not grow. Compared with refining the hull around the ray's facet this creates one
+// triangle per pivot, with no topology, instead of a cone of facets per step.
+//
+// Returns false (the caller then refines the hull as before) when a triangle degenerates, when
+// the final triangle does not clearly contain the ray (rounding in the ratio test), or after
+// kMaxPivots pivots (degenerate pivots can cycle).
+bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double& ratio) {
+  constexpr int kMaxPivots = 2 * kMaxPoints;
+  constexpr double kInsideTolerance = 1e-12;  // relative: how far outside the triangle the ray may pass
+  auto point = [&](int i) { return Eigen::Vector3d(px_[i], py_[i], pz_[i]); };
+  std::array<int, 3> v = {topo_[start].vertex[0], topo_[start].vertex[1], topo_[start].vertex[2]};
+  Eigen::Vector3d n(nx_[start], ny_[start], nz_[start]);
+  double offset = off_[start];
+  double threshold2 = threshold2_[start];
+  for (int pivot = 0;; ++pivot) {
+    const int p = furthest_above<false>(n[0], n[1], n[2], offset, threshold2);
+    const Eigen::Vector3d a = point(v[0]), b = point(v[1]), c = point(v[2]);
+    // cross[j] . x is det(M) times x's coordinate j in the basis (a, b, c).
+    const Eigen::Vector3d cross[3] = {b.cross(c), c.cross(a), a.cross(b)};
+    const double s[3] = {cross[0].dot(u), cross[1].dot(u), cross[2].dot(u)};
+    if (p < 0 && pivot == 0) final_[start] = 1;  // a later ray from this facet reads it off
+    if (p < 0) {
+      const double scale = std::abs(s[0]) + std::abs(s[1]) + std::abs(s[2]);
+      const bool through = std::min({s[0], s[1], s[2]}) >= -kInsideTolerance * scale;
+      ratio = n.dot(u) / -offset;
+      return through && std::isfinite(ratio);
+    }
+    if (pivot == kMaxPivots) return false;
+    const Eigen::Vector3d q = point(p);
+    int leave = -1;
+    double best_s = 0.0, best_pi = 1.0;
+    for (int j = 0; j < 3; ++j) {
+      const double pi = cross[j].dot(q);
+      if (!(pi > 0.0)) continue;
+      // s[j] / pi < best_s / best_pi, without dividing (both denominators positive).
+      if (leave < 0 || s[j] * best_pi < best_s * pi) {
+        leave = j;
+        best_s = s[j];
+        best_pi = pi;
+      }
+    }
+    if (leave < 0) return false;
+    v[leave] = p;  // det keeps its sign: p's coordinate `leave` is positive
+    const Eigen::Vector3d a2 = point(v[0]), b2 = point(v[1]), c2 = point(v[2]);
+    n = (b2 - a2).cross(c2 - a2);
+    const double len2 = n.squaredNorm();
+    offset = -n.dot(a2 + b2 + c2) / 3;
+    threshold2 = eps2_ * len2;
+    // The origin must stay strictly inside the plane (it is below every plane the ray meets).
+    if (!(len2 > 0.0) || !(len2 <= std::numeric_limits<double>::max()) || !(offset < 0.0)) return false;
+  }
 }
 
 // ConvexHull::build_targets for this hull: 0 when every target facet is final, 1 when the full
 // build must go on (the origin is not strictly inside), -1 when it declines.
+// The nearest facet is refined by hull steps first. Then each ray's exit comes from the simplex
+// pivots of ray_exit_by_pivots, started at its exit facet of the hull built so far; a ray whose
+// pivots give up is handled as the nearest facet was, by hull steps around its exit facet.
 int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
   const int n_rays = static_cast<int>(rays.size());  // at most kMaxRays, finite (build_impl)
   std::array<int, kMaxRays> ray_target;
-  std::array<bool, kMaxRays> live_ray;  // zero rays have no exit facet
+  std::array<bool, kMaxRays> open_ray;  // not solved yet (zero rays have no exit facet)
   for (int k = 0; k < n_rays; ++k) {
     ray_target[k] = -1;
-    live_ray[k] = rays[k].squaredNorm() > 0.0;
+    const bool zero = !(rays[k].squaredNorm() > 0.0);
+    open_ray[k] = !zero;
+    if (zero) ray_ratio_[k] = 0.0;
   }
   const double eps = std::sqrt(eps2_);
   int nearest = nearest_facet();
   int first_new = used_;  // facets created by the last step: [first_new, used_)
+  bool pivots_tried = false;
   targeting_ = true;
   for (;;) {
     int target = -1;
@@ -644,8 +746,7 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
     if (nearest < 0) return -1;
     int apex = -1;
     if (!(depth_[nearest] > eps)) {
-      // Not strictly inside yet: the rays' exit facets are found afresh once it is.
-      for (int k = 0; k < n_rays; ++k) ray_target[k] = -1;
+      // Not strictly inside yet.
       apex = furthest_pending_above(nearest);
       target = nearest;
       if (apex < 0) {
@@ -653,16 +754,40 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         return 1;
       }
     } else {
-      for (int k = 0; k < n_rays; ++k) {
-        if (!live_ray[k]) continue;
-        const int t = ray_target[k];
-        if (t < 0) ray_target[k] = ray_facet(0, used_, rays[k]);
-        else if (!alive_[t]) ray_target[k] = ray_facet(first_new, used_, rays[k]);
-        if (ray_target[k] < 0) return -1;
+      if (!final_[nearest]) {
+        apex = furthest_pending_above(nearest);
+        target = nearest;
+        if (apex < 0) final_[nearest] = 1;
       }
-      for (int k = -1; k < n_rays && apex < 0; ++k) {
-        if (k >= 0 && !live_ray[k]) continue;
-        const int t = k < 0 ? nearest : ray_target[k];
+      if (apex < 0 && !pivots_tried) {
+        // The nearest facet is final: the rays by pivots, each from its exit facet.
+        pivots_tried = true;
+        for (int k = 0; k < n_rays; ++k) {
+          if (!open_ray[k]) continue;
+          const int f = ray_facet(0, used_, rays[k]);
+          if (f < 0) return -1;
+          double ratio = 0.0;
+          if (final_[f]) {
+            ray_ratio_[k] = (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) * inv_neg_offset_[f];
+            open_ray[k] = false;
+          } else if (ray_exit_by_pivots(rays[k], f, ratio)) {
+            ray_ratio_[k] = ratio;
+            open_ray[k] = false;
+          } else {
+            ray_target[k] = f;
+          }
+        }
+      } else if (apex < 0) {
+        // Rays whose pivots gave up: follow their exit facets through the steps.
+        for (int k = 0; k < n_rays; ++k) {
+          if (!open_ray[k] || alive_[ray_target[k]]) continue;
+          ray_target[k] = ray_facet(first_new, used_, rays[k]);
+          if (ray_target[k] < 0) return -1;
+        }
+      }
+      for (int k = 0; k < n_rays && apex < 0; ++k) {
+        if (!open_ray[k]) continue;
+        const int t = ray_target[k];
         if (final_[t]) continue;
         apex = furthest_pending_above(t);
         target = t;
@@ -672,8 +797,9 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         // Every target is final: the metrics are read off them.
         nearest_depth_ = depth_[nearest];
         for (int k = 0; k < n_rays; ++k) {
+          if (!open_ray[k]) continue;
           const int f = ray_target[k];
-          ray_ratio_[k] = live_ray[k] ? (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) / -off_[f] : 0.0;
+          ray_ratio_[k] = (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) / -off_[f];
         }
         return 0;
       }

@@ -77,6 +77,9 @@ class SmallHull3 {
   int nearest_facet() const;
   int ray_facet(int first, int end, const Eigen::Vector3d& u) const;
   int furthest_pending_above(int facet);
+  template <bool kPendingOnly>
+  int furthest_above(double nx, double ny, double nz, double offset, double threshold2);
+  bool ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double& ratio);
   void rebuild_outside_sets();
   bool initial_simplex(int n, double eps);
   double tetrahedron_width(const std::array<int, 4>& t) const;
@@ -110,10 +113,10 @@ class SmallHull3 {
   std::uint32_t step_ = 0;
 
   int n_points_ = 0;
-  // One slot past kMaxPoints: the two-lane passes over the points read the lane past an odd count.
-  alignas(64) std::array<double, kMaxPoints + 2> px_, py_, pz_;
-  alignas(16) std::array<double, kMaxPoints + 2> pending_bias_;    // 0 pending, -inf not
-  alignas(16) std::array<double, kMaxPoints + 2> point_distance_;  // furthest_pending_above's scratch
+  // Four slots past kMaxPoints: the passes over the points take four at a time.
+  alignas(64) std::array<double, kMaxPoints + 4> px_, py_, pz_;
+  alignas(16) std::array<double, kMaxPoints + 4> pending_bias_;    // 0 pending, -inf not
+  alignas(16) std::array<double, kMaxPoints + 4> point_distance_;  // furthest_above's scratch
   alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;  // unnormalised plane
   std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
   std::array<double, kMaxFacets> inv_length_;   // 1 / |n|

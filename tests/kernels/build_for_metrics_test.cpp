@@ -76,8 +76,12 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
 
   const double q_full = min_facet_distance<D>(full), q_part = min_facet_distance<D>(targeted);
   EXPECT_NEAR(q_part, q_full, kRoundingTol * std::max(1.0, std::abs(q_full)));
+  // SmallHull3 finds the rays' exits by simplex pivots, whose triangles need not be facets of
+  // the partial hull; the general build refines the exit facets themselves, so its partial hull
+  // must give each ray's exit too.
+  const bool pivoted_rays = !targeted.complete() && targeted.used_small_hull();
   for (const P<D>& u : rays) {
-    if (u.squaredNorm() == 0.0) continue;
+    if (u.squaredNorm() == 0.0 || pivoted_rays) continue;
     const double t_full = ray_exit_distance<D>(full, u.normalized(), eps);
     const double t_part = ray_exit_distance<D>(targeted, u.normalized(), eps);
     EXPECT_NEAR(t_part, t_full, kRoundingTol * std::max(1.0, std::abs(t_full)));
@@ -104,7 +108,7 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
   EXPECT_EQ(targeted.merged_facet_count(), -1);
   std::vector<int> targets = {nearest<D>(targeted)};
   for (const P<D>& u : rays)
-    if (u.squaredNorm() > 0.0) targets.push_back(exit_facet<D>(targeted, u));
+    if (u.squaredNorm() > 0.0 && !pivoted_rays) targets.push_back(exit_facet<D>(targeted, u));
   for (int f : targets) {
     const P<D> a = facet_normal<D>(targeted, f);
     for (const P<D>& p : pts) EXPECT_LE(a.dot(p) + targeted.offsets()[f], 2 * eps) << "facet " << f;
