@@ -171,7 +171,7 @@ bool SmallHull3::greedy_simplex(int n, double eps, const std::array<int, 3>& lo,
 }
 
 // Six times the signed volume of the tetrahedron: (t1 - t0) . ((t2 - t0) x (t3 - t0)).
-double SmallHull3::six_volume(const std::array<int, 4>& t) const {
+[[gnu::always_inline]] inline double SmallHull3::six_volume(const std::array<int, 4>& t) const {
   const double ax = px_[t[1]] - px_[t[0]], ay = py_[t[1]] - py_[t[0]], az = pz_[t[1]] - pz_[t[0]];
   const double bx = px_[t[2]] - px_[t[0]], by = py_[t[2]] - py_[t[0]], bz = pz_[t[2]] - pz_[t[0]];
   const double cx = px_[t[3]] - px_[t[0]], cy = py_[t[3]] - py_[t[0]], cz = pz_[t[3]] - pz_[t[0]];
@@ -265,7 +265,15 @@ bool SmallHull3::initial_simplex(int n, double eps) {
         }
       }
   }
-  if (!(tetrahedron_width(t) > kMargin * eps) && !greedy_simplex(n, eps, lo, lo_v, hi_v, t)) return false;
+  {
+    // Clearly full-dimensional when its width (tetrahedron_width) exceeds kMargin * eps. Every
+    // cross product there is of two edges no longer than the points' bounding-box diagonal, so
+    // 6V > kMargin * eps * diagonal^2 implies it without the seven cross products.
+    const double dx = hi_v[0] - lo_v[0], dy = hi_v[1] - lo_v[1], dz = hi_v[2] - lo_v[2];
+    const bool wide = std::abs(six_volume(t)) > kMargin * eps * (dx * dx + dy * dy + dz * dz) ||
+                      tetrahedron_width(t) > kMargin * eps;
+    if (!wide && !greedy_simplex(n, eps, lo, lo_v, hi_v, t)) return false;
+  }
 
   // The fourth point's side of the plane (t0, t1, t2), taken along (t1 - t0) x (t2 - t0).
   const double depth = six_volume(t);
@@ -293,8 +301,8 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   // over all points anyway; rebuild_outside_sets assigns them if it falls back).
   if (targeting_) {
     pending_points_ = rest;
-    for (int i = 0; i < n; ++i)
-      pending_bias_[i] = (rest >> i) & 1 ? 0.0 : -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) pending_bias_[i] = 0.0;
+    for (int v : t) pending_bias_[v] = -std::numeric_limits<double>::infinity();
     for (int i = n; i < n + 4; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
   } else {
     distribute(rest, 0, 4);
