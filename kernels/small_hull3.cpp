@@ -686,12 +686,22 @@ bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double&
   double offset = off_[start];
   double threshold2 = threshold2_[start];
   for (int pivot = 0;; ++pivot) {
-    const int p = furthest_above<false>(n[0], n[1], n[2], offset, threshold2);
+    // Rays often meet the same triangles: each one's pricing is remembered for this build.
+    const int lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
+    const int key = lo | (v[0] + v[1] + v[2] - lo - hi) << 8 | hi << 16;
+    int p = -2;
+    for (int c = 0; c < n_priced_; ++c) p = priced_key_[c] == key ? priced_point_[c] : p;
+    if (p == -2) {
+      p = furthest_above<false>(n[0], n[1], n[2], offset, threshold2);
+      if (n_priced_ < kMaxPriced) {
+        priced_key_[n_priced_] = key;
+        priced_point_[n_priced_++] = p;
+      }
+    }
     const Eigen::Vector3d a = point(v[0]), b = point(v[1]), c = point(v[2]);
     // cross[j] . x is det(M) times x's coordinate j in the basis (a, b, c).
     const Eigen::Vector3d cross[3] = {b.cross(c), c.cross(a), a.cross(b)};
     const double s[3] = {cross[0].dot(u), cross[1].dot(u), cross[2].dot(u)};
-    if (p < 0 && pivot == 0) final_[start] = 1;  // a later ray from this facet reads it off
     if (p < 0) {
       const double scale = std::abs(s[0]) + std::abs(s[1]) + std::abs(s[2]);
       const bool through = std::min({s[0], s[1], s[2]}) >= -kInsideTolerance * scale;
@@ -770,6 +780,7 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
       if (apex < 0 && !pivots_tried) {
         // The nearest facet is final: the rays by pivots, each from its exit facet.
         pivots_tried = true;
+        n_priced_ = 0;
         for (int k = 0; k < n_rays; ++k) {
           if (!open_ray[k]) continue;
           const int f = ray_facet(0, used_, rays[k]);

@@ -132,7 +132,11 @@ class SmallHull3 {
   bool complete_ = true;
   double nearest_depth_ = 0.0;
   std::array<double, kMaxRays> ray_ratio_;
-  bool targeting_ = false;  // targeted steps keep no outside sets (rebuild_outside_sets)
+  bool targeting_ = false;
+  // Triangles the rays' pivots have priced in this build (vertex triple -> entering point or -1).
+  static constexpr int kMaxPriced = 32;
+  std::array<int, kMaxPriced> priced_key_, priced_point_;
+  int n_priced_ = 0;  // targeted steps keep no outside sets (rebuild_outside_sets)
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
 
