@@ -764,7 +764,8 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
     if (nearest < 0) return -1;
     int apex = -1;
     if (!(depth_[nearest] > eps)) {
-      // Not strictly inside yet.
+      // Not strictly inside yet: the rays' exit facets are found afresh once it is.
+      for (int k = 0; k < n_rays; ++k) ray_target[k] = -1;
       apex = furthest_pending_above(nearest);
       target = nearest;
       if (apex < 0) {
@@ -772,6 +773,15 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         return 1;
       }
     } else {
+      // The open rays' exit facets, followed through the steps: one changes only when it is
+      // removed, and then the new one is among the facets just created.
+      for (int k = 0; k < n_rays; ++k) {
+        if (!open_ray[k]) continue;
+        const int t = ray_target[k];
+        if (t < 0) ray_target[k] = ray_facet(0, used_, rays[k]);
+        else if (!alive_[t]) ray_target[k] = ray_facet(first_new, used_, rays[k]);
+        if (ray_target[k] < 0) return -1;
+      }
       if (!final_[nearest]) {
         apex = furthest_pending_above(nearest);
         target = nearest;
@@ -783,8 +793,7 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         n_priced_ = 0;
         for (int k = 0; k < n_rays; ++k) {
           if (!open_ray[k]) continue;
-          const int f = ray_facet(0, used_, rays[k]);
-          if (f < 0) return -1;
+          const int f = ray_target[k];
           double ratio = 0.0;
           if (final_[f]) {
             ray_ratio_[k] = (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) * inv_neg_offset_[f];
@@ -792,18 +801,10 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
           } else if (ray_exit_by_pivots(rays[k], f, ratio)) {
             ray_ratio_[k] = ratio;
             open_ray[k] = false;
-          } else {
-            ray_target[k] = f;
           }
         }
-      } else if (apex < 0) {
-        // Rays whose pivots gave up: follow their exit facets through the steps.
-        for (int k = 0; k < n_rays; ++k) {
-          if (!open_ray[k] || alive_[ray_target[k]]) continue;
-          ray_target[k] = ray_facet(first_new, used_, rays[k]);
-          if (ray_target[k] < 0) return -1;
-        }
       }
+      // Rays whose pivots gave up: hull steps around their exit facets.
       for (int k = 0; k < n_rays && apex < 0; ++k) {
         if (!open_ray[k]) continue;
         const int t = ray_target[k];
