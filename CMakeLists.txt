@@ -15,6 +15,39 @@ option(GWSWEEP_WERROR "Treat warnings as errors" OFF)
 # Reproducible floating point: no fused multiply-add contraction, so results do not depend on
 # which instruction set the compiler happens to target.
 add_compile_options(-ffp-contract=off -Wall -Wextra)
+
+# The kernels' passes over points and facets have AVX2 variants (four doubles per instruction,
+# the same operations lane by lane as the SSE2 ones, so results are bit-identical). "auto" uses
+# AVX2 when the machine that configures the build runs it; the binaries then need an AVX2 CPU.
+# "sse2" builds for any x86-64 (and is what other architectures get). The flag is project-wide:
+# Eigen's fixed-size types must be laid out alike in every translation unit.
+set(GWSWEEP_SIMD "auto" CACHE STRING "Kernel instruction set: auto, avx2 or sse2")
+set_property(CACHE GWSWEEP_SIMD PROPERTY STRINGS auto avx2 sse2)
+set(gwsweep_use_avx2 OFF)
+if(GWSWEEP_SIMD STREQUAL "avx2")
+  set(gwsweep_use_avx2 ON)
+elseif(GWSWEEP_SIMD STREQUAL "auto" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -mavx2)
+  check_cxx_source_runs("
+    #include <immintrin.h>
+    int main() {
+      if (!__builtin_cpu_supports(\"avx2\")) return 1;
+      volatile double x = 2.0;
+      __m256d v = _mm256_mul_pd(_mm256_set1_pd(x), _mm256_set1_pd(x));
+      return _mm256_cvtsd_f64(v) == 4.0 ? 0 : 1;
+    }" GWSWEEP_HOST_RUNS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  set(gwsweep_use_avx2 ${GWSWEEP_HOST_RUNS_AVX2})
+elseif(NOT GWSWEEP_SIMD STREQUAL "sse2" AND NOT GWSWEEP_SIMD STREQUAL "auto")
+  message(FATAL_ERROR "GWSWEEP_SIMD must be auto, avx2 or sse2 (got '${GWSWEEP_SIMD}')")
+endif()
+if(gwsweep_use_avx2)
+  add_compile_options(-mavx2)
+  message(STATUS "gwsweep: kernels built with AVX2")
+else()
+  message(STATUS "gwsweep: kernels built with SSE2 only")
+endif()
 if(GWSWEEP_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -54,7 +54,8 @@ void contact_wrenches(const Contact& contact, const ContactModel& model, const T
   // A force f applied at p gives the wrench [f ; (p - c) x f / rho].
   auto force_wrench = [&](const Vec3& f) {
     Wrench w;
-    w << f, r.cross(f) * inv_rho;
+    w.head<3>() = f;  // fixed-size halves: see to_wrench
+    w.tail<3>() = r.cross(f) * inv_rho;
     return w;
   };
 

@@ -9,6 +9,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 
 namespace gwsweep {
@@ -46,8 +49,8 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
   eps2_ = eps * eps;
   n_points_ = n;
-  // The lanes past the last point (the passes take four at a time): zero points, never pending.
-  for (int i = n; i < n + 4; ++i) px_[i] = py_[i] = pz_[i] = 0.0;
+  // The lanes past the last point (the passes take up to eight at a time): zero points, never pending.
+  for (int i = n; i < n + 8; ++i) px_[i] = py_[i] = pz_[i] = 0.0;
   for (int i = 0; i < n; ++i) {
     px_[i] = points[i][0];
     py_[i] = points[i][1];
@@ -303,7 +306,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
     pending_points_ = rest;
     for (int i = 0; i < n; ++i) pending_bias_[i] = 0.0;
     for (int v : t) pending_bias_[v] = -std::numeric_limits<double>::infinity();
-    for (int i = n; i < n + 4; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
+    for (int i = n; i < n + 8; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
   } else {
     distribute(rest, 0, 4);
   }
@@ -623,7 +626,27 @@ int SmallHull3::furthest_pending_above(int facet) {
 template <bool kPendingOnly>
 int SmallHull3::furthest_above(double nx, double ny, double nz, double offset, double threshold2) {
   const int n = n_points_;
-#if defined(__SSE2__)
+#if defined(__AVX2__)
+  // The same operations, four points per instruction.
+  const __m256d vx = _mm256_set1_pd(nx), vy = _mm256_set1_pd(ny), vz = _mm256_set1_pd(nz), off = _mm256_set1_pd(offset);
+  __m256d best0 = _mm256_set1_pd(-std::numeric_limits<double>::infinity()), best1 = best0;
+  auto distance = [&](int i) {
+    const __m256d d = _mm256_add_pd(
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, _mm256_load_pd(&px_[i])), _mm256_mul_pd(vy, _mm256_load_pd(&py_[i]))),
+                      _mm256_mul_pd(vz, _mm256_load_pd(&pz_[i]))),
+        off);
+    const __m256d biased = kPendingOnly ? _mm256_add_pd(d, _mm256_load_pd(&pending_bias_[i])) : d;
+    _mm256_store_pd(&point_distance_[i], biased);
+    return biased;
+  };
+  for (int i = 0; i < n; i += 8) {
+    best0 = _mm256_max_pd(best0, distance(i));
+    best1 = _mm256_max_pd(best1, distance(i + 4));
+  }
+  best0 = _mm256_max_pd(best0, best1);
+  const __m128d half = _mm_max_pd(_mm256_castpd256_pd128(best0), _mm256_extractf128_pd(best0, 1));
+  const double best = std::max(_mm_cvtsd_f64(half), _mm_cvtsd_f64(_mm_unpackhi_pd(half, half)));
+#elif defined(__SSE2__)
   const __m128d vx = _mm_set1_pd(nx), vy = _mm_set1_pd(ny), vz = _mm_set1_pd(nz), off = _mm_set1_pd(offset);
   __m128d best0 = _mm_set1_pd(-std::numeric_limits<double>::infinity()), best1 = best0;
   auto distance = [&](int i) {

@@ -113,10 +113,10 @@ class SmallHull3 {
   std::uint32_t step_ = 0;
 
   int n_points_ = 0;
-  // Four slots past kMaxPoints: the passes over the points take four at a time.
-  alignas(64) std::array<double, kMaxPoints + 4> px_, py_, pz_;
-  alignas(16) std::array<double, kMaxPoints + 4> pending_bias_;    // 0 pending, -inf not
-  alignas(16) std::array<double, kMaxPoints + 4> point_distance_;  // furthest_above's scratch
+  // Eight slots past kMaxPoints: the passes over the points take up to eight at a time (AVX2).
+  alignas(64) std::array<double, kMaxPoints + 8> px_, py_, pz_;
+  alignas(64) std::array<double, kMaxPoints + 8> pending_bias_;    // 0 pending, -inf not
+  alignas(64) std::array<double, kMaxPoints + 8> point_distance_;  // furthest_above's scratch
   alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;  // unnormalised plane
   std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
   std::array<double, kMaxFacets> inv_length_;   // 1 / |n|

@@ -25,7 +25,10 @@ struct TorqueFrame {
 /// Wrench coordinates of a physical force (N) and torque (N*mm, about frame.reference).
 inline Wrench to_wrench(const Vec3& force, const Vec3& torque, const TorqueFrame& frame) {
   Wrench w;
-  w << force, torque / frame.torque_scale;
+  // Fixed-size halves rather than a comma initializer: GCC 12 flags the latter's dynamic-size
+  // packet path under AVX (-Warray-bounds) although it never runs for a 3-vector.
+  w.head<3>() = force;
+  w.tail<3>() = torque / frame.torque_scale;
   return w;
 }
 
