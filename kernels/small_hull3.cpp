@@ -721,6 +721,12 @@ bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double&
         priced_point_[n_priced_++] = p;
       }
     }
+    if (p < 0 && pivot == 0) {
+      // The start is the exit facet of the hull built so far, which is inside the hull: a ray
+      // meets its plane no later than it leaves the hull, and no earlier now that it supports it.
+      ratio = n.dot(u) / -offset;
+      return true;
+    }
     const Eigen::Vector3d a = point(v[0]), b = point(v[1]), c = point(v[2]);
     // cross[j] . x is det(M) times x's coordinate j in the basis (a, b, c).
     const Eigen::Vector3d cross[3] = {b.cross(c), c.cross(a), a.cross(b)};

@@ -6,3 +6,9 @@ bash scripts/install-deps.sh
 bash scripts/install-node-deps.sh
 bash scripts/build.sh
 ctest --test-dir "${GWSWEEP_BUILD_DIR:-build}" -j "$(nproc)" --output-on-failure
+# The kernels again without AVX2 (GWSWEEP_SIMD=sse2; the build above uses it where the machine
+# runs it): their SSE2 code paths must pass the same tests. (No benchmarks in this build.)
+sse2_dir="${GWSWEEP_SSE2_BUILD_DIR:-build-sse2}"
+cmake -S . -B "$sse2_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGWSWEEP_SIMD=sse2 -DGWSWEEP_BUILD_BENCH=OFF
+cmake --build "$sse2_dir" -j "$(nproc)"
+ctest --test-dir "$sse2_dir" -L kernels -j "$(nproc)" --output-on-failure
