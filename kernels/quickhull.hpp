@@ -83,6 +83,10 @@ class ConvexHull {
   /// Simplicial facets the last build created, the initial simplex's included (what its time
   /// follows).
   int facets_created() const { return small() ? small_->facets_created() : created_; }
+  /// 3-D with SmallHull3, after an early stop: rays whose exits came from simplex pivots, and rays
+  /// that hull steps refined after the pivots gave up (0 and 0 otherwise).
+  int rays_by_pivots() const { return small() ? small_->rays_by_pivots() : 0; }
+  int rays_by_steps() const { return small() ? small_->rays_by_steps() : 0; }
 
   HullStatus status() const { return status_; }
   /// Affine dimension of the input (-1 for no points).

@@ -782,6 +782,7 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
   int nearest = nearest_facet();
   int first_new = used_;  // facets created by the last step: [first_new, used_)
   bool pivots_tried = false;
+  rays_by_pivots_ = rays_by_steps_ = 0;
   targeting_ = true;
   for (;;) {
     int target = -1;
@@ -830,6 +831,9 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
           } else if (ray_exit_by_pivots(rays[k], f, ratio)) {
             ray_ratio_[k] = ratio;
             open_ray[k] = false;
+            ++rays_by_pivots_;
+          } else {
+            ++rays_by_steps_;
           }
         }
       }

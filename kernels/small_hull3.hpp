@@ -49,6 +49,11 @@ class SmallHull3 {
   static constexpr int kMaxRays = 64;  // build_for_metrics with more rays builds the whole hull
   /// Facets the last build created, the initial four included (what its time follows).
   int facets_created() const { return used_; }
+  /// After a build_for_metrics that stopped early: rays whose exits the simplex pivots found, and
+  /// rays whose pivots gave up and that hull steps refined instead (tests check that the pivots
+  /// carry almost all of them: the hull steps are the safety net, not the method).
+  int rays_by_pivots() const { return rays_by_pivots_; }
+  int rays_by_steps() const { return rays_by_steps_; }
 
   /// The last accepted build's simplicial facets, packed: unit outward normal
   /// (normal(0)[f], normal(1)[f], normal(2)[f]) and offset offsets()[f]; inside is a.x + d <= 0.
@@ -136,7 +141,8 @@ class SmallHull3 {
   // Triangles the rays' pivots have priced in this build (vertex triple -> entering point or -1).
   static constexpr int kMaxPriced = 32;
   std::array<int, kMaxPriced> priced_key_, priced_point_;
-  int n_priced_ = 0;  // targeted steps keep no outside sets (rebuild_outside_sets)
+  int n_priced_ = 0;
+  int rays_by_pivots_ = 0, rays_by_steps_ = 0;  // targeted steps keep no outside sets (rebuild_outside_sets)
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
 

@@ -61,6 +61,8 @@ struct Tally {
 };
 // Facets of the partial hulls and of the full hulls of the same inputs, over a test.
 long facets_built[2] = {0, 0};
+// 3-D early stops: rays that SmallHull3's pivots solved, and rays they left to hull steps.
+long rays_pivoted = 0, rays_stepped = 0;
 
 // Builds pts both ways and compares. Returns whether the targeted build stopped early.
 template <int D>
@@ -105,6 +107,8 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
   }
   facets_built[0] += targeted.facet_count();
   facets_built[1] += full.facet_count();
+  rays_pivoted += targeted.rays_by_pivots();
+  rays_stepped += targeted.rays_by_steps();
   EXPECT_EQ(targeted.merged_facet_count(), -1);
   std::vector<int> targets = {nearest<D>(targeted)};
   for (const P<D>& u : rays)
@@ -139,6 +143,7 @@ void clouds(int trials, int min_n, int max_n, unsigned seed, typename ConvexHull
   Tally tally;
   int small = 0;  // 3-D: builds that SmallHull3 made
   facets_built[0] = facets_built[1] = 0;
+  rays_pivoted = rays_stepped = 0;
   for (int t = 0; t < trials; ++t) {
     const int kind = t % 3;  // 0 centred, 1 shifted, 2 grid
     std::vector<P<D>> pts(size(rng));
@@ -155,10 +160,18 @@ void clouds(int trials, int min_n, int max_n, unsigned seed, typename ConvexHull
   EXPECT_GT(tally.partial, trials / 4);
   EXPECT_GT(tally.whole, trials / 10);
   EXPECT_LT(facets_built[0], facets_built[1]);
-  if (expect_small_hull) EXPECT_GT(small, tally.partial / 2);
-  else EXPECT_EQ(small, 0);
-  std::printf("D=%d: %d stopped early (%ld facets, %ld in the whole hulls), %d whole\n", D, tally.partial,
-              facets_built[0], facets_built[1], tally.whole);
+  if (expect_small_hull) {
+    EXPECT_GT(small, tally.partial / 2);
+    // The pivots carry the rays; hull steps only catch what they give up (a broken ratio test
+    // would leave rays outside their triangles and hand nearly all of them over).
+    EXPECT_GT(rays_pivoted, 0);
+    EXPECT_LE(rays_stepped * 20, rays_pivoted) << rays_stepped << " rays by hull steps";
+  } else {
+    EXPECT_EQ(small, 0);
+    EXPECT_EQ(rays_pivoted + rays_stepped, 0);
+  }
+  std::printf("D=%d: %d stopped early (%ld facets, %ld in the whole hulls), %d whole; rays %ld by pivots, %ld by steps\n",
+              D, tally.partial, facets_built[0], facets_built[1], tally.whole, rays_pivoted, rays_stepped);
 }
 
 TEST(BuildForMetrics, CloudsIn6D) { clouds<6>(150, 8, 40, 1, ConvexHull<6>::Linking::automatic); }
@@ -174,6 +187,7 @@ TEST(BuildForMetrics, CloudsIn3DBeyond64Points) { clouds<3>(60, 65, 150, 7, Conv
 TEST(BuildForMetrics, TripodWrenchSetsAgainstQhull) {
   std::mt19937_64 rng(8);
   const TorqueFrame frame{Vec3(0, 0, -40), 80};
+  rays_pivoted = rays_stepped = 0;
   const ContactModel models[] = {{ContactModelKind::pcwf, 8, 0.0, SfcSampling::parametric},
                                  {ContactModelKind::pcwf, 4, 0.0, SfcSampling::parametric},
                                  {ContactModelKind::sfc, 8, 4.0, SfcSampling::parametric}};
@@ -209,6 +223,8 @@ TEST(BuildForMetrics, TripodWrenchSetsAgainstQhull) {
   EXPECT_GT(early6, grasps / 3);
   EXPECT_GT(early3, grasps / 3);
   EXPECT_LT(facets_built[0], facets_built[1]);
+  EXPECT_GT(rays_pivoted, grasps);  // the force projections' rays, by SmallHull3's pivots
+  EXPECT_LE(rays_stepped * 20, rays_pivoted) << rays_stepped << " rays by hull steps";
   std::printf("%d grasps: %d stopped early in 6-D, %d in 3-D (%ld facets, %ld in the whole hulls)\n", grasps, early6,
               early3, facets_built[0], facets_built[1]);
 }
