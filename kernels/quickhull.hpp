@@ -69,7 +69,10 @@ class ConvexHull {
   /// later step would create is a combination of two existing ones with positive weights, so it
   /// is no nearer the origin than the nearest existing one, and an exit facet that is final stays
   /// the exit facet; with eps-thick visibility both hold to rounding, and the tests hold the
-  /// result to the full build within 1e-9 relative). Otherwise (the origin not strictly inside, a
+  /// result to the full build within 1e-9 relative). In 3-D, SmallHull3 refines only the nearest
+  /// facet this way and finds each ray's exit by simplex pivots started at its exit facet of the
+  /// partial hull (SmallHull3::ray_exit_by_pivots), so its partial hull need not hold the rays'
+  /// exit facets: read Q_w from ray_exit_ratio(). Otherwise (the origin not strictly inside, a
   /// ray with a non-finite coordinate, more than kMaxTargetedPoints points, or in 3-D more than
   /// SmallHull3::kMaxRays rays for a SmallHull3 build) the full hull is built, as by build().
   HullStatus build_for_metrics(std::span<const Point> points, double eps, std::span<const Point> rays);
