@@ -712,14 +712,13 @@ bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double&
     // Rays often meet the same triangles: each one's pricing is remembered for this build.
     const int lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
     const int key = lo | (v[0] + v[1] + v[2] - lo - hi) << 8 | hi << 16;
-    int p = -2;
-    for (int c = 0; c < n_priced_; ++c) p = priced_key_[c] == key ? priced_point_[c] : p;
-    if (p == -2) {
+    const std::uint64_t tag = priced_build_ << 24 | static_cast<std::uint64_t>(key);
+    const int slot = static_cast<int>((static_cast<std::uint32_t>(key) * 0x9E3779B1u) >> (32 - kPricedBits));
+    int p = priced_point_[slot];
+    if (priced_tag_[slot] != tag) {
       p = furthest_above<false>(n[0], n[1], n[2], offset, threshold2);
-      if (n_priced_ < kMaxPriced) {
-        priced_key_[n_priced_] = key;
-        priced_point_[n_priced_++] = p;
-      }
+      priced_tag_[slot] = tag;
+      priced_point_[slot] = static_cast<std::int8_t>(p);
     }
     if (p < 0 && pivot == 0) {
       // The start is the exit facet of the hull built so far, which is inside the hull: a ray
@@ -742,14 +741,13 @@ bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double&
     int leave = -1;
     double best_s = 0.0, best_pi = 1.0;
     for (int j = 0; j < 3; ++j) {
+      // s[j] / pi < best_s / best_pi, without dividing (both denominators positive); selects,
+      // not jumps (which vertex leaves is a coin flip).
       const double pi = cross[j].dot(q);
-      if (!(pi > 0.0)) continue;
-      // s[j] / pi < best_s / best_pi, without dividing (both denominators positive).
-      if (leave < 0 || s[j] * best_pi < best_s * pi) {
-        leave = j;
-        best_s = s[j];
-        best_pi = pi;
-      }
+      const bool take = (pi > 0.0) & ((leave < 0) | (s[j] * best_pi < best_s * pi));
+      leave = take ? j : leave;
+      best_s = take ? s[j] : best_s;
+      best_pi = take ? pi : best_pi;
     }
     if (leave < 0) return false;
     v[leave] = p;  // det keeps its sign: p's coordinate `leave` is positive
@@ -820,7 +818,7 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
       if (apex < 0 && !pivots_tried) {
         // The nearest facet is final: the rays by pivots, each from its exit facet.
         pivots_tried = true;
-        n_priced_ = 0;
+        ++priced_build_;  // forgets the pricings of earlier builds
         for (int k = 0; k < n_rays; ++k) {
           if (!open_ray[k]) continue;
           const int f = ray_target[k];

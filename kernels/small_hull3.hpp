@@ -138,10 +138,13 @@ class SmallHull3 {
   double nearest_depth_ = 0.0;
   std::array<double, kMaxRays> ray_ratio_;
   bool targeting_ = false;
-  // Triangles the rays' pivots have priced in this build (vertex triple -> entering point or -1).
-  static constexpr int kMaxPriced = 32;
-  std::array<int, kMaxPriced> priced_key_, priced_point_;
-  int n_priced_ = 0;
+  // Triangles the rays' pivots have priced in this build (vertex triple -> entering point or -1):
+  // a direct-mapped cache whose tags hold the build's number above the triple (24 bits), so that
+  // a new build forgets the old entries without clearing them. A collision only costs a pricing.
+  static constexpr int kPricedBits = 6;
+  std::array<std::uint64_t, 1 << kPricedBits> priced_tag_{};
+  std::array<std::int8_t, 1 << kPricedBits> priced_point_{};
+  std::uint64_t priced_build_ = 0;
   int rays_by_pivots_ = 0, rays_by_steps_ = 0;  // targeted steps keep no outside sets (rebuild_outside_sets)
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
