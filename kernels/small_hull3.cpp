@@ -496,30 +496,25 @@ bool SmallHull3::add_point(int start_facet, int p) {
   }
   if (!cone_planes(base, n_horizon, p)) return false;
 
-  // The horizon must be one simple closed chain: each vertex starts one edge, the edge after
-  // each one starts where it ends, and following them visits every edge once before returning.
-  // Loops are merged where they can be: each exit of a loop of n_horizon turns is a mispredict.
+  // The horizon must be one simple closed chain. Each edge's successor is the edge that starts
+  // where it ends (chain_start_, which may hold an index left from an earlier step: checked), and
+  // the walk from edge 0 must come back to it after exactly n_horizon edges and not before. That
+  // also rules out a vertex that starts two edges: only one of them is in chain_start_, so the
+  // walk cannot reach the other (or, when the other is edge 0, cannot come back to it). Facet k's
+  // edge 1 (b -> p) is linked to its successor's edge 2 (p -> b) along the way.
   bool ok = true;
-  for (int k = 0; k < n_horizon; ++k) {
-    const int b = topo_[base + k].vertex[2];
-    const int next = chain_start_[b];  // may be left from an earlier step: checked
-    ok &= chain_start_[topo_[base + k].vertex[1]] == k;
-    ok &= next < n_horizon;
-    ok &= topo_[base + (next < n_horizon ? next : k)].vertex[1] == b;
-    chain_next_[k] = static_cast<std::uint8_t>(next);
-  }
-  if (!ok) return false;
-  // Facet k's edge 1 (b -> p) is the next facet's edge 2 (p -> b), linked along the walk.
   int j = 0;
-  bool early = false;
   for (int t = 0; t < n_horizon; ++t) {
-    const int next = chain_next_[j];
-    topo_[base + j].neighbor[1] = base + next;
-    topo_[base + next].neighbor[2] = base + j;
-    early |= (next == 0) & (t + 1 < n_horizon);
-    j = next;
+    const int b = topo_[base + j].vertex[2];
+    const int next = chain_start_[b];
+    const bool valid = next < n_horizon;
+    const int safe = valid ? next : 0;
+    ok &= valid & (topo_[base + safe].vertex[1] == b) & ((safe != 0) | (t + 1 == n_horizon));
+    topo_[base + j].neighbor[1] = base + safe;
+    topo_[base + safe].neighbor[2] = base + j;
+    j = safe;
   }
-  if (early || j != 0) return false;
+  if (!ok || j != 0) return false;
 
   if (targeting_) {
     // No outside sets while targeting: the targets' checks test every pending point.

@@ -158,7 +158,6 @@ class SmallHull3 {
   std::array<std::uint16_t, kMaxAlive + 1> visible_list_;
   std::array<std::uint16_t, 3 * kMaxAlive> horizon_facet_;  // visible facet of horizon edge k
   std::array<std::uint8_t, 3 * kMaxAlive> horizon_slot_;
-  std::array<std::uint8_t, kMaxPoints> chain_next_;
   std::array<std::uint8_t, kMaxPoints> chain_start_;  // vertex -> horizon edge starting there
 
   // Output.
