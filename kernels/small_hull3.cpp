@@ -28,6 +28,19 @@ constexpr double kMargin = 8.0;
 
 int lowest_bit(std::uint64_t m) { return __builtin_ctzll(m); }
 
+// The initial tetrahedron's facets (positions in its four points) and the facet across each of
+// their edges; an edge reference is facet * 4 + slot, so kBack has the slot of each edge back.
+constexpr int kFaces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {0, 2, 3}};
+constexpr int kNeighbors[4][3] = {{2, 3, 1}, {2, 0, 3}, {3, 0, 1}, {2, 1, 0}};
+constexpr auto kBack = [] {
+  std::array<std::array<int, 3>, 4> back{};
+  for (int f = 0; f < 4; ++f)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (kNeighbors[kNeighbors[f][i]][j] == f) back[f][i] = j;
+  return back;
+}();
+
 }  // namespace
 
 bool SmallHull3::build(std::span<const Eigen::Vector3d> points, double eps) {
@@ -283,15 +296,13 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   // With the fourth point below the plane of (t0, t1, t2), the facets (0,1,2), (0,3,1), (1,3,2)
   // and (0,2,3) are counter-clockwise seen from outside.
   if (depth > 0.0) std::swap(t[1], t[2]);
-  constexpr int kFaces[4][3] = {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {0, 2, 3}};
-  constexpr int kNeighbors[4][3] = {{2, 3, 1}, {2, 0, 3}, {3, 0, 1}, {2, 1, 0}};
   interior_[0] = (px_[t[0]] + px_[t[1]] + px_[t[2]] + px_[t[3]]) / 4;
   interior_[1] = (py_[t[0]] + py_[t[1]] + py_[t[2]] + py_[t[3]]) / 4;
   interior_[2] = (pz_[t[0]] + pz_[t[1]] + pz_[t[2]] + pz_[t[3]]) / 4;
   for (int f = 0; f < 4; ++f) {
     for (int i = 0; i < 3; ++i) {
       topo_[f].vertex[i] = static_cast<std::uint8_t>(t[kFaces[f][i]]);
-      topo_[f].neighbor[i] = kNeighbors[f][i];
+      topo_[f].neighbor[i] = kNeighbors[f][i] << 2 | kBack[f][i];
     }
     new_facet(f);
     if (!make_facet_plane(f)) return false;
@@ -462,7 +473,7 @@ bool SmallHull3::add_point(int start_facet, int p) {
   for (int q = 0; q < n_visible; ++q) {
     const int v = visible_list_[q];
     for (int s = 0; s < 3; ++s) {
-      const int nb = topo_[v].neighbor[s];
+      const int nb = topo_[v].neighbor[s] >> 2;
       const bool fresh = mark_[nb] != step;
       mark_[nb] = step;
       const double d = nx_[nb] * ax + ny_[nb] * ay + nz_[nb] * az + off_[nb];
@@ -484,13 +495,12 @@ bool SmallHull3::add_point(int start_facet, int p) {
     const int v = horizon_facet_[k];
     const int s = horizon_slot_[k];
     const Topology& tv = topo_[v];
-    const int a = tv.vertex[kNext[s]], b = tv.vertex[kPrev[s]], h = tv.neighbor[s];
+    const int a = tv.vertex[kNext[s]], b = tv.vertex[kPrev[s]], across = tv.neighbor[s];
     const int f = base + k;
     Topology& tf = topo_[f];
     tf.vertex = {static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)};
-    tf.neighbor[0] = h;
-    Topology& th = topo_[h];
-    for (int j = 0; j < 3; ++j) th.neighbor[j] = th.neighbor[j] == v ? f : th.neighbor[j];
+    tf.neighbor[0] = across;
+    topo_[across >> 2].neighbor[across & 3] = f << 2;  // its edge back is the new facet's edge 0
     chain_start_[a] = static_cast<std::uint8_t>(k);
     new_facet(f);
   }
@@ -510,8 +520,8 @@ bool SmallHull3::add_point(int start_facet, int p) {
     const bool valid = next < n_horizon;
     const int safe = valid ? next : 0;
     ok &= valid & (topo_[base + safe].vertex[1] == b) & ((safe != 0) | (t + 1 == n_horizon));
-    topo_[base + j].neighbor[1] = base + safe;
-    topo_[base + safe].neighbor[2] = base + j;
+    topo_[base + j].neighbor[1] = (base + safe) << 2 | 2;
+    topo_[base + safe].neighbor[2] = (base + j) << 2 | 1;
     j = safe;
   }
   if (!ok || j != 0) return false;
@@ -911,15 +921,13 @@ int SmallHull3::merged_facet_count() {
     union_parent_[f] = static_cast<std::uint16_t>(f);
     for (int s = 0; s < 3; ++s) {
       merge_pairs_[n_pairs] = {static_cast<std::uint16_t>(f), static_cast<std::uint16_t>(s)};
-      n_pairs += topo_[f].neighbor[s] > f;
+      n_pairs += (topo_[f].neighbor[s] >> 2) > f;
     }
   }
   int n_coplanar = 0;  // coplanar pairs overwrite the list's front as it is consumed
   for (int p = 0; p < n_pairs; ++p) {
     const int f = merge_pairs_[p][0], s = merge_pairs_[p][1];
-    const int g = topo_[f].neighbor[s];
-    int g_slot = 0;
-    for (int i = 0; i < 3; ++i) g_slot = topo_[g].neighbor[i] == f ? i : g_slot;
+    const int g = topo_[f].neighbor[s] >> 2, g_slot = topo_[f].neighbor[s] & 3;
     const bool coplanar = within_eps(g, topo_[f].vertex[s]) & within_eps(f, topo_[g].vertex[g_slot]);
     merge_pairs_[n_coplanar] = {static_cast<std::uint16_t>(f), static_cast<std::uint16_t>(g)};
     n_coplanar += coplanar;

@@ -70,7 +70,8 @@ class SmallHull3 {
   static constexpr int kMaxAlive = 2 * kMaxPoints;  // a simplicial 3-polytope has 2V - 4 facets
 
   // Vertex i is opposite edge i, which runs vertex[i + 1] -> vertex[i + 2] (indices mod 3);
-  // neighbor[i] is the facet across edge i.
+  // neighbor[i] is the edge across edge i as facet * 4 + slot (the neighbour's edge back), so a
+  // new facet re-points its neighbour without searching the neighbour's three edges.
   struct Topology {
     std::array<std::uint8_t, 3> vertex;
     std::array<std::int32_t, 3> neighbor;  // whole words (16-bit slots measured no faster)
