@@ -379,7 +379,9 @@ bool SmallHull3::initial_simplex(int n, double eps) {
 // The planes of the new facets [base, base + count), all of the form (p, a, b): as
 // make_facet_plane, the same operations in the same order, two facets per SSE2 instruction (the
 // lane past an odd count repeats the last facet and writes the unused slot base + count).
-bool SmallHull3::cone_planes(int base, int count, int p) {
+template <int kCount>
+[[gnu::always_inline]] inline bool SmallHull3::cone_planes(int base, int n, int p) {
+  const int count = kCount > 0 ? kCount : n;
 #if defined(__SSE2__)
   const __m128d x0 = _mm_set1_pd(px_[p]), y0 = _mm_set1_pd(py_[p]), z0 = _mm_set1_pd(pz_[p]);
   const __m128d eps2 = _mm_set1_pd(eps2_), third = _mm_set1_pd(3.0), one = _mm_set1_pd(1.0);
@@ -459,6 +461,49 @@ void SmallHull3::distribute(std::uint64_t points, int base, int count) {
   }
 }
 
+// The cone of add_point: facet base + k is (p, a, b) on horizon edge k = a -> b of its visible
+// facet, so it keeps that facet's orientation; its edge 0 is the horizon edge. kCount is the
+// number of horizon edges when fixed at compile time (0: count).
+template <int kCount>
+[[gnu::always_inline]] inline bool SmallHull3::make_cone(int base, int n_horizon, int p) {
+  const int count = kCount > 0 ? kCount : n_horizon;
+  for (int k = 0; k < count; ++k) {
+    const int v = horizon_facet_[k];
+    const int s = horizon_slot_[k];
+    const Topology& tv = topo_[v];
+    const int a = tv.vertex[kNext[s]], b = tv.vertex[kPrev[s]], across = tv.neighbor[s];
+    const int f = base + k;
+    Topology& tf = topo_[f];
+    tf.vertex = {static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)};
+    tf.neighbor[0] = across;
+    topo_[across >> 2].neighbor[across & 3] = f << 2;  // its edge back is the new facet's edge 0
+    chain_start_[a] = static_cast<std::uint8_t>(k);
+    new_facet(f);
+  }
+  if (!cone_planes<kCount>(base, count, p)) return false;
+
+  // The horizon must be one simple closed chain. Each edge's successor is the edge that starts
+  // where it ends (chain_start_, which may hold an index left from an earlier step: checked), and
+  // the walk from edge 0 must come back to it after exactly count edges and not before. That
+  // also rules out a vertex that starts two edges: only one of them is in chain_start_, so the
+  // walk cannot reach the other (or, when the other is edge 0, cannot come back to it). Facet k's
+  // edge 1 (b -> p) is linked to its successor's edge 2 (p -> b) along the way.
+  bool ok = true;
+  int j = 0;
+  for (int t = 0; t < count; ++t) {
+    const int b = topo_[base + j].vertex[2];
+    const int next = chain_start_[b];
+    const bool valid = next < count;
+    const int safe = valid ? next : 0;
+    ok &= valid & (topo_[base + safe].vertex[1] == b) & ((safe != 0) | (t + 1 == count));
+    topo_[base + j].neighbor[1] = (base + safe) << 2 | 2;
+    topo_[base + safe].neighbor[2] = (base + j) << 2 | 1;
+    j = safe;
+  }
+  if (!ok || j != 0) return false;
+  return true;
+}
+
 // One step: point p, above `start_facet` by more than eps, replaces the facets it sees by a cone.
 bool SmallHull3::add_point(int start_facet, int p) {
   const std::uint32_t step = ++step_;
@@ -490,41 +535,12 @@ bool SmallHull3::add_point(int start_facet, int p) {
 
   // The cone: facet base + k is (p, a, b) on horizon edge k = a -> b of its visible facet, so it
   // keeps that facet's orientation; its edge 0 is the horizon edge.
+  // The usual horizons (3 and 4 edges: one or two visible facets) get unrolled code.
   const int base = used_;
-  for (int k = 0; k < n_horizon; ++k) {
-    const int v = horizon_facet_[k];
-    const int s = horizon_slot_[k];
-    const Topology& tv = topo_[v];
-    const int a = tv.vertex[kNext[s]], b = tv.vertex[kPrev[s]], across = tv.neighbor[s];
-    const int f = base + k;
-    Topology& tf = topo_[f];
-    tf.vertex = {static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)};
-    tf.neighbor[0] = across;
-    topo_[across >> 2].neighbor[across & 3] = f << 2;  // its edge back is the new facet's edge 0
-    chain_start_[a] = static_cast<std::uint8_t>(k);
-    new_facet(f);
-  }
-  if (!cone_planes(base, n_horizon, p)) return false;
-
-  // The horizon must be one simple closed chain. Each edge's successor is the edge that starts
-  // where it ends (chain_start_, which may hold an index left from an earlier step: checked), and
-  // the walk from edge 0 must come back to it after exactly n_horizon edges and not before. That
-  // also rules out a vertex that starts two edges: only one of them is in chain_start_, so the
-  // walk cannot reach the other (or, when the other is edge 0, cannot come back to it). Facet k's
-  // edge 1 (b -> p) is linked to its successor's edge 2 (p -> b) along the way.
-  bool ok = true;
-  int j = 0;
-  for (int t = 0; t < n_horizon; ++t) {
-    const int b = topo_[base + j].vertex[2];
-    const int next = chain_start_[b];
-    const bool valid = next < n_horizon;
-    const int safe = valid ? next : 0;
-    ok &= valid & (topo_[base + safe].vertex[1] == b) & ((safe != 0) | (t + 1 == n_horizon));
-    topo_[base + j].neighbor[1] = (base + safe) << 2 | 2;
-    topo_[base + safe].neighbor[2] = (base + j) << 2 | 1;
-    j = safe;
-  }
-  if (!ok || j != 0) return false;
+  const bool linked = n_horizon == 3   ? make_cone<3>(base, n_horizon, p)
+                      : n_horizon == 4 ? make_cone<4>(base, n_horizon, p)
+                                       : make_cone<0>(base, n_horizon, p);
+  if (!linked) return false;
 
   if (targeting_) {
     // No outside sets while targeting: the targets' checks test every pending point.
@@ -564,7 +580,7 @@ bool SmallHull3::add_point(int start_facet, int p) {
 }
 
 // The live facet nearest the origin (smallest depth; dead facets' depth is +inf). A minimum in
-// one branch-free pass, then the first facet that has it: no coin-flip jumps.
+// one branch-free pass, then the last facet that has it: no coin-flip jumps.
 int SmallHull3::nearest_facet() const {
   double m = std::numeric_limits<double>::infinity();
   int f = 0;
@@ -580,7 +596,8 @@ int SmallHull3::nearest_facet() const {
   m = std::min(_mm_cvtsd_f64(m0), _mm_cvtsd_f64(_mm_unpackhi_pd(m0, m0)));
 #endif
   for (; f < used_; ++f) m = std::min(m, depth_[f]);
-  for (int f = 0; f < used_; ++f)
+  // From the newest facet back: the nearest is usually in the cone just built.
+  for (int f = used_ - 1; f >= 0; --f)
     if (depth_[f] == m) return alive_[f] ? f : -1;
   return -1;
 }

@@ -93,7 +93,10 @@ class SmallHull3 {
   bool greedy_simplex(int n, double eps, const std::array<int, 3>& lo, const std::array<double, 3>& lo_v,
                       const std::array<double, 3>& hi_v, std::array<int, 4>& t) const;
   bool make_facet_plane(int facet);
-  bool cone_planes(int base, int count, int p);
+  template <int kCount>
+  bool cone_planes(int base, int n, int p);
+  template <int kCount>
+  bool make_cone(int base, int n_horizon, int p);
   void new_facet(int facet);
   void assign(int point, int facet, double raw_distance);
   void distribute(std::uint64_t points, int base, int count);

@@ -110,13 +110,24 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
   rays_pivoted += targeted.rays_by_pivots();
   rays_stepped += targeted.rays_by_steps();
   EXPECT_EQ(targeted.merged_facet_count(), -1);
-  std::vector<int> targets = {nearest<D>(targeted)};
-  for (const P<D>& u : rays)
-    if (u.squaredNorm() > 0.0 && !pivoted_rays) targets.push_back(exit_facet<D>(targeted, u));
-  for (int f : targets) {
+  // The nearest facet is final. When several facets are exactly as near (symmetric inputs), the
+  // build certifies one of them: at least one must be final.
+  auto is_final = [&](int f) {
     const P<D> a = facet_normal<D>(targeted, f);
-    for (const P<D>& p : pts) EXPECT_LE(a.dot(p) + targeted.offsets()[f], 2 * eps) << "facet " << f;
-  }
+    for (const P<D>& p : pts)
+      if (!(a.dot(p) + targeted.offsets()[f] <= 2 * eps)) return false;
+    return true;
+  };
+  const double nearest_offset = targeted.offsets()[nearest<D>(targeted)];
+  bool nearest_final = false;
+  for (int f = 0; f < targeted.facet_count(); ++f)
+    nearest_final |= targeted.offsets()[f] == nearest_offset && is_final(f);
+  EXPECT_TRUE(nearest_final);
+  for (const P<D>& u : rays)
+    if (u.squaredNorm() > 0.0 && !pivoted_rays) {
+      const int f = exit_facet<D>(targeted, u);
+      EXPECT_TRUE(is_final(f)) << "exit facet " << f;
+    }
   return true;
 }
 
