@@ -320,11 +320,11 @@ bool SmallHull3::initial_simplex(int n, double eps) {
     for (int i = n; i < n + 8; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
   } else {
     distribute(rest, 0, 4);
-  }
-  for (int f = 0; f < 4; ++f) {
-    furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
-    pending_[n_pending_] = static_cast<std::uint16_t>(f);
-    n_pending_ += outside_[f] != 0;
+    for (int f = 0; f < 4; ++f) {
+      furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
+      pending_[n_pending_] = static_cast<std::uint16_t>(f);
+      n_pending_ += outside_[f] != 0;
+    }
   }
   return true;
 }
@@ -360,6 +360,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   alive_[facet] = 1;
   final_[facet] = 0;
   mark_[facet] = 0;
+  if (targeting_) return;  // no outside sets (rebuild_outside_sets clears them if it falls back)
   outside_[facet] = 0;
   furthest_raw_[facet] = 0.0;
   furthest_[facet] = 0;
