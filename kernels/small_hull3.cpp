@@ -607,7 +607,7 @@ int SmallHull3::nearest_facet() const {
 // the origin is inside: the largest (n . u) / -offset (the plane's scale cancels), which is
 // positive. A dead facet's 1 / -offset is 0, so it scores 0 and the pass needs no test of
 // alive_: two facets per SSE2 instruction, then the first facet with the maximum.
-int SmallHull3::ray_facet(int first, int end, const Eigen::Vector3d& u) const {
+[[gnu::always_inline]] inline int SmallHull3::ray_facet(int first, int end, const Eigen::Vector3d& u) const {
   std::array<double, kMaxFacets> q;
   double m = 0.0;
   int f = first;
