@@ -38,9 +38,10 @@ def main(path):
         fast = r.get("qhull_fast")
         gi = r.get("qhull_graspit")
         lp = r.get("lp_glpk_qw_only")
-        fmt = lambda v: f"{v:,.1f}" if v is not None else "–"
+        # Two decimals below 10 µs, where one would hide the differences that matter.
+        fmt = lambda v: "–" if v is None else f"{v:,.2f}" if v < 10 else f"{v:,.1f}"
         ratio = lambda v, base=ours: f"{v / base:.1f}x" if v is not None and base else "–"
-        print(f"| {case} | {ours:,.1f} | {1e6 / ours:,.0f} | {fmt(counted)} | {fmt(fast)} | `{labels.get(case, '')}` | "
+        print(f"| {case} | {fmt(ours)} | {1e6 / ours:,.0f} | {fmt(counted)} | {fmt(fast)} | `{labels.get(case, '')}` | "
               f"{ratio(fast)} | {ratio(fast, counted)} | {fmt(gi)} | {ratio(gi)} | {fmt(lp)} | {ratio(lp)} |")
 
 if __name__ == "__main__":
