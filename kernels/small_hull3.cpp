@@ -841,7 +841,12 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
       if (apex < 0 && !pivots_tried) {
         // The nearest facet is final: the rays by pivots, each from its exit facet.
         pivots_tried = true;
-        ++priced_build_;  // forgets the pricings of earlier builds
+        // A new number forgets the pricings of earlier builds. The tags hold 40 bits of it: after
+        // 2^40 builds the numbers would repeat, so the tags are cleared and counting restarts.
+        if (++priced_build_ == std::uint64_t{1} << 40) {
+          priced_tag_.fill(0);
+          priced_build_ = 1;
+        }
         for (int k = 0; k < n_rays; ++k) {
           if (!open_ray[k]) continue;
           const int f = ray_target[k];
