@@ -56,6 +56,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
 
+add_subdirectory(io)
 add_subdirectory(kernels)
 add_subdirectory(engine)
 add_subdirectory(jobs)

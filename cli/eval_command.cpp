@@ -13,7 +13,7 @@
 
 #include "cli/option_values.hpp"
 #include "cli/run_cli.hpp"
-#include "engine/atomic_file.hpp"
+#include "io/durable_file.hpp"
 #include "engine/eval_table.hpp"
 #include "engine/grasp_csv.hpp"
 #include "engine/grasp_evaluation.hpp"
@@ -233,13 +233,8 @@ std::vector<EvalRow> evaluate_grasps(const std::vector<GraspRecord>& grasps,
 }
 
 // The table is complete in memory before this is called, so output is all or nothing.
-void emit(const std::string& table, const std::string& destination) {
-  if (destination == "-") {
-    std::cout << table << std::flush;
-    if (!std::cout) throw std::runtime_error("standard output: write failed");
-    return;
-  }
-  write_file_atomically(destination, table);
+void emit(const std::string& table, const OutputTarget& destination) {
+  write_output(destination, table);
 }
 
 // The fingers of the contact columns: those of the first grasp, in its order. Every grasp must
@@ -305,7 +300,8 @@ std::string table_text(const std::vector<EvalRow>& rows, const EvalTableLayout& 
 
 void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_options,
                          const EvalOptions& options, double default_mu,
-                         const std::vector<DisturbanceRequest>& requests) {
+                         const std::vector<DisturbanceRequest>& requests,
+                         const OutputTarget& out) {
   eval_options.frame = torque_frame(args, options);
   ResolvedDisturbances loads = resolve_disturbances(requests, nullptr);
 
@@ -314,12 +310,12 @@ void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_option
   const std::vector<EvalRow> rows = evaluate_grasps(grasps, evaluator);
   EvalTableLayout layout;
   layout.disturbance_labels = std::move(loads.labels);
-  emit(table_text(rows, layout, args.grasps_path), args.out);
+  emit(table_text(rows, layout, args.grasps_path), out);
 }
 
 void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
                       const EvalOptions& options, double mu,
-                      const std::vector<DisturbanceRequest>& requests) {
+                      const std::vector<DisturbanceRequest>& requests, const OutputTarget& out) {
   // Parse the overrides before reading any file (command-line errors first).
   std::optional<Vec3> ref;
   if (given(options.ref)) {
@@ -344,7 +340,7 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
   layout.fingers = finger_layout(grasps, args.markers_path);
   GraspEvaluator evaluator(eval_options, std::move(loads.loads));
   const std::vector<EvalRow> rows = evaluate_marker_grasps(grasps, layout.fingers, evaluator);
-  emit(table_text(rows, layout, args.markers_path), args.out);
+  emit(table_text(rows, layout, args.markers_path), out);
 }
 
 void run_eval(const EvalArguments& args, const EvalOptions& options) {
@@ -356,10 +352,12 @@ void run_eval(const EvalArguments& args, const EvalOptions& options) {
   eval_options.quality.count_facets = !args.no_facet_count;
   const double mu = parse_finite_number(args.mu, "--mu");
   const std::vector<DisturbanceRequest> requests = disturbance_requests(args, markers);
+  // Where the table goes, checked before any input is read (never renamed over a device).
+  const OutputTarget out = resolve_output_target(args.out);
   if (markers)
-    run_eval_markers(args, eval_options, options, mu, requests);
+    run_eval_markers(args, eval_options, options, mu, requests, out);
   else
-    run_eval_grasps_csv(args, eval_options, options, mu, requests);
+    run_eval_grasps_csv(args, eval_options, options, mu, requests, out);
 }
 
 }  // namespace

@@ -9,7 +9,6 @@
 
 #include "cli/option_values.hpp"
 #include "cli/run_cli.hpp"
-#include "jobs/partial_file.hpp"
 #include "jobs/study_runner.hpp"
 #include "jobs/study_spec.hpp"
 
@@ -51,7 +50,7 @@ void run(const RunArguments& args) {
   if (!outcome.completed) {
     throw std::runtime_error("interrupted after " + std::to_string(outcome.samples_written) +
                              " of " + std::to_string(outcome.total_samples) + " samples; " +
-                             PartialFile::partial_path_for(options.out) +
+                             outcome.partial_path +
                              " is kept; continue with: gwsweep run " + shell_word(args.study) +
                              " --out " + shell_word(options.out) + " --row-group-rows " +
                              std::to_string(options.row_group_rows) + " --resume");
@@ -67,7 +66,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("study", args->study, "Study file (TOML)")->required();
   cmd->add_option("--out", args->out,
                   "Output Parquet file (default: the study's name with .parquet, here); written "
-                  "as FILE.partial and renamed when complete");
+                  "as FILE.partial and renamed when complete. A symlink's target is written; a "
+                  "device, FIFO or '-' (standard output) is written straight (no resume)");
   cmd->add_option("--threads", args->threads, "Threads (default: all cores, or OMP_NUM_THREADS)")
       ->check(integer_at_least(1));
   cmd->add_option("--row-group-rows", args->row_group_rows,

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -10,7 +11,8 @@
 
 #include "cli/option_values.hpp"
 #include "cli/run_cli.hpp"
-#include "engine/atomic_file.hpp"
+#include "io/durable_file.hpp"
+#include "io/output_target.hpp"
 #include "jobs/parquet_reader.hpp"
 #include "jobs/summary_stats.hpp"
 #include "jobs/summary_table.hpp"
@@ -88,12 +90,12 @@ bool ends_with(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-void write_table(const std::string& path, const SummaryOutputTable& table,
+void write_table(const OutputTarget& target, const SummaryOutputTable& table,
                  const std::vector<KeyValue>& provenance) {
-  if (ends_with(path, ".parquet")) {
-    write_summary_parquet(path, table, provenance);
+  if (ends_with(target.named, ".parquet")) {
+    write_summary_parquet(target, table, provenance);
   } else {
-    write_file_atomically(path, format_summary_csv(table, provenance));
+    write_output(target, format_summary_csv(table, provenance));
   }
 }
 
@@ -106,13 +108,27 @@ void run_summarize(const SummarizeArguments& args) {
   request.bootstrap.resamples = static_cast<std::size_t>(parse_integer(args.resamples, "--resamples"));
   request.bootstrap.seed = parse_seed(args.seed);
   request.bootstrap.threads = parse_integer(args.threads, "--threads");
-  if (!args.out.empty() && !ends_with(args.out, ".csv") && !ends_with(args.out, ".parquet")) {
-    throw usage_error("--out: '" + args.out + "' must end in .csv or .parquet");
-  }
   try {
     if (!args.compare.empty()) request.compare = parse_compare_spec(args.compare);
   } catch (const SummaryRequestError& e) {
     throw usage_error(e.what());
+  }
+
+  // Where the outputs go, checked before the input is read (never renamed over a device).
+  // A regular file's format is its extension; a stream (device, FIFO, "-") gets CSV.
+  std::optional<OutputTarget> out, compare_out;
+  if (!args.out.empty()) {
+    out = resolve_output_target(args.out);
+    if (out->is_regular() && !ends_with(args.out, ".csv") && !ends_with(args.out, ".parquet")) {
+      throw usage_error("--out: '" + args.out + "' must end in .csv or .parquet");
+    }
+    if (request.compare) {
+      if (!out->is_regular()) {
+        throw usage_error("--out: --compare writes two tables (FILE and its .compare table): "
+                          "give a regular file, not '" + args.out + "'");
+      }
+      compare_out = resolve_output_target(comparison_output_path(args.out));
+    }
   }
 
   ParquetReader reader(args.results_path);  // a foreign file fails here, with the reader's message
@@ -127,11 +143,10 @@ void run_summarize(const SummarizeArguments& args) {
   // Everything is computed: write the files, then print (so a failed write shows no table).
   if (!args.out.empty()) {
     const std::vector<KeyValue> provenance = summary_provenance(summary, args.results_path);
-    write_table(args.out, summary_output_table(summary), provenance);
-    if (summary.compare) {
-      write_table(comparison_output_path(args.out), comparison_output_table(summary), provenance);
-    }
+    write_table(*out, summary_output_table(summary), provenance);
+    if (summary.compare) write_table(*compare_out, comparison_output_table(summary), provenance);
   }
+  if (out && out->kind == OutputKind::standard_output) return;  // the CSV went there instead
   std::cout << format_summary_text(summary, args.results_path) << std::flush;
   if (!std::cout) throw std::runtime_error("standard output: write failed");
 }
@@ -164,7 +179,8 @@ void add_summarize_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out,
                   "Also write the table to FILE.csv or FILE.parquet (with --compare, the "
-                  "comparisons go to FILE.compare.csv / FILE.compare.parquet)")
+                  "comparisons go to FILE.compare.csv / FILE.compare.parquet); a device or FIFO "
+                  "gets CSV, and '-' prints the CSV instead of the text table")
       ->type_name("FILE");
   cmd->add_option("--compare", args->compare,
                   "Difference of means B - A between the rows where COL is A and where it is B "

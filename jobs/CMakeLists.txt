@@ -12,7 +12,7 @@ if(GWSWEEP_JOBS_SOURCES)
   target_compile_definitions(gwsweep_jobs PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")
   # OpenMP stays private to jobs/: the parallel loops are the study runner (over samples) and the
   # bootstrap (over resamples); everything else is sequential.
-  target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine
+  target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine gwsweep_io
     PRIVATE OpenMP::OpenMP_CXX zstd::libzstd_shared tomlplusplus::tomlplusplus)
 else()
   add_library(gwsweep_jobs INTERFACE)

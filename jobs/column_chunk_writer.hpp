@@ -9,7 +9,7 @@
 
 #include "jobs/page_compressor.hpp"
 #include "jobs/parquet_metadata.hpp"
-#include "jobs/partial_file.hpp"
+#include "io/durable_file.hpp"
 #include "jobs/row_batch.hpp"
 
 namespace gwsweep {

@@ -47,8 +47,14 @@ void ParquetWriter::require_open(const char* operation) const {
 
 void ParquetWriter::open(const std::string& path, ParquetSchema schema,
                          ParquetWriterOptions options, std::vector<KeyValue> key_value_metadata) {
+  open(OutputTarget{OutputKind::regular_file, path, path}, std::move(schema), options,
+       std::move(key_value_metadata));
+}
+
+void ParquetWriter::open(const OutputTarget& target, ParquetSchema schema,
+                         ParquetWriterOptions options, std::vector<KeyValue> key_value_metadata) {
   if (file_.is_open()) throw std::logic_error("parquet writer: open() while already open");
-  start(path, std::move(schema), options, std::move(key_value_metadata), nullptr);
+  start(target, std::move(schema), options, std::move(key_value_metadata), nullptr);
 }
 
 void ParquetWriter::resume(const std::string& path, ParquetSchema schema,
@@ -63,14 +69,15 @@ void ParquetWriter::resume(const std::string& path, ParquetSchema schema,
                                   std::to_string(schema.size()));
     }
   }
-  start(path, std::move(schema), options, std::move(key_value_metadata), &checkpoint_bytes);
+  start(OutputTarget{OutputKind::regular_file, path, path}, std::move(schema), options,
+        std::move(key_value_metadata), &checkpoint_bytes);
   row_groups_ = std::move(row_groups);
   for (const parquet_format::RowGroupMetaData& group : row_groups_) {
     rows_flushed_ += static_cast<std::uint64_t>(group.num_rows);
   }
 }
 
-void ParquetWriter::start(const std::string& path, ParquetSchema schema,
+void ParquetWriter::start(const OutputTarget& target, ParquetSchema schema,
                           ParquetWriterOptions options, std::vector<KeyValue> key_value_metadata,
                           const std::uint64_t* checkpoint_bytes) {
   validate_schema(schema);
@@ -86,7 +93,8 @@ void ParquetWriter::start(const std::string& path, ParquetSchema schema,
   }
 
   // Everything that can fail on input is checked; now create the file and the column state.
-  PartialFile file = checkpoint_bytes ? PartialFile(path, *checkpoint_bytes) : PartialFile(path);
+  PartialFile file =
+      checkpoint_bytes ? PartialFile(target.path, *checkpoint_bytes) : PartialFile(target);
   if (!checkpoint_bytes) {
     file.write(std::string_view(parquet_format::kMagic, parquet_format::kMagicSize));
   }
@@ -173,6 +181,8 @@ void ParquetWriter::checkpoint() {
 }
 
 void ParquetWriter::suspend() {
+  require_open("suspend()");
+  if (file_.is_stream()) throw std::logic_error("parquet writer: suspend() on a stream");
   checkpoint();
   file_.release();
   columns_.clear();

@@ -28,8 +28,8 @@
 #include "jobs/column_chunk_writer.hpp"
 #include "jobs/page_compressor.hpp"
 #include "jobs/parquet_metadata.hpp"
+#include "io/durable_file.hpp"
 #include "jobs/parquet_schema.hpp"
-#include "jobs/partial_file.hpp"
 #include "jobs/row_batch.hpp"
 
 namespace gwsweep {
@@ -68,6 +68,11 @@ class ParquetWriter {
   /// or a key that appears twice; std::runtime_error if the partial file cannot be created;
   /// std::logic_error if the writer is already open.
   void open(const std::string& path, ParquetSchema schema, ParquetWriterOptions options = {},
+            std::vector<KeyValue> key_value_metadata = {});
+  /// The same for a classified output (resolve_output_target): a regular file as above; a
+  /// stream (device, FIFO, standard output) is written straight, and can be neither
+  /// checkpointed for a resume nor suspended.
+  void open(const OutputTarget& target, ParquetSchema schema, ParquetWriterOptions options = {},
             std::vector<KeyValue> key_value_metadata = {});
 
   /// Appends the rows of `batch` (see RowBatch for the types); writes a row group to the
@@ -110,6 +115,8 @@ class ParquetWriter {
   void close();
 
   bool is_open() const { return file_.is_open(); }
+  /// True when writing straight to a stream (no partial file, no resume).
+  bool is_stream() const { return file_.is_stream(); }
   /// Rows appended so far (written or buffered).
   std::uint64_t num_rows() const { return rows_flushed_ + rows_buffered_; }
   /// Row groups written to the partial file so far.
@@ -123,7 +130,7 @@ class ParquetWriter {
   void append_validated(const RowBatch& batch);
   void flush_row_group();
   void finish_file();
-  void start(const std::string& path, ParquetSchema schema, ParquetWriterOptions options,
+  void start(const OutputTarget& target, ParquetSchema schema, ParquetWriterOptions options,
              std::vector<KeyValue> key_value_metadata, const std::uint64_t* checkpoint_bytes);
   parquet_format::FileMetaData file_metadata() const;
   void abandon() noexcept;  // after a write error: remove the partial file, close the writer

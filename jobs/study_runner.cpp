@@ -15,8 +15,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/atomic_file.hpp"
 #include "engine/grasp_evaluation.hpp"
+#include "io/durable_file.hpp"
+#include "io/output_target.hpp"
 #include "jobs/parquet_metadata_decoder.hpp"
 #include "jobs/parquet_writer.hpp"
 #include "jobs/study_sample.hpp"
@@ -140,7 +141,16 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   if (options.out.empty()) throw std::invalid_argument("no output path");
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   const std::uint64_t total = spec.total_samples();
-  const std::string checkpoint_path = checkpoint_path_for(options.out);
+  // Before any work: where the file goes, and whether it can be created there.
+  const OutputTarget target = resolve_output_target(options.out);
+  // A stream (device, FIFO, standard output) is written straight: no partial file, no
+  // checkpoints, no resume.
+  const bool streamed = !target.is_regular();
+  if (streamed && options.resume) {
+    throw std::runtime_error(options.out +
+                             ": --resume needs a regular output file (a stream cannot be resumed)");
+  }
+  const std::string checkpoint_path = streamed ? std::string() : checkpoint_path_for(target.path);
 
   ParquetSchema schema = study_schema(spec);
   std::vector<KeyValue> metadata = study_key_value_metadata(spec);
@@ -150,6 +160,7 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   ParquetWriter writer;
   RunOutcome outcome;
   outcome.total_samples = total;
+  if (!streamed) outcome.partial_path = PartialFile::partial_path_for(target.path);
   if (options.resume) {
     const Checkpoint c = read_checkpoint(checkpoint_path);
     parquet_format::DecodedFileMetaData decoded;
@@ -176,16 +187,15 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
       }
     }
     if (!differs.empty()) {
-      throw std::runtime_error(PartialFile::partial_path_for(options.out) +
-                               ": was written by a different study (it differs in " + differs +
+      throw std::runtime_error(outcome.partial_path + ": was written by a different study (it differs in " + differs +
                                "); run without --resume to start over");
     }
-    writer.resume(options.out, schema, writer_options, metadata, std::move(decoded.row_groups),
+    writer.resume(target.path, schema, writer_options, metadata, std::move(decoded.row_groups),
                   c.partial_bytes);
     outcome.resumed_from = writer.num_rows();
   } else {
-    writer.open(options.out, schema, writer_options, metadata);
-    std::filesystem::remove(checkpoint_path);
+    writer.open(target, schema, writer_options, metadata);
+    if (!streamed) std::filesystem::remove(checkpoint_path);
   }
 
   StopSignals signals(options.handle_signals);
@@ -211,6 +221,7 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     writer.append(batch);
     progress.update(end);
     if (end % options.row_group_rows != 0 || end == total) return false;
+    if (streamed) return g_stop_requested.load();
     writer.checkpoint();
     write_checkpoint(checkpoint_path, {writer.checkpoint_bytes(), options.row_group_rows,
                                        writer.checkpoint_footer()});
@@ -255,6 +266,11 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
       }
     }
     if (write_error) std::rethrow_exception(write_error);
+    if (stop && streamed) {
+      throw std::runtime_error(target.named + ": interrupted after " +
+                               std::to_string(pending->end) + " of " + std::to_string(total) +
+                               " samples; what was written there is an incomplete file");
+    }
     if (stop) {
       // Stopped at a checkpoint: the chunk computed meanwhile is dropped (resume recomputes it).
       const std::uint64_t written = pending->end;
@@ -269,7 +285,7 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     buffer ^= 1;
   }
   writer.close();
-  std::filesystem::remove(checkpoint_path);
+  if (!streamed) std::filesystem::remove(checkpoint_path);
   progress.update(next, true);
   outcome.completed = true;
   outcome.samples_written = next;

@@ -34,7 +34,10 @@ namespace gwsweep {
 inline constexpr std::uint64_t kChunkSamples = 4096;
 
 struct RunOptions {
-  std::string out;                       ///< the final Parquet path
+  /// The final Parquet path: a regular file (or a symlink to one, whose target is written), or a
+  /// stream (character device, FIFO, "-" for standard output) written straight, which can be
+  /// neither checkpointed nor resumed. Checked before any sample is computed.
+  std::string out;
   int threads = 0;                       ///< <= 0: OpenMP's default (all cores, or OMP_NUM_THREADS)
   bool resume = false;                   ///< continue "<out>.partial" from its checkpoint file
   bool progress = false;                 ///< a progress line on stderr (the CLI sets it for a tty)
@@ -47,6 +50,7 @@ struct RunOutcome {
   std::uint64_t samples_written = 0;  ///< rows in the file (or in its complete row groups)
   std::uint64_t total_samples = 0;
   std::uint64_t resumed_from = 0;  ///< rows already there when resuming
+  std::string partial_path;        ///< the partial file kept when not completed ("" for a stream)
 };
 
 /// The checkpoint file that goes with the output `out`.

@@ -359,10 +359,10 @@ std::string format_summary_csv(const SummaryOutputTable& table,
   return out.str();
 }
 
-void write_summary_parquet(const std::string& path, const SummaryOutputTable& table,
+void write_summary_parquet(const OutputTarget& target, const SummaryOutputTable& table,
                            const std::vector<KeyValue>& provenance) {
   ParquetWriter writer;
-  writer.open(path, table.columns, ParquetWriterOptions{}, provenance);
+  writer.open(target, table.columns, ParquetWriterOptions{}, provenance);
   RowBatch batch = RowBatch::for_schema(table.columns);
   for (const auto& row : table.rows)
     for (std::size_t c = 0; c < row.size(); ++c)

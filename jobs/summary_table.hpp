@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "io/output_target.hpp"
 #include "jobs/parquet_schema.hpp"
 #include "jobs/summary_stats.hpp"
 
@@ -46,10 +47,10 @@ std::string format_summary_text(const Summary& summary, const std::string& sourc
 std::string format_summary_csv(const SummaryOutputTable& table,
                                const std::vector<KeyValue>& provenance);
 
-/// Writes `table` as a Parquet file at `path` (atomically: see ParquetWriter), with
-/// `provenance` as key-value metadata. Throws std::runtime_error on I/O errors and
-/// std::invalid_argument if a group column's name clashes with a statistics column.
-void write_summary_parquet(const std::string& path, const SummaryOutputTable& table,
+/// Writes `table` as a Parquet file to `target` (a regular file atomically, a stream straight:
+/// see ParquetWriter), with `provenance` as key-value metadata. Throws std::runtime_error on I/O
+/// errors and std::invalid_argument if a group column's name clashes with a statistics column.
+void write_summary_parquet(const OutputTarget& target, const SummaryOutputTable& table,
                            const std::vector<KeyValue>& provenance);
 
 /// Where the comparison table goes when the summary goes to `path`: "x.csv" -> "x.compare.csv".

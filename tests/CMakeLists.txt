@@ -17,6 +17,7 @@ function(gwsweep_add_test_dir dir)
   endforeach()
 endfunction()
 
+gwsweep_add_test_dir(io gwsweep_io)
 gwsweep_add_test_dir(kernels gwsweep_kernels)
 gwsweep_add_test_dir(engine gwsweep_engine)
 gwsweep_add_test_dir(cli gwsweep_engine)

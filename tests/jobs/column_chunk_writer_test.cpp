@@ -54,7 +54,7 @@ Chunk write_chunk(const ColumnSpec& column, const ColumnValues& values, std::siz
   EXPECT_EQ(writer->num_values(), static_cast<std::int64_t>(n));
   Chunk chunk;
   {
-    PartialFile file(path.string());
+    PartialFile file(regular_file_target(path.string()));
     file.write("PAR1");
     chunk.meta = writer->finish(file);
     EXPECT_EQ(writer->num_values(), 0);  // ready for the next row group

@@ -22,7 +22,7 @@
 #include "duckdb_reader.hpp"
 #include "engine/grasp_evaluation.hpp"
 #include "jobs/parquet_reader.hpp"
-#include "jobs/partial_file.hpp"
+#include "io/durable_file.hpp"
 #include "jobs/study_sample.hpp"
 #include "jobs/study_schema.hpp"
 #include "jobs/study_spec.hpp"
