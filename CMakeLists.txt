@@ -52,21 +52,45 @@ if(GWSWEEP_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Each module (a top-level folder) exposes only its own headers: its target's include directory
+# is a folder in the build tree holding one link, <module> -> the module's source folder, so
+# `#include "parquet/parquet_writer.hpp"` compiles only in targets that link gwsweep_parquet, and
+# an include against the layering (kernels/ including engine/, say) fails the build.
+function(gwsweep_expose_headers target module)
+  set(dir ${PROJECT_BINARY_DIR}/include/${module})
+  file(MAKE_DIRECTORY ${dir})
+  if(NOT EXISTS ${dir}/${module})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${dir}/${module} SYMBOLIC)
+  endif()
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE ${dir})
+  elseif(type STREQUAL "EXECUTABLE")
+    target_include_directories(${target} PRIVATE ${dir})
+  else()
+    target_include_directories(${target} PUBLIC ${dir})
+  endif()
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
 
-add_subdirectory(io)
-add_subdirectory(kernels)
-add_subdirectory(engine)
-add_subdirectory(jobs)
-add_subdirectory(cli)
+# The layers, bottom up (docs/architecture.md): each links only what is listed before it.
+add_subdirectory(io)        # durable output files
+add_subdirectory(kernels)   # hulls and metrics: no I/O
+add_subdirectory(engine)    # objects, markers, grasp evaluation, input formats
+add_subdirectory(table)     # in-memory column tables and their schema
+add_subdirectory(parquet)   # the Parquet file format
+add_subdirectory(stats)     # bootstrap and summaries
+add_subdirectory(jobs)      # studies and the parallel runner
+add_subdirectory(cli)       # the gwsweep program
 
 if(GWSWEEP_BUILD_TESTS OR GWSWEEP_BUILD_BENCH)
   find_package(Qhull REQUIRED)
   find_library(GLPK_LIBRARY glpk REQUIRED)
   find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
-  add_subdirectory(tests/oracles)
+  add_subdirectory(testing)
 endif()
 if(GWSWEEP_BUILD_TESTS)
   enable_testing()

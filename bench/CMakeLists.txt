@@ -4,14 +4,14 @@
 file(GLOB GWSWEEP_BENCH_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER GWSWEEP_BENCH_SUPPORT EXCLUDE REGEX "_bench\\.cpp$")
 add_library(gwsweep_bench_support STATIC ${GWSWEEP_BENCH_SUPPORT})
-target_include_directories(gwsweep_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
+gwsweep_expose_headers(gwsweep_bench_support bench)
 target_link_libraries(gwsweep_bench_support PUBLIC gwsweep_kernels PRIVATE Qhull::qhull_r)
 
 file(GLOB GWSWEEP_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${GWSWEEP_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gwsweep_bench_support gwsweep_oracles gwsweep_jobs gwsweep_engine
+  target_link_libraries(${name} PRIVATE gwsweep_bench_support gwsweep_oracles gwsweep_jobs gwsweep_stats gwsweep_engine
     benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE GWSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(GWSWEEP_BUILD_TESTS)

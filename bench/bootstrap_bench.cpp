@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "jobs/bootstrap.hpp"
+#include "stats/bootstrap.hpp"
 
 namespace {
 

@@ -18,8 +18,8 @@
 #include "bench/qhull_baseline.hpp"
 #include "bench/ring_disturbances.hpp"
 #include "kernels/grasp_quality.hpp"
-#include "tests/oracles/lp_oracle.hpp"
-#include "tests/oracles/random_grasps.hpp"
+#include "testing/oracles/lp_oracle.hpp"
+#include "testing/oracles/random_grasps.hpp"
 
 namespace gwsweep::bench {
 namespace {

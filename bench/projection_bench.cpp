@@ -16,12 +16,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include "engine/closest_point_triangle.hpp"
-#include "engine/grasp_evaluation.hpp"
-#include "engine/graspable_surface.hpp"
-#include "engine/marker_grasps.hpp"
-#include "engine/mass_disturbances.hpp"
-#include "engine/object_loader.hpp"
+#include "engine/geometry/closest_point_triangle.hpp"
+#include "engine/evaluation/grasp_evaluation.hpp"
+#include "engine/geometry/graspable_surface.hpp"
+#include "engine/evaluation/marker_grasps.hpp"
+#include "engine/evaluation/mass_disturbances.hpp"
+#include "engine/formats/object_loader.hpp"
 
 namespace gwsweep::bench {
 namespace {

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "jobs/parquet_writer.hpp"
+#include "parquet/parquet_writer.hpp"
 #include "jobs/study_runner.hpp"
 #include "jobs/study_sample.hpp"
 #include "jobs/study_schema.hpp"
@@ -105,7 +105,7 @@ void draw(benchmark::State& state, const std::string& space) {
 void write(benchmark::State& state, const std::string& space) {
   const StudySpec spec = make_spec(space);
   const std::vector<SampleRecord> records = computed_samples(spec);
-  const ParquetSchema schema = study_schema(spec);
+  const TableSchema schema = study_schema(spec);
   const std::string path = out_path("write_" + space);
   for (auto _ : state) {
     ParquetWriter writer;

@@ -1,6 +1,8 @@
-# The gwsweep command-line program.
+# The gwsweep command-line program: one file per subcommand.
 file(GLOB GWSWEEP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(gwsweep ${GWSWEEP_CLI_SOURCES})
-target_link_libraries(gwsweep PRIVATE gwsweep_engine gwsweep_io gwsweep_jobs CLI11::CLI11)
+gwsweep_expose_headers(gwsweep cli)
+target_link_libraries(gwsweep PRIVATE gwsweep_engine gwsweep_io gwsweep_parquet gwsweep_stats
+  gwsweep_jobs CLI11::CLI11)
 # `gwsweep --version` prints the project version.
 target_compile_definitions(gwsweep PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")

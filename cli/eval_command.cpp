@@ -14,13 +14,13 @@
 #include "cli/option_values.hpp"
 #include "cli/run_cli.hpp"
 #include "io/durable_file.hpp"
-#include "engine/eval_table.hpp"
-#include "engine/grasp_csv.hpp"
-#include "engine/grasp_evaluation.hpp"
-#include "engine/input_error.hpp"
-#include "engine/marker_grasps.hpp"
-#include "engine/mass_disturbances.hpp"
-#include "engine/object_loader.hpp"
+#include "engine/formats/eval_table.hpp"
+#include "engine/formats/grasp_csv.hpp"
+#include "engine/evaluation/grasp_evaluation.hpp"
+#include "engine/formats/input_error.hpp"
+#include "engine/evaluation/marker_grasps.hpp"
+#include "engine/evaluation/mass_disturbances.hpp"
+#include "engine/formats/object_loader.hpp"
 
 namespace gwsweep::cli {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // `gwsweep eval GRASPS.csv --torque-scale RHO [options]`: force closure, Q_eps and Q_w of every
-// grasp in a grasps CSV (engine/grasp_csv.hpp), written as the eval table (engine/eval_table.hpp).
+// grasp in a grasps CSV (engine/formats/grasp_csv.hpp), written as the eval table (engine/formats/eval_table.hpp).
 // `gwsweep eval --object OBJECT.toml --markers MARKERS.csv [options]`: the same for the grasps made
-// by projecting recorded markers (engine/marker_csv.hpp) onto the object's surface
-// (engine/object_loader.hpp), in the object's torque frame; `--disturbance` may then also name the
+// by projecting recorded markers (engine/formats/marker_csv.hpp) onto the object's surface
+// (engine/formats/object_loader.hpp), in the object's torque frame; `--disturbance` may then also name the
 // object's disturbance sets (or `all`), and the table adds per finger the projected contact point,
 // inward normal and marker distance. docs/objects-and-markers.md is the user guide.
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/input_error.hpp"
-#include "engine/text_fields.hpp"
+#include "engine/formats/input_error.hpp"
+#include "engine/formats/text_fields.hpp"
 #include "kernels/wrench.hpp"
 
 namespace gwsweep::cli {

@@ -13,9 +13,9 @@
 #include "cli/run_cli.hpp"
 #include "io/durable_file.hpp"
 #include "io/output_target.hpp"
-#include "jobs/parquet_reader.hpp"
-#include "jobs/summary_stats.hpp"
-#include "jobs/summary_table.hpp"
+#include "parquet/parquet_reader.hpp"
+#include "stats/summary_stats.hpp"
+#include "stats/summary_table.hpp"
 
 namespace gwsweep::cli {
 namespace {

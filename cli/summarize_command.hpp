@@ -2,8 +2,8 @@
 // `gwsweep summarize RESULTS.parquet [--by COL,...] [--metrics M,...] [--ci 0.95]
 // [--resamples 10000] [--seed S] [--out FILE.csv|FILE.parquet] [--compare COL=A,B] [--threads N]`:
 // per-group statistics of a result file's Q metrics with bootstrap confidence intervals
-// (jobs/summary_stats.hpp), printed as a table and optionally written to a file
-// (jobs/summary_table.hpp). docs/summarize.md is the user's guide.
+// (stats/summary_stats.hpp), printed as a table and optionally written to a file
+// (stats/summary_table.hpp). docs/summarize.md is the user's guide.
 
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,4 @@
 # gwsweep_io: output files written all or nothing (atomic replace, growing partial files) and
 # the classification of `--out` targets. POSIX only; no other dependency.
 add_library(gwsweep_io STATIC durable_file.cpp output_target.cpp)
-target_include_directories(gwsweep_io PUBLIC ${PROJECT_SOURCE_DIR})
+gwsweep_expose_headers(gwsweep_io io)

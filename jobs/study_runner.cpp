@@ -15,11 +15,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/grasp_evaluation.hpp"
+#include "engine/evaluation/grasp_evaluation.hpp"
 #include "io/durable_file.hpp"
 #include "io/output_target.hpp"
-#include "jobs/parquet_metadata_decoder.hpp"
-#include "jobs/parquet_writer.hpp"
+#include "parquet/parquet_metadata_decoder.hpp"
+#include "parquet/parquet_writer.hpp"
 #include "jobs/study_sample.hpp"
 #include "jobs/study_schema.hpp"
 
@@ -152,7 +152,7 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   }
   const std::string checkpoint_path = streamed ? std::string() : checkpoint_path_for(target.path);
 
-  ParquetSchema schema = study_schema(spec);
+  TableSchema schema = study_schema(spec);
   std::vector<KeyValue> metadata = study_key_value_metadata(spec);
   ParquetWriterOptions writer_options;
   writer_options.row_group_rows = options.row_group_rows;

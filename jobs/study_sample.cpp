@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "engine/mass_disturbances.hpp"
+#include "engine/evaluation/mass_disturbances.hpp"
 #include "jobs/sampler.hpp"
 
 namespace gwsweep {

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/grasp_evaluation.hpp"
+#include "engine/evaluation/grasp_evaluation.hpp"
 #include "jobs/study_spec.hpp"
 
 namespace gwsweep {

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "jobs/parquet_writer.hpp"
+#include "parquet/parquet_writer.hpp"
 
 // The project version, set by jobs/CMakeLists.txt.
 #ifndef GWSWEEP_VERSION
@@ -11,8 +11,8 @@
 
 namespace gwsweep {
 
-ParquetSchema study_schema(const StudySpec& spec) {
-  ParquetSchema s;
+TableSchema study_schema(const StudySpec& spec) {
+  TableSchema s;
   s.push_back(int64_column("sample", "", "sample index: grid_point * samples_per_point + k"));
   s.push_back(int32_column("grid_point", "", "index of the sweep grid point (first axis slowest)"));
   for (const SweepAxis& axis : spec.sweep) {

@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "jobs/parquet_schema.hpp"
-#include "jobs/row_batch.hpp"
+#include "table/table_schema.hpp"
+#include "table/row_batch.hpp"
 #include "jobs/study_sample.hpp"
 #include "jobs/study_spec.hpp"
 
 namespace gwsweep {
 
 /// The result schema of `spec`.
-ParquetSchema study_schema(const StudySpec& spec);
+TableSchema study_schema(const StudySpec& spec);
 
 /// Appends `record` as one row to `batch` (made by RowBatch::for_schema(study_schema(spec))).
 void append_sample_row(const StudySpec& spec, const SampleRecord& record, RowBatch& batch);

@@ -6,11 +6,11 @@
 #include <limits>
 #include <sstream>
 
-#include "engine/input_error.hpp"
-#include "engine/mass_disturbances.hpp"
-#include "engine/object_loader.hpp"
-#include "engine/disturbance_toml.hpp"
-#include "engine/toml_fields.hpp"
+#include "engine/formats/input_error.hpp"
+#include "engine/evaluation/mass_disturbances.hpp"
+#include "engine/formats/object_loader.hpp"
+#include "engine/formats/disturbance_toml.hpp"
+#include "engine/formats/toml_fields.hpp"
 
 namespace gwsweep {
 namespace {

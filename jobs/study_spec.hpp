@@ -40,8 +40,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/grasp_evaluation.hpp"
-#include "engine/object_spec.hpp"
+#include "engine/evaluation/grasp_evaluation.hpp"
+#include "engine/formats/object_spec.hpp"
 
 namespace gwsweep {
 
@@ -123,7 +123,7 @@ struct GridPoint {
 GridPoint grid_point(const StudySpec& spec, std::uint64_t index);
 
 /// Loads and validates a study file, and the object file it names. Throws InputError
-/// (engine/input_error.hpp), one line `FILE:LINE: field 'KEY': problem`, on an unreadable or
+/// (engine/formats/input_error.hpp), one line `FILE:LINE: field 'KEY': problem`, on an unreadable or
 /// malformed file, an unknown or missing key, a wrong type or value, bad distribution parameters,
 /// an unknown disturbance name or site, a duplicate finger or disturbance name, or marker noise
 /// with fixed contacts; errors in the object file name the object file.

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "kernels/contracts.hpp"
 #include "kernels/hull_metrics.hpp"
 #include "kernels/quickhull.hpp"
 #include "kernels/tolerances.hpp"
@@ -59,11 +60,19 @@ QualityWorkspace& QualityWorkspace::operator=(QualityWorkspace&&) noexcept = def
 
 namespace {
 
-// Absolute hull tolerance for a point set (tol::kRelative times its largest norm).
+// Absolute hull tolerance for a point set (tol::kRelative times its largest norm). When `finite`
+// is given it says whether every coordinate is finite: the same pass sums the squared norms, and
+// a NaN or infinity anywhere (which std::max would silently skip) makes the sum non-finite.
 template <int K>
-double hull_eps(std::span<const PointK<K>> points) {
+double hull_eps(std::span<const PointK<K>> points, bool* finite = nullptr) {
   double scale2 = 0.0;
-  for (const auto& p : points) scale2 = std::max(scale2, p.squaredNorm());
+  double sum2 = 0.0;
+  for (const auto& p : points) {
+    const double n2 = p.squaredNorm();
+    scale2 = std::max(scale2, n2);
+    sum2 += n2;
+  }
+  if (finite) *finite = std::isfinite(sum2);
   return tol::kRelative * std::max(std::sqrt(scale2), tol::kMinScale);
 }
 
@@ -160,8 +169,15 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
                               std::span<const PointK<D>> directions, std::span<double> q_w, bool count_facets,
                               bool whole_hull) {
   auto& s = ws.scratch<D>();
-  double eps = hull_eps<D>(points);
+  bool finite = true;
+  double eps = hull_eps<D>(points, &finite);
   QualityResult r;
+  if (!finite) {
+    // NaN compares false everywhere: a hull built on it would silently drop the point.
+    r.status = QualityStatus::non_finite_input;
+    std::fill(q_w.begin(), q_w.end(), std::numeric_limits<double>::infinity());
+    return r;
+  }
   auto build = [&] {
     return whole_hull ? s.hull.build(points, eps) : s.hull.build_for_metrics(points, eps, directions);
   };
@@ -267,6 +283,7 @@ void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, b
 QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const Wrench> disturbances,
                                const Space& space, QualityWorkspace& workspace, std::span<double> q_w,
                                const QualityOptions& options) {
+  GWSWEEP_EXPECTS(q_w.size() == disturbances.size());
   QualityWorkspace::Impl& ws = workspace.impl();
 
   if (space.kind == SpaceKind::projection) {

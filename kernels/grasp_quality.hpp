@@ -28,7 +28,10 @@ struct Space {
 /// How the hull build went. numerical_failure means rounding broke the hull's topology even after
 /// a retry with a 100x thicker tolerance (never seen in the tests), or the grasp has more than 2^30
 /// wrenches; the metrics are then reported as for a hull that is not full-dimensional.
-enum class QualityStatus { ok, not_full_dimensional, no_wrenches, numerical_failure };
+/// non_finite_input: a wrench has a NaN or infinite coordinate (or the sum of the wrenches'
+/// squared norms overflows, |w| beyond about 1e150): no hull is built, force_closure is false,
+/// q_eps and q_eps_signed are 0, n_facets 0, and every Q_w is +inf (nothing is certified).
+enum class QualityStatus { ok, not_full_dimensional, no_wrenches, numerical_failure, non_finite_input };
 
 /// What the metrics say about one grasp. See SEMANTICS.md section 4 and README "Conventions".
 struct QualityResult {

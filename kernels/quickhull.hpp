@@ -58,7 +58,7 @@ class ConvexHull {
 
   /// Builds the hull of `points` with thickness tolerance `eps` (> 0, absolute). The points must
   /// be finite and must outlive the hull's use (facet vertices refer to them).
-  HullStatus build(std::span<const Point> points, double eps);
+  [[nodiscard]] HullStatus build(std::span<const Point> points, double eps);
 
   /// Builds as much of the hull as the metrics need: Q_eps (the facet nearest the origin) and
   /// the exit facets of the rays from the origin along `rays` (zero rays are ignored). When the
@@ -75,7 +75,8 @@ class ConvexHull {
   /// exit facets: read Q_w from ray_exit_ratio(). Otherwise (the origin not strictly inside, a
   /// ray with a non-finite coordinate, more than kMaxTargetedPoints points, or in 3-D more than
   /// SmallHull3::kMaxRays rays for a SmallHull3 build) the full hull is built, as by build().
-  HullStatus build_for_metrics(std::span<const Point> points, double eps, std::span<const Point> rays);
+  [[nodiscard]] HullStatus build_for_metrics(std::span<const Point> points, double eps,
+                                             std::span<const Point> rays);
   /// False when the last build stopped early (build_for_metrics): merged_facet_count() is then -1.
   bool complete() const { return !partial_; }
   /// After a build_for_metrics that stopped early (complete() false), the metrics as the target

@@ -936,6 +936,7 @@ void SmallHull3::pack() const {
 // listed once each and both tests run on every pair, appending without a jump (whether a pair is
 // listed, and whether it is coplanar, are coin flips).
 int SmallHull3::merged_facet_count() {
+  if (!complete()) return -1;  // a partial build has no whole hull to count (as ConvexHull)
   int n_pairs = 0;
   for (int k = 0; k < n_packed_; ++k) {
     const int f = packed_slot_[k];

@@ -36,11 +36,12 @@ class SmallHull3 {
 
   /// Builds the hull of `points` (at most kMaxPoints, finite) with thickness tolerance eps.
   /// Returns false when it declines; the caller must then use the general build.
-  bool build(std::span<const Eigen::Vector3d> points, double eps);
+  [[nodiscard]] bool build(std::span<const Eigen::Vector3d> points, double eps);
   /// The same, built only as far as Q_eps and the rays along `rays` need when the origin is
   /// strictly inside (ConvexHull::build_for_metrics has the rules); complete() says whether it
   /// stopped early.
-  bool build_for_metrics(std::span<const Eigen::Vector3d> points, double eps, std::span<const Eigen::Vector3d> rays);
+  [[nodiscard]] bool build_for_metrics(std::span<const Eigen::Vector3d> points, double eps,
+                                       std::span<const Eigen::Vector3d> rays);
   bool complete() const { return complete_; }
   /// After a build_for_metrics that stopped early: min over facets of -offset, and for ray k
   /// |u_k| / (its exit distance) (0 for a zero ray), read off the target facets.
@@ -63,7 +64,8 @@ class SmallHull3 {
   const double* normal(int coord) const { ensure_packed(); return packed_normal_[coord].data(); }
   const double* offsets() const { ensure_packed(); return packed_offset_.data(); }
   const std::array<int, 3>& facet_vertices(int f) const { ensure_packed(); return packed_vertices_[f]; }
-  /// Facets after merging adjacent coplanar simplices (within eps), as ConvexHull counts them.
+  /// Facets after merging adjacent coplanar simplices (within eps), as ConvexHull counts them;
+  /// -1 after a build_for_metrics that stopped early (complete() false), as ConvexHull.
   int merged_facet_count();
 
  private:

@@ -7,8 +7,8 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 gwsweep=build/cli/gwsweep
 out="${GWSWEEP_DEMO_OUT:-build/tripod.parquet}"
-echo "== gwsweep run jobs/examples/reference_tripod_study.toml --out $out"
-"$gwsweep" run jobs/examples/reference_tripod_study.toml --out "$out"
+echo "== gwsweep run examples/studies/reference_tripod_study.toml --out $out"
+"$gwsweep" run examples/studies/reference_tripod_study.toml --out "$out"
 echo "== gwsweep summarize $out --by grid_mu --metrics q_eps,q_w_D1,q_w_D4"
 "$gwsweep" summarize "$out" --by grid_mu --metrics q_eps,q_w_D1,q_w_D4
 echo "== gwsweep eval examples/grasps/tripod_sphere.csv (a 200 g weight, a 50 N*mm twist)"

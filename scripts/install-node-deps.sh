@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Node.js packages the tests use: DuckDB (@duckdb/node-api), an independent Parquet
-# reader that tests/jobs checks our writer against. Versions are pinned by package-lock.json.
+# reader that tests/ check our writer against. Versions are pinned by package-lock.json.
 # Idempotent: does nothing when node_modules already matches the lock file.
 set -euo pipefail
-dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/jobs/duckdb_reader"
+dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/support/duckdb_reader"
 stamp="$dir/node_modules/.package-lock.json"
 if ! command -v npm >/dev/null; then
   echo "install-node-deps: npm not found; installing Debian's nodejs and npm"

@@ -1,11 +1,16 @@
-# Every tests/<layer>/<name>_test.cpp becomes one GoogleTest executable, registered with ctest.
+# Every tests/<module>/**/<name>_test.cpp becomes one GoogleTest executable, registered with ctest
+# and labelled with its module. tests/support/ holds what several tests share.
 include(GoogleTest)
+add_library(gwsweep_test_support INTERFACE)
+gwsweep_expose_headers(gwsweep_test_support tests)
+
 function(gwsweep_add_test_dir dir)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE ${ARGN} gwsweep_oracles GTest::gtest GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE ${ARGN} gwsweep_test_support gwsweep_oracles
+      GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       GWSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       GWSWEEP_BINARY="$<TARGET_FILE:gwsweep>")
@@ -20,5 +25,8 @@ endfunction()
 gwsweep_add_test_dir(io gwsweep_io)
 gwsweep_add_test_dir(kernels gwsweep_kernels)
 gwsweep_add_test_dir(engine gwsweep_engine)
-gwsweep_add_test_dir(cli gwsweep_engine)
-gwsweep_add_test_dir(jobs gwsweep_jobs gwsweep_engine)
+gwsweep_add_test_dir(table gwsweep_table)
+gwsweep_add_test_dir(parquet gwsweep_parquet)
+gwsweep_add_test_dir(stats gwsweep_stats)
+gwsweep_add_test_dir(jobs gwsweep_jobs gwsweep_parquet)
+gwsweep_add_test_dir(cli gwsweep_engine gwsweep_parquet)

@@ -25,7 +25,7 @@
 #include "bench/ring_disturbances.hpp"
 #include "kernels/grasp_quality.hpp"
 #include "kernels/quickhull.hpp"
-#include "tests/oracles/random_grasps.hpp"
+#include "testing/oracles/random_grasps.hpp"
 
 namespace {
 
@@ -61,8 +61,12 @@ void facets_of(const char* label, const std::vector<std::vector<Eigen::Matrix<do
     double scale = 0;
     for (const auto& p : points[g]) scale = std::max(scale, p.norm());
     const double eps = 1e-9 * scale;
-    whole.build(points[g], eps);
-    targeted.build_for_metrics(points[g], eps, rays[g]);
+    // Only hulls that built count: a failed build has no facets to report.
+    if (whole.build(points[g], eps) != gwsweep::HullStatus::ok ||
+        targeted.build_for_metrics(points[g], eps, rays[g]) != gwsweep::HullStatus::ok) {
+      std::fprintf(stderr, "%s: grasp %zu: the hull did not build\n", label, g);
+      std::exit(1);
+    }
     created[0] += whole.facets_created();
     kept[0] += whole.facet_count();
     created[1] += targeted.facets_created();

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/cli/cli_test_support.hpp"
+#include "tests/support/cli_test_support.hpp"
 
 namespace {
 

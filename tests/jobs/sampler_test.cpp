@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/mass_disturbances.hpp"
+#include "engine/evaluation/mass_disturbances.hpp"
 #include "jobs/study_sample.hpp"
 
 namespace gwsweep {

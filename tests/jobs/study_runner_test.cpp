@@ -19,9 +19,9 @@
 #include <thread>
 #include <vector>
 
-#include "duckdb_reader.hpp"
-#include "engine/grasp_evaluation.hpp"
-#include "jobs/parquet_reader.hpp"
+#include "tests/support/duckdb_reader.hpp"
+#include "engine/evaluation/grasp_evaluation.hpp"
+#include "parquet/parquet_reader.hpp"
 #include "io/durable_file.hpp"
 #include "jobs/study_sample.hpp"
 #include "jobs/study_schema.hpp"
@@ -200,7 +200,7 @@ TEST(StudyRunner, FileSchemaIsTheStudySchema) {
   const StudySpec spec = load_study_spec(study);
   run_in_process(spec, dir.file("out.parquet"), 2, 64);
   ParquetReader reader(dir.file("out.parquet"));
-  const ParquetSchema expected = study_schema(spec);
+  const TableSchema expected = study_schema(spec);
   ASSERT_EQ(reader.schema().size(), expected.size());
   for (std::size_t c = 0; c < expected.size(); ++c) {
     EXPECT_EQ(reader.schema()[c].name, expected[c].name);
@@ -236,7 +236,7 @@ TEST(StudyRunner, DuckDbReadsTheEngineValues) {
   const std::string out = dir.file("out.parquet");
   run_in_process(spec, out, 2, 100);
   const test::JsonValue read = test::read_with_duckdb(out);
-  const ParquetSchema schema = study_schema(spec);
+  const TableSchema schema = study_schema(spec);
   ASSERT_EQ(read["describe"].size(), schema.size());
   for (std::size_t c = 0; c < schema.size(); ++c) {
     EXPECT_EQ(read["describe"][c]["column_name"].as_string(), schema[c].name);

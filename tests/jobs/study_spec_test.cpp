@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "engine/input_error.hpp"
+#include "engine/formats/input_error.hpp"
 
 namespace gwsweep {
 namespace {
@@ -36,7 +36,7 @@ std::string error_of(const std::string& text) {
 
 TEST(StudySpec, BundledExampleLoads) {
   const StudySpec spec = load_study_spec(std::string(GWSWEEP_SOURCE_DIR) +
-                                         "/jobs/examples/reference_tripod_study.toml");
+                                         "/examples/studies/reference_tripod_study.toml");
   EXPECT_EQ(spec.fingers.size(), 3u);
   EXPECT_EQ(spec.disturbances.size(), 4u);
   EXPECT_EQ(spec.grid_points(), 16u);

@@ -16,9 +16,9 @@
 
 #include "kernels/hull_metrics.hpp"
 #include "kernels/tolerances.hpp"
-#include "tests/oracles/hull_eps.hpp"
-#include "tests/oracles/qhull_oracle.hpp"
-#include "tests/oracles/random_grasps.hpp"
+#include "testing/oracles/hull_eps.hpp"
+#include "testing/oracles/qhull_oracle.hpp"
+#include "testing/oracles/random_grasps.hpp"
 
 namespace gwsweep {
 namespace {

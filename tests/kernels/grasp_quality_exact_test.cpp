@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "kernels/contact_models.hpp"
-#include "tests/oracles/random_grasps.hpp"
+#include "testing/oracles/random_grasps.hpp"
 
 namespace gwsweep {
 namespace {
@@ -191,6 +191,42 @@ TEST(GraspQualityDegenerate, NoContactsResistOnlyTheZeroDisturbance) {
   EXPECT_EQ(r.affine_dim, -1);
   EXPECT_EQ(q_w[0], 0.0);
   EXPECT_EQ(q_w[1], kInf);
+}
+
+// A NaN or infinite coordinate has no hull: reported as such, never as force closure (the hull
+// build would otherwise skip the point, since NaN compares false: a cube with a NaN vertex used
+// to report force closure).
+TEST(GraspQualityDegenerate, NonFiniteWrenchesAreReportedNotDropped) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Wrench> cross;  // the 6-D cross-polytope: force closure with q_eps = 1/sqrt(6)
+  for (int i = 0; i < 6; ++i) {
+    cross.push_back(Wrench::Unit(i));
+    cross.push_back(-Wrench::Unit(i));
+  }
+  const std::vector<Wrench> d = {Wrench::Unit(2), Wrench::Zero()};
+  QualityWorkspace ws;
+  std::vector<double> q_w(2, -1.0);
+  ASSERT_TRUE(evaluate_quality(cross, d, Space{}, ws, q_w).force_closure);
+  for (const double bad : {nan, kInf, -kInf, 1e200}) {
+    for (const SpaceKind kind : {SpaceKind::full6d, SpaceKind::slice, SpaceKind::projection}) {
+      std::vector<Wrench> w = cross;
+      w.push_back(Wrench::Constant(0.5));
+      w.back()[kFz] = bad;  // fz is free in every space's default
+      Space space;
+      space.kind = kind;
+      for (const bool count : {true, false}) {
+        q_w.assign(2, -1.0);
+        const QualityResult r = evaluate_quality(w, d, space, ws, q_w, QualityOptions{count});
+        EXPECT_EQ(r.status, QualityStatus::non_finite_input) << bad;
+        EXPECT_FALSE(r.force_closure);
+        EXPECT_EQ(r.q_eps, 0.0);
+        EXPECT_EQ(r.q_eps_signed, 0.0);
+        EXPECT_EQ(r.n_facets, 0);
+        EXPECT_EQ(q_w[0], kInf);
+        EXPECT_EQ(q_w[1], kInf);
+      }
+    }
+  }
 }
 
 // Contacts all on one great circle with friction: planar in force but not in wrench space.

@@ -12,9 +12,9 @@
 
 #include "kernels/quickhull.hpp"
 #include "kernels/tolerances.hpp"
-#include "tests/oracles/lp_oracle.hpp"
-#include "tests/oracles/qhull_oracle.hpp"
-#include "tests/oracles/random_grasps.hpp"
+#include "testing/oracles/lp_oracle.hpp"
+#include "testing/oracles/qhull_oracle.hpp"
+#include "testing/oracles/random_grasps.hpp"
 
 namespace gwsweep {
 namespace {

@@ -1,15 +1,15 @@
 // The hot path does not allocate: once a workspace has seen a grasp of a given size, evaluating
 // grasps of that size (6d, slice, projection; full-dimensional or not; with or without the facet
 // count, i.e. the whole hull or only what the metrics need) makes no heap allocation.
-// Counted by tests/oracles/allocation_counter (a counting global operator new).
+// Counted by testing/oracles/allocation_counter (a counting global operator new).
 
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "kernels/grasp_quality.hpp"
-#include "tests/oracles/allocation_counter.hpp"
-#include "tests/oracles/random_grasps.hpp"
+#include "testing/oracles/allocation_counter.hpp"
+#include "testing/oracles/random_grasps.hpp"
 
 namespace gwsweep {
 namespace {

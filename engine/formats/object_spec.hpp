@@ -1,0 +1,55 @@
+#pragma once
+// A graspable object as described by an object TOML file (see load_object_spec): its surface,
+// mass properties, torque frame, gravity, named sites, and named disturbance sets of masses.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/geometry/graspable_surface.hpp"
+#include "kernels/wrench.hpp"
+
+namespace gwsweep {
+
+/// Gravity in the object frame: unit direction and magnitude (m/s^2).
+struct Gravity {
+  Vec3 direction = -Vec3::UnitZ();
+  double g = 9.81;
+};
+
+/// A named point of the object frame (e.g. a weight bin), mm.
+struct NamedSite {
+  std::string name;
+  Vec3 position = Vec3::Zero();
+};
+
+/// A point mass of a disturbance. `site` names the site it was placed at, empty when the file gave
+/// its position directly; `position` is resolved either way.
+struct PointMass {
+  std::string site;
+  Vec3 position = Vec3::Zero();  ///< mm
+  double mass_g = 0.0;           ///< > 0
+};
+
+/// A named set of masses; optionally also the object's own weight at its centre of mass.
+struct DisturbanceSpec {
+  std::string name;
+  std::string description;
+  std::vector<PointMass> masses;
+  bool include_object_weight = false;
+};
+
+struct ObjectSpec {
+  std::filesystem::path source;  ///< the TOML file it was read from
+  std::string name;              ///< optional display name, empty when not given
+  GraspableSurface surface;
+  std::filesystem::path mesh_path;  ///< resolved OBJ path; empty for a sphere
+  double mass_g = 0.0;
+  Vec3 center_of_mass = Vec3::Zero();
+  TorqueFrame torque_frame;  ///< reference c (mm) and scale rho (mm)
+  Gravity gravity;
+  std::vector<NamedSite> sites;               ///< in file order
+  std::vector<DisturbanceSpec> disturbances;  ///< in file order
+};
+
+}  // namespace gwsweep

@@ -1,0 +1,151 @@
+#include "engine/formats/toml_fields.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/formats/input_error.hpp"
+
+namespace gwsweep {
+
+namespace {
+
+const char* type_name(toml::node_type type) {
+  switch (type) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
+  }
+}
+
+std::string format_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+std::string got(const toml::node& node) { return std::string(", got ") + type_name(node.type()); }
+
+}  // namespace
+
+std::string join_key(std::string_view parent, std::string_view key) {
+  if (parent.empty()) return std::string(key);
+  std::string out(parent);
+  out += '.';
+  out += key;
+  return out;
+}
+
+void TomlFields::fail(const toml::node& node, std::string_view path,
+                      std::string_view problem) const {
+  fail_at_line(static_cast<long>(node.source().begin.line), path, problem);
+}
+
+void TomlFields::fail_at_line(long line, std::string_view path, std::string_view problem) const {
+  throw InputError(file_.string(), static_cast<int>(line), std::string(path), std::string(problem));
+}
+
+std::vector<std::pair<const toml::key*, const toml::node*>> TomlFields::in_file_order(
+    const toml::table& table) {
+  std::vector<std::pair<const toml::key*, const toml::node*>> entries;
+  for (auto it = table.begin(); it != table.end(); ++it)
+    entries.emplace_back(&it->first, &it->second);
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    const auto& pa = a.first->source().begin;
+    const auto& pb = b.first->source().begin;
+    return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+  });
+  return entries;
+}
+
+void TomlFields::reject_unknown_keys(const toml::table& table, std::string_view path,
+                                     std::initializer_list<std::string_view> allowed) const {
+  for (const auto& [key, node] : in_file_order(table)) {
+    if (std::find(allowed.begin(), allowed.end(), key->str()) != allowed.end()) continue;
+    std::string expected;
+    for (std::string_view a : allowed) expected += (expected.empty() ? "" : ", ") + std::string(a);
+    fail_at_line(static_cast<long>(key->source().begin.line), join_key(path, key->str()),
+                 "unknown key (expected one of: " + expected + ")");
+  }
+}
+
+const toml::node& TomlFields::required(const toml::table& table, std::string_view parent,
+                                       std::string_view key) const {
+  if (const toml::node* node = table.get(key)) return *node;
+  fail(table, join_key(parent, key), "missing required key");
+}
+
+const toml::table& TomlFields::as_table(const toml::node& node, std::string_view path) const {
+  if (const toml::table* t = node.as_table()) return *t;
+  fail(node, path, "must be a table" + got(node));
+}
+
+const toml::array& TomlFields::as_array(const toml::node& node, std::string_view path) const {
+  if (const toml::array* a = node.as_array()) return *a;
+  fail(node, path, "must be an array" + got(node));
+}
+
+std::string TomlFields::as_string(const toml::node& node, std::string_view path) const {
+  if (const auto* s = node.as_string()) return s->get();
+  fail(node, path, "must be a string" + got(node));
+}
+
+bool TomlFields::as_bool(const toml::node& node, std::string_view path) const {
+  if (const auto* b = node.as_boolean()) return b->get();
+  fail(node, path, "must be true or false" + got(node));
+}
+
+double TomlFields::as_finite(const toml::node& node, std::string_view path) const {
+  double value = 0.0;
+  if (const auto* f = node.as_floating_point())
+    value = f->get();
+  else if (const auto* i = node.as_integer())
+    value = static_cast<double>(i->get());
+  else
+    fail(node, path, "must be a number" + got(node));
+  if (!std::isfinite(value)) fail(node, path, "must be finite (not nan or inf)");
+  return value;
+}
+
+double TomlFields::as_positive(const toml::node& node, std::string_view path) const {
+  const double value = as_finite(node, path);
+  if (!(value > 0.0)) fail(node, path, "must be > 0, got " + format_number(value));
+  return value;
+}
+
+double TomlFields::as_non_negative(const toml::node& node, std::string_view path) const {
+  const double value = as_finite(node, path);
+  if (value < 0.0) fail(node, path, "must be >= 0, got " + format_number(value));
+  return value;
+}
+
+Vec3 TomlFields::as_vec3(const toml::node& node, std::string_view path) const {
+  const toml::array* a = node.as_array();
+  if (!a || a->size() != 3)
+    fail(node, path,
+         a ? "must be an array of 3 numbers, got " + std::to_string(a->size()) + " element(s)"
+           : "must be an array of 3 numbers" + got(node));
+  Vec3 v;
+  for (int k = 0; k < 3; ++k)
+    v[k] = as_finite((*a)[k], std::string(path) + "[" + std::to_string(k) + "]");
+  return v;
+}
+
+}  // namespace gwsweep

@@ -1,0 +1,500 @@
+#include "stats/bootstrap.hpp"
+
+#include <Random123/philox.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace gwsweep {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kMaxValues = std::numeric_limits<std::uint32_t>::max();
+
+// The indices of one resample, in [0, n): Philox4x64-10 with key (seed, 0) and counter (block,
+// resample, group, metric); each block gives four 64-bit words, consumed in order. Each word gives
+// K indices at once (K = 3 for n <= 2^21, 2 for n <= 2^32): the batched form of Lemire's
+// multiply-shift (Brackett-Rozinsky and Lemire, 2024), which is Lemire's method for the range n^K
+// with the result read as K base-n digits. A word whose final low part falls below
+// 2^64 mod n^K is rejected (all K digits), which makes every index exactly uniform and
+// independent; rejections are rare (probability < n^K / 2^64) and take the next word.
+class IndexStream {
+ public:
+  IndexStream(std::uint64_t seed, BootstrapStream stream, std::uint32_t resample, std::uint32_t n)
+      : n_(n) {
+    key_ = {{seed, 0}};
+    counter_ = {{0, resample, stream.group, stream.metric}};
+    std::uint64_t range = n;
+    while (per_word_ < 3 && range <= std::numeric_limits<std::uint64_t>::max() / n) {
+      range *= n;
+      ++per_word_;
+    }
+    threshold_ = (0 - range) % range;  // 2^64 mod n^K
+  }
+
+  // Writes the next `count` indices of the stream to out; how the stream is cut into calls does
+  // not change the sequence.
+  void fill(std::uint32_t* out, std::size_t count) {
+    std::size_t i = 0;
+    while (i < count && pending_position_ < per_word_) out[i++] = pending_[pending_position_++];
+    // Finish the current generator block word by word, then take whole blocks (the fast path:
+    // the same words in the same order), then the tail word by word.
+    while (position_ != 4 && count - i >= std::size_t(per_word_)) {
+      draw_group(out + i);
+      i += std::size_t(per_word_);
+    }
+    switch (per_word_) {
+      case 3: i = fill_blocks<3>(out, i, count); break;
+      case 2: i = fill_blocks<2>(out, i, count); break;
+      default: i = fill_blocks<1>(out, i, count); break;
+    }
+    while (count - i >= std::size_t(per_word_)) {
+      draw_group(out + i);
+      i += std::size_t(per_word_);
+    }
+    if (i < count) {
+      draw_group(pending_);
+      pending_position_ = 0;
+      while (i < count) out[i++] = pending_[pending_position_++];
+    }
+  }
+
+ private:
+  // While at a block boundary and room for a whole block's indices: one generator call, then K
+  // indices from each of its four words (a rejected word gives none). Returns the new fill level.
+  template <int K>
+  std::size_t fill_blocks(std::uint32_t* out, std::size_t i, std::size_t count) {
+    const std::uint64_t n = n_, threshold = threshold_;
+    while (position_ == 4 && count - i >= std::size_t(4 * K)) {
+      const r123::Philox4x64::ctr_type words = generator_(counter_, key_);
+      ++counter_[0];
+      for (int w = 0; w < 4; ++w) {
+        std::uint64_t low = words[w];
+        std::uint32_t digits[K];
+        for (int j = 0; j < K; ++j) {
+          const unsigned __int128 product = static_cast<unsigned __int128>(low) * n;
+          digits[j] = static_cast<std::uint32_t>(product >> 64);
+          low = static_cast<std::uint64_t>(product);
+        }
+        if (low < threshold) continue;  // rejected
+        for (int j = 0; j < K; ++j) out[i + std::size_t(j)] = digits[j];
+        i += std::size_t(K);
+      }
+    }
+    return i;
+  }
+
+  std::uint64_t next_word() {
+    if (position_ == 4) {
+      words_ = generator_(counter_, key_);
+      ++counter_[0];
+      position_ = 0;
+    }
+    return words_[position_++];
+  }
+
+  void draw_group(std::uint32_t* out) {
+    const int per_word = per_word_;
+    const std::uint64_t n = n_;
+    for (;;) {
+      std::uint64_t low = next_word();
+      for (int j = 0; j < per_word; ++j) {
+        const unsigned __int128 product = static_cast<unsigned __int128>(low) * n;
+        out[j] = static_cast<std::uint32_t>(product >> 64);
+        low = static_cast<std::uint64_t>(product);
+      }
+      if (low >= threshold_) return;
+    }
+  }
+
+  std::uint64_t n_;
+  int per_word_ = 1;
+  std::uint64_t threshold_ = 0;
+  r123::Philox4x64 generator_;
+  r123::Philox4x64::key_type key_;
+  r123::Philox4x64::ctr_type counter_;
+  r123::Philox4x64::ctr_type words_{};
+  int position_ = 4;
+  std::uint32_t pending_[3] = {0, 0, 0};
+  int pending_position_ = 3;
+};
+
+// Indices are drawn in chunks of this many (a multiple of 4, see mean_replicate).
+constexpr std::size_t kChunk = 1024;
+
+// The midpoint of two ordered values, without overflow; +inf if either is +inf.
+double midpoint(double a, double b) { return a == b ? a : a / 2 + b / 2; }
+
+void check_resamples(const BootstrapOptions& options) {
+  if (options.resamples == 0 || options.resamples > kMaxValues) {
+    throw std::invalid_argument("bootstrap: the number of resamples must be in [1, 2^32 - 1], not " +
+                                std::to_string(options.resamples));
+  }
+}
+
+void check_options(const BootstrapOptions& options) {
+  check_resamples(options);
+  if (!(options.level > 0.0 && options.level < 1.0)) {
+    throw std::invalid_argument("bootstrap: the confidence level must be in (0, 1), not " +
+                                std::to_string(options.level));
+  }
+}
+
+void check_sample(std::span<const double> values, BootstrapStatistic statistic) {
+  if (values.empty()) throw std::invalid_argument("bootstrap: empty sample");
+  if (values.size() > kMaxValues) throw std::invalid_argument("bootstrap: more than 2^32 - 1 values");
+  bool minus_inf = false, plus_inf = false;
+  for (double v : values) {
+    if (std::isnan(v)) throw std::invalid_argument("bootstrap: NaN in the sample");
+    minus_inf |= v == -kInf;
+    plus_inf |= v == kInf;
+  }
+  if (statistic == BootstrapStatistic::mean && (minus_inf || plus_inf)) {
+    throw std::invalid_argument("bootstrap: the mean needs finite values");
+  }
+  if (minus_inf && plus_inf) {
+    throw std::invalid_argument("bootstrap: a sample holding both -inf and +inf has no median");
+  }
+}
+
+// The one parallel loop: out[b] = replicate(b). Each replicate depends only on b, so the result
+// is the same for any thread count and schedule.
+template <typename Replicate>
+std::vector<double> parallel_replicates(std::size_t resamples, int threads, Replicate replicate) {
+  std::vector<double> out(resamples);
+  const int team = threads > 0 ? threads : omp_get_max_threads();
+  const auto count = static_cast<std::int64_t>(resamples);
+#pragma omp parallel for num_threads(team) schedule(static)
+  for (std::int64_t b = 0; b < count; ++b) {
+    out[static_cast<std::size_t>(b)] = replicate(static_cast<std::uint32_t>(b));
+  }
+  return out;
+}
+
+// Mean of one resample of `values`. Four partial sums (draw i goes to sum i mod 4) keep the adds
+// from waiting on each other; the order is fixed, so the result does not depend on threads.
+double mean_replicate(std::span<const double> values, std::uint64_t seed, BootstrapStream stream,
+                      std::uint32_t b) {
+  const auto n = static_cast<std::uint32_t>(values.size());
+  IndexStream draws(seed, stream, b, n);
+  std::uint32_t index[kChunk];
+  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+  const double* x = values.data();
+  for (std::size_t done = 0; done < n; done += kChunk) {
+    const std::size_t count = std::min<std::size_t>(kChunk, n - done);
+    draws.fill(index, count);
+    std::size_t i = 0;
+    for (; i + 4 <= count; i += 4) {
+      sum[0] += x[index[i]];
+      sum[1] += x[index[i + 1]];
+      sum[2] += x[index[i + 2]];
+      sum[3] += x[index[i + 3]];
+    }
+    for (; i < count; ++i) sum[i % 4] += x[index[i]];
+  }
+  return ((sum[0] + sum[1]) + (sum[2] + sum[3])) / n;
+}
+
+// The median of one resample without drawing its n indices. A resample is a multinomial count
+// of draws per rank of the sorted sample, and the median only needs the rank that holds order
+// statistic j. Split the ranks in halves recursively (an implicit binary tree: node 1 is [0, n),
+// node k's children are 2k and 2k + 1): given c draws in a node, the count in its left half is
+// Binomial(c, left size / node size), independent of everything outside the node. Following the
+// half that holds order statistic j draws about log2(n) binomials, exactly the marginal of the
+// multinomial along that path. Each node's binomial uses its own uniform, from Philox4x64-10
+// with key (seed, 1) and counter (node, resample, group, metric), so the two middle order
+// statistics of an even n (two walks that share their first nodes) see the same counts.
+class MedianResampler {
+ public:
+  explicit MedianResampler(std::span<const double> sorted) : sorted_(sorted) {}
+
+  double operator()(std::uint64_t seed, BootstrapStream stream, std::uint32_t b) const {
+    const auto n = static_cast<std::uint64_t>(sorted_.size());
+    const std::uint64_t r1 = order_statistic_rank(seed, stream, b, (n - 1) / 2);
+    const std::uint64_t r2 = n % 2 == 1 ? r1 : order_statistic_rank(seed, stream, b, n / 2);
+    return midpoint(sorted_[r1], sorted_[r2]);
+  }
+
+ private:
+  std::uint64_t order_statistic_rank(std::uint64_t seed, BootstrapStream stream, std::uint32_t b,
+                                     std::uint64_t j) const {
+    r123::Philox4x64 generator;
+    const r123::Philox4x64::key_type key = {{seed, 1}};
+    std::uint64_t node = 1, low = 0, high = sorted_.size(), count = sorted_.size(), before = 0;
+    while (high - low > 1) {
+      const std::uint64_t middle = low + (high - low) / 2;
+      const r123::Philox4x64::ctr_type counter = {{node, b, stream.group, stream.metric}};
+      const double u = double(generator(counter, key)[0] >> 11) * 0x1p-53;
+      const std::uint64_t left =
+          binomial(count, double(middle - low) / double(high - low), u);
+      if (before + left > j) {
+        high = middle;
+        count = left;
+        node = 2 * node;
+      } else {
+        before += left;
+        low = middle;
+        count -= left;
+        node = 2 * node + 1;
+      }
+    }
+    return low;
+  }
+
+  // A Binomial(c, p) variate from one uniform u in [0, 1), by inversion in the order mode,
+  // mode + 1, mode - 1, mode + 2, ...: exact up to the rounding of the probabilities (relative
+  // 1e-10 for c ~ 10^5, from lgamma), and about 2 sd of steps on average. 0 < p < 1.
+  static std::uint64_t binomial(std::uint64_t c, double p, double u) {
+    if (c == 0) return 0;
+    const double q = 1.0 - p;
+    const double cd = double(c);
+    const auto mode = static_cast<std::uint64_t>(std::min(cd, std::floor((cd + 1.0) * p)));
+    int sign = 0;
+    const double md = double(mode);
+    const double log_pmf = lgamma_r(cd + 1.0, &sign) - lgamma_r(md + 1.0, &sign) -
+                           lgamma_r(cd - md + 1.0, &sign) + md * std::log(p) +
+                           (cd - md) * std::log(q);
+    const double at_mode = std::exp(log_pmf);
+    double total = at_mode;
+    if (u < total) return mode;
+    const double up_ratio = p / q, down_ratio = q / p;
+    double p_up = at_mode, p_down = at_mode;
+    std::uint64_t up = mode, down = mode;
+    while (up < c || down > 0) {
+      if (up < c) {
+        p_up *= double(c - up) / double(up + 1) * up_ratio;
+        ++up;
+        total += p_up;
+        if (u < total) return up;
+      }
+      if (down > 0) {
+        p_down *= double(down) / double(c - down + 1) * down_ratio;
+        --down;
+        total += p_down;
+        if (u < total) return down;
+      }
+    }
+    return mode;  // u above the rounded total (probability ~1e-15)
+  }
+
+  std::span<const double> sorted_;
+};
+
+// Efron's acceleration from jackknife (or influence) deviations d; false when it is undefined
+// (zero spread or non-finite deviations), in which case a = 0.
+bool acceleration_from(const std::vector<double>& deviations, double& a) {
+  double s2 = 0.0, s3 = 0.0;
+  for (double d : deviations) {
+    s2 += d * d;
+    s3 += d * d * d;
+  }
+  a = 0.0;
+  if (!std::isfinite(s2) || !std::isfinite(s3) || s2 <= 0.0) return false;
+  a = s3 / (6.0 * std::pow(s2, 1.5));
+  return std::isfinite(a) ? true : (a = 0.0, false);
+}
+
+// Deviations theta_bar - theta_(i) of jackknife values; empty if any is non-finite.
+std::vector<double> jackknife_deviations(const std::vector<double>& theta) {
+  double sum = 0.0;
+  for (double t : theta) {
+    if (!std::isfinite(t)) return {};
+    sum += t;
+  }
+  const double mean = sum / double(theta.size());
+  std::vector<double> d(theta.size());
+  for (std::size_t i = 0; i < theta.size(); ++i) d[i] = mean - theta[i];
+  return d;
+}
+
+bool mean_acceleration(std::span<const double> values, double& a) {
+  // theta_bar - theta_(i) = (x_i - mean) / (n - 1); the positive factor cancels in a.
+  if (values.size() < 2) return (a = 0.0, false);
+  const double mean = sample_mean(values);
+  std::vector<double> d(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) d[i] = values[i] - mean;
+  return acceleration_from(d, a);
+}
+
+// Leave-one-out medians of the sorted sample, O(n): removing rank i shifts the ranks above it.
+bool median_acceleration(std::span<const double> sorted, double& a) {
+  const std::size_t n = sorted.size();
+  if (n < 2) return (a = 0.0, false);
+  const std::size_t m = n - 1;
+  std::vector<double> theta(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto at = [&](std::size_t j) { return j < i ? sorted[j] : sorted[j + 1]; };
+    theta[i] = (m % 2 == 1) ? at(m / 2) : midpoint(at(m / 2 - 1), at(m / 2));
+  }
+  const std::vector<double> d = jackknife_deviations(theta);
+  if (d.empty()) return (a = 0.0, false);
+  return acceleration_from(d, a);
+}
+
+// Type-7 quantile of sorted replicates; infinite neighbours give the infinity.
+double quantile(const std::vector<double>& sorted, double p) {
+  const double h = double(sorted.size() - 1) * std::clamp(p, 0.0, 1.0);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  if (lo + 1 >= sorted.size()) return sorted.back();
+  const double frac = h - double(lo);
+  const double x = sorted[lo], y = sorted[lo + 1];
+  if (frac == 0.0 || x == y) return x;
+  if (std::isinf(x)) return x;
+  if (std::isinf(y)) return y;
+  return x + frac * (y - x);
+}
+
+// Percentile and BCa intervals from the replicates, the estimate and the acceleration.
+BootstrapInterval intervals(std::vector<double> replicates, double estimate, double a,
+                            bool acceleration_ok, double level) {
+  std::sort(replicates.begin(), replicates.end());
+  const double alpha = 1.0 - level;
+  BootstrapInterval result;
+  result.estimate = estimate;
+  result.percentile = {quantile(replicates, alpha / 2), quantile(replicates, 1 - alpha / 2)};
+  result.bca = result.percentile;
+  if (replicates.front() == replicates.back()) {
+    result.bca_status = BcaStatus::degenerate;
+    return result;
+  }
+  result.bca_status = BcaStatus::percentile_fallback;
+  if (!std::isfinite(estimate)) return result;
+  const auto range = std::equal_range(replicates.begin(), replicates.end(), estimate);
+  const double below = double(range.first - replicates.begin());
+  const double ties = double(range.second - range.first);
+  const double p0 = (below + 0.5 * ties) / double(replicates.size());
+  if (p0 <= 0.0 || p0 >= 1.0) return result;
+  const double z0 = normal_quantile(p0);
+  double adjusted[2];
+  const double z[2] = {normal_quantile(alpha / 2), normal_quantile(1 - alpha / 2)};
+  for (int k = 0; k < 2; ++k) {
+    const double w = z0 + z[k];
+    const double denominator = 1.0 - a * w;
+    if (!(denominator > 0.0)) return result;
+    adjusted[k] = normal_cdf(z0 + w / denominator);
+  }
+  result.bca = {quantile(replicates, adjusted[0]), quantile(replicates, adjusted[1])};
+  result.z0 = z0;
+  result.acceleration = a;
+  result.bca_status = acceleration_ok ? BcaStatus::ok : BcaStatus::no_acceleration;
+  return result;
+}
+
+std::vector<double> sorted_copy(std::span<const double> values) {
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  return sorted;
+}
+
+std::vector<double> median_replicates(std::span<const double> sorted, const BootstrapOptions& options,
+                                      BootstrapStream stream) {
+  const MedianResampler resampler(sorted);
+  return parallel_replicates(
+      options.resamples, options.threads,
+      [&](std::uint32_t b) { return resampler(options.seed, stream, b); });
+}
+
+}  // namespace
+
+std::string_view bca_status_name(BcaStatus status) {
+  switch (status) {
+    case BcaStatus::ok: return "ok";
+    case BcaStatus::no_acceleration: return "no_acceleration";
+    case BcaStatus::percentile_fallback: return "percentile_fallback";
+    case BcaStatus::degenerate: return "degenerate";
+  }
+  return "unknown";
+}
+
+double sample_mean(std::span<const double> values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return sum / double(values.size());
+}
+
+double sample_median(std::span<const double> values) {
+  std::vector<double> copy(values.begin(), values.end());
+  const std::size_t n = copy.size();
+  auto upper = copy.begin() + std::ptrdiff_t(n / 2);
+  std::nth_element(copy.begin(), upper, copy.end());
+  if (n % 2 == 1) return *upper;
+  const double high = *upper;
+  const double low = *std::max_element(copy.begin(), upper);
+  return midpoint(low, high);
+}
+
+std::vector<double> bootstrap_replicates(std::span<const double> values,
+                                         BootstrapStatistic statistic,
+                                         const BootstrapOptions& options, BootstrapStream stream) {
+  check_sample(values, statistic);
+  check_resamples(options);
+  if (statistic == BootstrapStatistic::median) {
+    const std::vector<double> sorted = sorted_copy(values);
+    return median_replicates(sorted, options, stream);
+  }
+  return parallel_replicates(
+      options.resamples, options.threads,
+      [&](std::uint32_t b) { return mean_replicate(values, options.seed, stream, b); });
+}
+
+BootstrapInterval bootstrap_interval(std::span<const double> values, BootstrapStatistic statistic,
+                                     const BootstrapOptions& options, BootstrapStream stream) {
+  check_options(options);
+  check_sample(values, statistic);
+  double a = 0.0;
+  if (statistic == BootstrapStatistic::median) {
+    const std::vector<double> sorted = sorted_copy(values);
+    const bool ok = median_acceleration(sorted, a);
+    const std::size_t n = sorted.size();
+    const double estimate = midpoint(sorted[(n - 1) / 2], sorted[n / 2]);
+    return intervals(median_replicates(sorted, options, stream), estimate, a, ok, options.level);
+  }
+  const bool ok = mean_acceleration(values, a);
+  return intervals(bootstrap_replicates(values, statistic, options, stream), sample_mean(values), a,
+                   ok, options.level);
+}
+
+BootstrapInterval bootstrap_mean_difference(std::span<const double> a, std::span<const double> b,
+                                            const BootstrapOptions& options,
+                                            BootstrapStream stream_a, BootstrapStream stream_b) {
+  check_options(options);
+  check_sample(a, BootstrapStatistic::mean);
+  check_sample(b, BootstrapStatistic::mean);
+  const std::vector<double> reps = parallel_replicates(
+      options.resamples, options.threads, [&](std::uint32_t r) {
+        return mean_replicate(b, options.seed, stream_b, r) -
+               mean_replicate(a, options.seed, stream_a, r);
+      });
+  // Empirical influence of each value on mean(b) - mean(a).
+  const double mean_a = sample_mean(a), mean_b = sample_mean(b);
+  std::vector<double> influence;
+  influence.reserve(a.size() + b.size());
+  for (double x : a) influence.push_back(-(x - mean_a) / double(a.size()));
+  for (double y : b) influence.push_back((y - mean_b) / double(b.size()));
+  // acceleration_from expects theta_bar - theta_(i), which has the sign of the influence.
+  double acc = 0.0;
+  const bool ok = acceleration_from(influence, acc);
+  return intervals(reps, mean_b - mean_a, acc, ok, options.level);
+}
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+double normal_quantile(double p) {
+  if (!(p > 0.0)) return -kInf;
+  if (!(p < 1.0)) return kInf;
+  // Bisection on the distribution function: slow but exact to the last bit, and called only a few
+  // times per interval.
+  double lo = -40.0, hi = 40.0;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid == lo || mid == hi) break;
+    (normal_cdf(mid) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace gwsweep

@@ -1,0 +1,134 @@
+// Column chunks byte for byte: PLAIN layout, page splitting, and the statistics bytes, including
+// the infinite bounds and nan_count that DuckDB does not report.
+
+#include "parquet/column_chunk_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace gwsweep {
+namespace {
+
+namespace fs = std::filesystem;
+using parquet_format::ColumnChunkMetaData;
+using parquet_format::Codec;
+
+template <typename T>
+std::string plain(const std::vector<T>& values) {
+  std::string out(values.size() * sizeof(T), '\0');
+  std::memcpy(out.data(), values.data(), out.size());
+  return out;
+}
+
+std::string page_header(std::int32_t values, std::int32_t size) {
+  std::string out;
+  parquet_format::append_page_header(out, {.num_values = values, .uncompressed_page_size = size,
+                                           .compressed_page_size = size});
+  return out;
+}
+
+// Writes one chunk of `values` (uncompressed) and returns its metadata and bytes.
+struct Chunk {
+  ColumnChunkMetaData meta;
+  std::string bytes;
+};
+
+Chunk write_chunk(const ColumnSpec& column, const ColumnValues& values, std::size_t page_bytes) {
+  const fs::path path = fs::temp_directory_path() /
+                        ("gwsweep_chunk_" + std::to_string(::getpid()) + ".bin");
+  PageCompressor compressor(Codec::uncompressed, 0);
+  auto writer = make_column_chunk_writer(column, compressor, page_bytes);
+  // Two appends, to cover a chunk built from several batches.
+  const std::size_t n = column_size(values);
+  writer->append(values, 0, n / 2);
+  writer->append(values, n / 2, n);
+  EXPECT_EQ(writer->num_values(), static_cast<std::int64_t>(n));
+  Chunk chunk;
+  {
+    PartialFile file(regular_file_target(path.string()));
+    file.write("PAR1");
+    chunk.meta = writer->finish(file);
+    EXPECT_EQ(writer->num_values(), 0);  // ready for the next row group
+    file.commit();
+  }
+  std::ifstream in(path, std::ios::binary);
+  chunk.bytes = std::string(std::istreambuf_iterator<char>(in), {}).substr(4);
+  fs::remove(path);
+  return chunk;
+}
+
+TEST(ColumnChunkWriter, DoublesOnePage) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> values = {1.5, -inf, 2.0, inf, -0.0};
+  const Chunk chunk = write_chunk(double_column("x", "", ""), values, 1 << 20);
+  const std::string body = plain(values);
+  EXPECT_EQ(chunk.bytes, page_header(5, 40) + body);
+  EXPECT_EQ(chunk.meta.data_page_offset, 4);
+  EXPECT_EQ(chunk.meta.num_values, 5);
+  EXPECT_EQ(chunk.meta.total_uncompressed_size, static_cast<std::int64_t>(chunk.bytes.size()));
+  EXPECT_EQ(chunk.meta.total_compressed_size, static_cast<std::int64_t>(chunk.bytes.size()));
+  EXPECT_EQ(chunk.meta.statistics.min_value, plain(std::vector<double>{-inf}));
+  EXPECT_EQ(chunk.meta.statistics.max_value, plain(std::vector<double>{inf}));
+  EXPECT_EQ(chunk.meta.statistics.null_count, 0);
+  EXPECT_EQ(chunk.meta.statistics.nan_count, 0);  // the spec requires it for DOUBLE
+}
+
+// 1 KiB pages hold 128 doubles: 300 values make pages of 128, 128 and 44.
+TEST(ColumnChunkWriter, SplitsFixedWidthPagesByCount) {
+  std::vector<std::int64_t> values(300);
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<std::int64_t>(i) - 7;
+  const Chunk chunk = write_chunk(int64_column("n", "", ""), values, 1024);
+  const auto part = [&](std::size_t begin, std::size_t end) {
+    return plain(std::vector<std::int64_t>(values.begin() + begin, values.begin() + end));
+  };
+  EXPECT_EQ(chunk.bytes, page_header(128, 1024) + part(0, 128) + page_header(128, 1024) +
+                             part(128, 256) + page_header(44, 352) + part(256, 300));
+  EXPECT_EQ(chunk.meta.statistics.min_value, plain(std::vector<std::int64_t>{-7}));
+  EXPECT_EQ(chunk.meta.statistics.max_value, plain(std::vector<std::int64_t>{292}));
+  EXPECT_FALSE(chunk.meta.statistics.nan_count.has_value());
+}
+
+// BOOLEAN is bit-packed, least significant bit first: 1,0,1,1,0,0,0,0, 1 -> 0x0D 0x01.
+TEST(ColumnChunkWriter, BooleansAreBitPacked) {
+  const std::vector<bool> values = {true, false, true, true, false, false, false, false, true};
+  const Chunk chunk = write_chunk(bool_column("b", ""), values, 1 << 20);
+  EXPECT_EQ(chunk.bytes, page_header(9, 2) + std::string("\x0D\x01", 2));
+  EXPECT_EQ(chunk.meta.statistics.min_value, std::string(1, '\0'));
+  EXPECT_EQ(chunk.meta.statistics.max_value, std::string(1, '\1'));
+}
+
+// BYTE_ARRAY: a 4-byte length before each value; statistics are the bare bytes in unsigned
+// order, so "\xC3\xA9" (é) sorts after "z".
+TEST(ColumnChunkWriter, ByteArraysAreLengthPrefixed) {
+  const std::vector<std::string> values = {"z", "", "\xC3\xA9", "ab"};
+  const Chunk chunk = write_chunk(string_column("s", ""), values, 1 << 20);
+  const std::string body = std::string("\x01\0\0\0z", 5) + std::string("\0\0\0\0", 4) +
+                           std::string("\x02\0\0\0\xC3\xA9", 6) + std::string("\x02\0\0\0ab", 6);
+  EXPECT_EQ(chunk.bytes, page_header(4, 21) + body);
+  EXPECT_EQ(chunk.meta.statistics.min_value, "");
+  EXPECT_EQ(chunk.meta.statistics.max_value, "\xC3\xA9");
+}
+
+// Strings end a page once it reaches the page size (here after each 1,500-byte value).
+TEST(ColumnChunkWriter, SplitsByteArrayPagesBySize) {
+  const std::vector<std::string> values = {std::string(1500, 'a'), std::string(1500, 'b'), "c"};
+  const Chunk chunk = write_chunk(string_column("s", ""), values, 1024);
+  const auto page = [&](const std::string& v) {
+    const auto size = static_cast<std::uint32_t>(v.size());
+    return page_header(1, static_cast<std::int32_t>(4 + v.size())) +
+           std::string(reinterpret_cast<const char*>(&size), 4) + v;
+  };
+  EXPECT_EQ(chunk.bytes, page(values[0]) + page(values[1]) + page(values[2]));
+}
+
+}  // namespace
+}  // namespace gwsweep
