@@ -11,7 +11,7 @@
 namespace gwsweep::cli {
 namespace {
 
-// Coordinate names in wrench order (SEMANTICS.md section 1): the index is the WrenchCoord.
+// Coordinate names in wrench order (docs/semantics.md section 1): the index is the WrenchCoord.
 constexpr std::array<std::string_view, kWrenchDim> kCoordinateNames = {"fx", "fy", "fz",
                                                                        "tx", "ty", "tz"};
 constexpr std::size_t kTripleSize = 3;

@@ -1,5 +1,5 @@
 #pragma once
-// Counter-based random numbers for Monte Carlo samples (SEMANTICS.md section 7): every number a
+// Counter-based random numbers for Monte Carlo samples (docs/semantics.md section 8): every number a
 // sample uses is a pure function of (study seed, sample index, stream name, draw position), so
 // results do not depend on thread count, scheduling or resume.
 //

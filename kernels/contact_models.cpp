@@ -8,7 +8,7 @@
 namespace gwsweep {
 namespace {
 
-// The 20 unit directions of the sfc linearisation (SEMANTICS 2): latitudes 90, 45, 0, -45, -90
+// The 20 unit directions of the sfc linearisation (docs/semantics.md 2): latitudes 90, 45, 0, -45, -90
 // degrees with 1, 5, 8, 5, 1 longitudes th = 2 pi k / count.
 struct SfcDirections {
   Vec3 u[20];

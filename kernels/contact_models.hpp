@@ -1,5 +1,5 @@
 #pragma once
-// Linearised contact models (SEMANTICS.md section 2): each contact becomes a finite set of
+// Linearised contact models (docs/semantics.md section 2): each contact becomes a finite set of
 // unit-normal-force wrenches.
 
 #include <span>
@@ -32,7 +32,7 @@ struct Contact {
 /// Number of wrenches one contact yields under the model (1, edges, or 20).
 int wrenches_per_contact(const ContactModel& model);
 
-/// Tangent frame of SEMANTICS 2: t1 = normalize(n x e_x), or normalize(n x e_z) when
+/// Tangent frame of docs/semantics.md 2: t1 = normalize(n x e_x), or normalize(n x e_z) when
 /// |n . e_x| > 0.9; t2 = n x t1. Precondition: n is a unit vector.
 void tangent_frame(const Vec3& n, Vec3& t1, Vec3& t2);
 

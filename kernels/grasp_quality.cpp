@@ -132,7 +132,7 @@ void q_w_in_subspace(QualityWorkspace::Impl& ws, const AffineBasis<D>& basis, do
 }
 
 // Q_w for a wrench set whose hull is not full-dimensional. The ray's exit from conv(W) equals its
-// exit from conv(W + {0}) (SEMANTICS 4), whose affine span is the linear span of W.
+// exit from conv(W + {0}) (docs/semantics.md 4), whose affine span is the linear span of W.
 template <int D>
 void q_w_without_full_dimension(QualityWorkspace::Impl& ws, std::span<const PointK<D>> points,
                                 std::span<const PointK<D>> directions, double eps, std::span<double> q_w) {
@@ -210,7 +210,7 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
   r.n_facets = count_facets ? s.hull.merged_facet_count() : -1;
   if (r.force_closure && !directions.empty()) {
     // The common case of a study: one reciprocal per facet, then each ray is a max of products.
-    // A zero direction gives 0, as SEMANTICS requires for w = 0.
+    // A zero direction gives 0, as docs/semantics.md requires for w = 0.
     fill_inverse_depths<D>(s.hull, ws.inv_depth);
     q_w_inside_batch<D>(s.hull, ws.inv_depth.data(), directions, q_w);
   } else {
@@ -219,7 +219,7 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
   return r;
 }
 
-// The 6-D hull cut by the 3-D affine subspace {x : x_fixed = values} (SEMANTICS 3). Each facet
+// The 6-D hull cut by the 3-D affine subspace {x : x_fixed = values} (docs/semantics.md 3). Each facet
 // a.x + d <= 0 becomes a_free.y + (d + a_fixed.v) <= 0, renormalised by |a_free|.
 void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, bool count_facets, QualityResult& r) {
   const ConvexHull<6>& hull = ws.d6.hull;

@@ -1,6 +1,6 @@
 #pragma once
 // Metric passes over a built hull's structure-of-arrays facets: plain loops the compiler
-// vectorises. SEMANTICS 4.
+// vectorises. docs/semantics.md 4.
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Every tolerance the kernel uses, named once (SEMANTICS 4: tolerances are relative to the
+// Every tolerance the kernel uses, named once (docs/semantics.md section 5: tolerances are relative to the
 // scale of the input). `scale` is the largest Euclidean norm of the input points.
 
 namespace gwsweep::tol {
@@ -13,7 +13,7 @@ inline constexpr double kRelative = 1e-9;
 
 /// Force closure needs q_eps_signed > kRelative * scale.
 /// A slice facet whose free-coordinate normal part is shorter than kSliceNormal (of a unit
-/// normal) is parallel to the slice and dropped (SEMANTICS 3).
+/// normal) is parallel to the slice and dropped (docs/semantics.md section 3).
 inline constexpr double kSliceNormal = 1e-9;
 
 /// Slice facet count: two unit facet normals of the dual hull are parallel when |a x b| is below

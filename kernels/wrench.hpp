@@ -1,5 +1,5 @@
 #pragma once
-// Wrench coordinates shared by every layer (SEMANTICS.md section 1).
+// Wrench coordinates shared by every layer (docs/semantics.md section 1).
 //
 // A wrench is the 6-vector (fx fy fz tx ty tz): force in newtons and torque about the
 // reference point c divided by the torque scale rho (mm), so all six coordinates are newtons.

@@ -4,7 +4,7 @@
 // fraction, and per metric the mean, sd and median with bootstrap intervals, plus optional
 // differences of means between two values of one column.
 //
-// Conventions (SEMANTICS section 7): infinite values (Q_w = +inf: the disturbance is not resisted)
+// Conventions (docs/semantics.md section 8): infinite values (Q_w = +inf: the disturbance is not resisted)
 // are counted, never averaged. The mean, the sd and the mean's intervals are over the finite
 // values; the median and its intervals are over all values (the median may be +inf). For q_w_*
 // metrics the resisted fraction (finite / all) is reported. A statistic that is undefined (the

@@ -1,6 +1,6 @@
 #pragma once
 // From recorded markers to grasps: each marker is projected onto the object's surface
-// (SEMANTICS.md section 6), giving a contact, and the projection is kept for reporting.
+// (docs/semantics.md section 7), giving a contact, and the projection is kept for reporting.
 
 #include <filesystem>
 #include <string>

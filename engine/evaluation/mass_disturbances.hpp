@@ -1,5 +1,5 @@
 #pragma once
-// Disturbances made of point masses under gravity (SEMANTICS.md section 5), and lookup of an
+// Disturbances made of point masses under gravity (docs/semantics.md section 6), and lookup of an
 // object's named disturbance sets.
 
 #include <span>

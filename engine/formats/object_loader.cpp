@@ -176,7 +176,7 @@ ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
   else
     f.fail_at_line(loaded.line, "surface.path", loaded.why_no_center_of_mass);
 
-  // Torque frame: defaults as GraspIt (SEMANTICS.md section 1).
+  // Torque frame: defaults as GraspIt (docs/semantics.md section 1).
   TorqueFrame frame;
   frame.reference = com;
   if (const toml::node* r = root.get("torque_reference"))

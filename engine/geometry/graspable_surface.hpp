@@ -29,7 +29,7 @@ class GraspableSurface {
   std::optional<SurfacePoint> project(const Vec3& marker) const;
 
   /// Largest distance from `point` to the surface: |point - s| + r for a sphere, the farthest
-  /// vertex for a mesh (the default torque scale of SEMANTICS.md section 1).
+  /// vertex for a mesh (the default torque scale of docs/semantics.md section 1).
   double max_distance_from(const Vec3& point) const;
 
   /// The sphere, or nullptr for a mesh.

@@ -1,5 +1,5 @@
 #pragma once
-// The analytic sphere surface and its closed-form marker projection (SEMANTICS.md section 6).
+// The analytic sphere surface and its closed-form marker projection (docs/semantics.md section 7).
 
 #include <optional>
 

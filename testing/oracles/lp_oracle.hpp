@@ -1,5 +1,5 @@
 #pragma once
-// The Q_w linear program solved by GLPK: the definition of Q_w (SEMANTICS 4), used as the
+// The Q_w linear program solved by GLPK: the definition of Q_w (docs/semantics.md 4), used as the
 // oracle for the kernel's ray cast and as a benchmark baseline.
 
 #include <vector>

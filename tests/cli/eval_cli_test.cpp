@@ -129,7 +129,7 @@ TEST_F(EvalCli, PerContactMuColumnOverridesMuOption) {
   EXPECT_EQ(a.out, b.out);
 }
 
-// ---- Physically meaningful values (SEMANTICS.md section 4) ---------------------------------------
+// ---- Physically meaningful values (docs/semantics.md section 4) ---------------------------------------
 
 TEST_F(EvalCli, ExampleValuesMatchThePhysics) {
   const Result r = run("eval " + quoted(kExample) + " " + kExampleOptions);

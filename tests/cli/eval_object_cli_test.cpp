@@ -1,7 +1,7 @@
 // End-to-end tests of `gwsweep eval --object OBJECT.toml --markers MARKERS.csv` on the bundled
 // reference apparatus (analytic sphere) and rounded box (Embree mesh): named disturbances and
 // their columns, the torque frame taken from the object file, the torque-free configuration, the
-// projected contact columns against the closed form (SEMANTICS.md sections 5 and 6), and every
+// projected contact columns against the closed form (docs/semantics.md sections 6 and 7), and every
 // kind of bad input: one stderr line naming the file, line and field (or the option), a non-zero
 // exit status, and nothing written to --out.
 
@@ -209,7 +209,7 @@ TEST_F(EvalObjectCli, TorqueScaleOverrideChangesQepsButNotQw) {
 
 // ---- Contact columns ------------------------------------------------------------------------------
 
-// SEMANTICS.md section 6: p = s + r (m - s)/|m - s|, n = (s - p)/r, distance = | |m - s| - r |,
+// docs/semantics.md section 7: p = s + r (m - s)/|m - s|, n = (s - p)/r, distance = | |m - s| - r |,
 // with s = 0 and r = 40 for the apparatus.
 TEST_F(EvalObjectCli, SphereContactsAreTheClosedFormProjection) {
   const auto rows = table_of(eval_ok(kApparatus, kSphereMarkers, "--disturbance D4"));

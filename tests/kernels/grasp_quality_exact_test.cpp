@@ -72,7 +72,7 @@ TEST(GraspQualityExact, EquatorialTripodHoldsAWeightWithTotalForceWeightOverMu) 
 }
 
 // Two antipodal pcwf contacts span at most 5 dimensions: no 6-D force closure, q = 0, but a
-// tangential push is resisted by squeezing: total normal force F / mu (SEMANTICS 4: the LP is
+// tangential push is resisted by squeezing: total normal force F / mu (docs/semantics.md 4: the LP is
 // the definition also without full dimension). Torsion about the grasp axis needs soft fingers.
 TEST(GraspQualityExact, AntipodalPairResistsTangentialForceButNotTorsion) {
   const double r = 30.0, mu = 0.5, push = 1.0, twist = 10.0;

@@ -75,7 +75,7 @@ std::vector<Wrench> random_disturbances(std::mt19937_64& rng, const TorqueFrame&
   return d;
 }
 
-// The slice's half-spaces from Qhull's 6-D facets (SEMANTICS 3, fixed coordinates at 0): rows
+// The slice's half-spaces from Qhull's 6-D facets (docs/semantics.md 3, fixed coordinates at 0): rows
 // [a_free / |a_free|, d / |a_free|].
 std::vector<Eigen::VectorXd> slice_halfspaces(const oracle::QhullResult& q, const Space& space) {
   std::vector<Eigen::VectorXd> out;

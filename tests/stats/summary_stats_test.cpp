@@ -1,4 +1,4 @@
-// The summary statistics on hand-built tables: infinite Q_w counted, never averaged (SEMANTICS
+// The summary statistics on hand-built tables: infinite Q_w counted, never averaged (docs/semantics.md
 // section 7); groups sorted by value; undefined statistics as nullopt, never NaN; comparisons;
 // requests that do not fit the table rejected with messages that list what exists.
 

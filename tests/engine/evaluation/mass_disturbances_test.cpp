@@ -1,4 +1,4 @@
-// Disturbances from point masses against hand computations (SEMANTICS.md section 5), the
+// Disturbances from point masses against hand computations (docs/semantics.md section 6), the
 // reference apparatus's torque-free configuration, and lookup of named disturbances.
 
 #include "engine/evaluation/mass_disturbances.hpp"

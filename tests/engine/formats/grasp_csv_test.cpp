@@ -103,7 +103,7 @@ TEST(GraspCsv, AcceptsAnyColumnOrderAndPerContactMu) {
   EXPECT_EQ(c[0].point, Vec3(1, 2, 3));
   EXPECT_EQ(c[0].normal, Vec3(0, 0, -1));
   EXPECT_EQ(c[0].mu, 0.25);
-  EXPECT_EQ(c[1].mu, 0.0);  // mu = 0 is legal (SEMANTICS 2)
+  EXPECT_EQ(c[1].mu, 0.0);  // mu = 0 is legal (docs/semantics.md 2)
 }
 
 TEST(GraspCsv, UsesDefaultMuWithoutMuColumn) {
