@@ -1,6 +1,6 @@
 #pragma once
-// Runs a study: draws and evaluates every sample in parallel (OpenMP, the project's only parallel
-// loop) and streams the rows, in sample order, to a Parquet file.
+// Runs a study: draws and evaluates every sample in parallel (OpenMP; one of the two parallel
+// loops, the bootstrap's is the other) and streams the rows, in sample order, to a Parquet file.
 //
 // Chunks: samples are computed in chunks of at most kChunkSamples that never cross a row-group
 // boundary; each chunk is evaluated in parallel (one GraspEvaluator per thread) into per-sample

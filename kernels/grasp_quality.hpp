@@ -33,7 +33,7 @@ struct Space {
 /// q_eps and q_eps_signed are 0, n_facets 0, and every Q_w is +inf (nothing is certified).
 enum class QualityStatus { ok, not_full_dimensional, no_wrenches, numerical_failure, non_finite_input };
 
-/// What the metrics say about one grasp. See docs/semantics.md section 4 and README "Conventions".
+/// What the metrics say about one grasp. See docs/semantics.md section 4 and docs/conventions.md.
 struct QualityResult {
   QualityStatus status = QualityStatus::ok;
   bool force_closure = false;

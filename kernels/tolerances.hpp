@@ -8,7 +8,7 @@ namespace gwsweep::tol {
 /// "on" the facet; two adjacent simplicial facets whose opposite vertices are within it of each
 /// other's planes are one merged facet; an input whose points are all within it of a lower-
 /// dimensional affine subspace is "not full-dimensional". Every metric is exact for a hull
-/// perturbed by at most this distance (see README "Tolerances").
+/// perturbed by at most this distance (see docs/semantics.md section 5).
 inline constexpr double kRelative = 1e-9;
 
 /// Force closure needs q_eps_signed > kRelative * scale.

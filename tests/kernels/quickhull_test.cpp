@@ -403,7 +403,7 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   // How far outside its own facets the general build leaves a point (in eps): printed, the
-  // README's figures for such slabs.
+  // docs/semantics.md section 5's figures for such slabs.
   auto worst_outside = [](const ConvexHull<3>& hull, const std::vector<P<3>>& pts) {
     double worst = 0.0;
     for (int f = 0; f < hull.facet_count(); ++f)
