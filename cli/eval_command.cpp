@@ -20,7 +20,9 @@
 #include "engine/formats/input_error.hpp"
 #include "engine/evaluation/marker_grasps.hpp"
 #include "engine/evaluation/mass_disturbances.hpp"
+#include "engine/formats/marker_csv.hpp"
 #include "engine/formats/object_loader.hpp"
+#include "engine/formats/trials_csv.hpp"
 
 namespace gwsweep::cli {
 namespace {
@@ -31,6 +33,8 @@ struct EvalArguments {
   std::string grasps_path;
   std::string object_path;
   std::string markers_path;
+  std::string trials_path;
+  std::string applied = "disturbance";
   std::string model = "pcwf";
   std::string mu = "0.5";
   std::string edges = "8";
@@ -52,6 +56,8 @@ struct EvalOptions {
   CLI::Option* grasps = nullptr;
   CLI::Option* object = nullptr;
   CLI::Option* markers = nullptr;
+  CLI::Option* trials = nullptr;
+  CLI::Option* applied = nullptr;
   CLI::Option* ref = nullptr;
   CLI::Option* edges = nullptr;
   CLI::Option* torsion_length = nullptr;
@@ -72,22 +78,42 @@ constexpr const char* kAllDisturbances = "all";
 
 bool given(const CLI::Option* option) { return option->count() > 0; }
 
-// Where the grasps come from: a grasps CSV, or an object file with a markers file. Exactly one.
+// Where the grasps come from: a grasps CSV, or an object file with a markers or trials file.
+// Exactly one.
 bool from_markers(const EvalOptions& options) {
   const bool grasps = given(options.grasps);
   const bool object = given(options.object);
   const bool markers = given(options.markers);
-  if (grasps && (object || markers))
+  const bool trials = given(options.trials);
+  if (markers && trials) throw usage_error("give --markers or --trials, not both");
+  if (grasps && (object || markers || trials))
     throw usage_error(
-        "GRASPS.csv cannot be combined with --object/--markers: give either a grasps CSV, or "
-        "--object OBJECT.toml --markers MARKERS.csv");
-  if (object != markers)
-    throw usage_error(object ? "--object needs --markers MARKERS.csv (the markers to project)"
-                             : "--markers needs --object OBJECT.toml (the surface to project on)");
+        "GRASPS.csv cannot be combined with --object/--markers/--trials: give either a grasps "
+        "CSV, or --object OBJECT.toml with --markers MARKERS.csv or --trials TRIALS.csv");
+  if (object != (markers || trials))
+    throw usage_error(object ? "--object needs --markers MARKERS.csv or --trials TRIALS.csv (the "
+                               "markers to project)"
+                             : std::string(markers ? "--markers" : "--trials") +
+                                   " needs --object OBJECT.toml (the surface to project on)");
+  if (given(options.applied) && !trials) throw usage_error("--applied needs --trials");
   if (!grasps && !object)
     throw usage_error(
         "GRASPS.csv is required, or --object OBJECT.toml --markers MARKERS.csv instead");
   return object;
+}
+
+// A trials file as marker grasps (one per trial, fingers in the file's common order), so that
+// trials are projected and evaluated exactly as markers are.
+MarkerFile trials_as_markers(const TrialsFile& trials) {
+  MarkerFile markers;
+  markers.path = trials.path;
+  for (const TrialRecord& trial : trials.trials) {
+    MarkerGraspRecord grasp;
+    grasp.grasp = trial.id;
+    for (const TrialFinger& f : trial.fingers) grasp.markers.push_back({f.finger, f.marker, f.line});
+    markers.grasps.push_back(std::move(grasp));
+  }
+  return markers;
 }
 
 ContactModel contact_model(const EvalArguments& args, const EvalOptions& options) {
@@ -334,13 +360,57 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
   eval_options.frame = object.torque_frame;
   ResolvedDisturbances loads = resolve_disturbances(requests, &object);
 
-  const std::vector<MarkerGrasp> grasps = load_marker_grasps(args.markers_path, object.surface, mu);
   EvalTableLayout layout;
-  layout.disturbance_labels = std::move(loads.labels);
-  layout.fingers = finger_layout(grasps, args.markers_path);
+  layout.disturbance_labels = loads.labels;
+  if (args.trials_path.empty()) {
+    const std::vector<MarkerGrasp> grasps =
+        load_marker_grasps(args.markers_path, object.surface, mu);
+    layout.fingers = finger_layout(grasps, args.markers_path);
+    GraspEvaluator evaluator(eval_options, std::move(loads.loads));
+    const std::vector<EvalRow> rows = evaluate_marker_grasps(grasps, layout.fingers, evaluator);
+    emit(table_text(rows, layout, args.markers_path), out);
+    return;
+  }
+
+  // Trials: the id column is `trial`, the factors follow it, and q_w_applied is the Q_w of each
+  // trial's applied disturbance (a set of the object, evaluated even when not asked for).
+  const TrialsFile trials = read_trials_csv(args.trials_path);
+  const std::vector<MarkerGrasp> grasps =
+      project_marker_grasps(trials_as_markers(trials), object.surface, mu);
+  layout.id_column = "trial";
+  layout.factor_names = trials.factor_names;
+  layout.fingers = trials.fingers;
+  const int applied = trials.factor_index(args.applied);
+  if (applied < 0 && given(options.applied)) {
+    throw InputError(args.trials_path, "field '" + args.applied + "': no such factor column (--applied)");
+  }
+  std::vector<std::size_t> applied_load;  // per trial: index into loads
+  if (applied >= 0) {
+    std::vector<std::string> known;
+    for (const DisturbanceSpec& d : object.disturbances) known.push_back(d.name);
+    require_factor_values(trials, args.applied, known);
+    layout.applied = true;
+    for (const TrialRecord& t : trials.trials) {
+      const std::string& name = t.factors[static_cast<std::size_t>(applied)];
+      const auto found = std::find(loads.labels.begin(), loads.labels.end(), name);
+      if (found != loads.labels.end()) {
+        applied_load.push_back(static_cast<std::size_t>(found - loads.labels.begin()));
+      } else {
+        applied_load.push_back(loads.loads.size());  // an extra load without a column
+        loads.loads.push_back(named_disturbance(object, name));
+        loads.labels.push_back(name);
+      }
+    }
+  }
+  const std::size_t columns = layout.disturbance_labels.size();
   GraspEvaluator evaluator(eval_options, std::move(loads.loads));
-  const std::vector<EvalRow> rows = evaluate_marker_grasps(grasps, layout.fingers, evaluator);
-  emit(table_text(rows, layout, args.markers_path), out);
+  std::vector<EvalRow> rows = evaluate_marker_grasps(grasps, layout.fingers, evaluator);
+  for (std::size_t t = 0; t < rows.size(); ++t) {
+    rows[t].factors = trials.trials[t].factors;
+    if (layout.applied) rows[t].q_w_applied = rows[t].q_w[applied_load[t]];
+    rows[t].q_w.resize(columns);
+  }
+  emit(table_text(rows, layout, args.trials_path), out);
 }
 
 void run_eval(const EvalArguments& args, const EvalOptions& options) {
@@ -385,6 +455,17 @@ void add_eval_command(CLI::App& app) {
                        "surface; adds per finger the contact point, inward normal and marker "
                        "distance columns")
           ->type_name("MARKERS.csv");
+  options.trials =
+      eval->add_option("--trials", args->trials_path,
+                       "Trials CSV (trial,finger,mx,my,mz plus factor columns; docs/trials.md) "
+                       "projected onto the --object surface: one row per trial with its factors "
+                       "and q_w_applied")
+          ->type_name("TRIALS.csv");
+  options.applied =
+      eval->add_option("--applied", args->applied,
+                       "With --trials: the factor naming each trial's applied disturbance set")
+          ->type_name("FACTOR")
+          ->capture_default_str();
   eval->add_option("--model", args->model, "Contact model")
       ->check(CLI::IsMember({"frictionless", "pcwf", "sfc"}))
       ->capture_default_str();

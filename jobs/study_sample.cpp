@@ -41,6 +41,11 @@ void draw_sample(const StudySpec& spec, std::uint64_t index, DrawnSample& out) {
   const std::size_t nd = spec.disturbances.size();
   out.index = index;
   out.grid = grid_point(spec, index / spec.samples_per_point);
+  const TrialRecord* trial = nullptr;
+  if (spec.trials) {
+    out.trial = trial_sample(spec, index);
+    trial = &spec.trials->trials[out.trial.trial];
+  }
   out.mu.resize(fingers);
   out.contacts.resize(fingers);
   out.masses_g.resize(nd);
@@ -69,7 +74,8 @@ void draw_sample(const StudySpec& spec, std::uint64_t index, DrawnSample& out) {
     SampleStream rng(spec.seed, index, stream_name_hash("marker", finger.name));
     Vec3 noise;
     for (int k = 0; k < 3; ++k) noise[k] = rng.normal();
-    const Vec3 marker = finger.position + out.grid.marker_sigma * noise;
+    const Vec3& nominal = trial ? trial->fingers[i].marker : finger.position;
+    const Vec3 marker = nominal + out.grid.marker_sigma * noise;
     const std::optional<SurfacePoint> p = spec.object.surface.project(marker);
     if (!p) {
       out.status = SampleStatus::projection_failed;

@@ -2,7 +2,8 @@
 // One Monte Carlo sample of a study: what is drawn (draw_sample, a pure function of the study and
 // the sample index) and what the kernel says about it (evaluate_sample).
 //
-// Sample index s belongs to grid point s / samples_per_point. Its random streams
+// Sample index s belongs to grid point s / samples_per_point; with trials, within the grid point,
+// to trial (s % samples_per_point) / replicates, replicate s % replicates. Its random streams
 // (jobs/sampler.hpp), keyed by (seed, s, name):
 //   "marker/<finger>"           3 normals: the marker noise (x, y, z), times the grid's sigma
 //   "mu/<finger>"               the finger's mu (uniform: 1 uniform; normals: as many as needed)
@@ -28,6 +29,7 @@ std::string_view sample_status_name(SampleStatus status);
 struct DrawnSample {
   std::uint64_t index = 0;
   GridPoint grid;
+  TrialSample trial;  ///< which trial and replicate (studies of trials only)
   std::vector<double> mu;         ///< per finger
   std::vector<Contact> contacts;  ///< per finger: projected point, inward normal, mu
   std::vector<double> masses_g;   ///< per disturbance: total drawn mass (g)

@@ -15,6 +15,13 @@ TableSchema study_schema(const StudySpec& spec) {
   TableSchema s;
   s.push_back(int64_column("sample", "", "sample index: grid_point * samples_per_point + k"));
   s.push_back(int32_column("grid_point", "", "index of the sweep grid point (first axis slowest)"));
+  if (spec.trials) {
+    s.push_back(string_column("trial", "the trial's id in the trials file"));
+    s.push_back(int32_column("replicate", "", "replicate of the trial at this grid point"));
+    for (const std::string& factor : spec.trials->factor_names) {
+      s.push_back(string_column(factor, "factor of the trial (from the trials file)"));
+    }
+  }
   for (const SweepAxis& axis : spec.sweep) {
     s.push_back(double_column(std::string("grid_") + sweep_parameter_name(axis.parameter),
                               sweep_parameter_unit(axis.parameter),
@@ -52,6 +59,11 @@ TableSchema study_schema(const StudySpec& spec) {
         double_column("q_w_" + d.name, "N",
                       "minimum total normal force resisting " + d.name + " (+inf: cannot)"));
   }
+  if (!spec.trial_applied.empty()) {
+    s.push_back(double_column("q_w_applied", "N",
+                              "Q_w of the disturbance the trial was lifted against (factor " +
+                                  spec.applied_factor + ")"));
+  }
   s.push_back(string_column("status", "ok, or why the sample has no metrics (projection_failed)"));
   return s;
 }
@@ -62,6 +74,12 @@ void append_sample_row(const StudySpec& spec, const SampleRecord& r, RowBatch& b
   const auto put = [&](double v) { batch.values<double>(c++).push_back(v); };
   batch.values<std::int64_t>(c++).push_back(static_cast<std::int64_t>(d.index));
   batch.values<std::int32_t>(c++).push_back(static_cast<std::int32_t>(d.grid.index));
+  const TrialRecord* trial = spec.trials ? &spec.trials->trials[d.trial.trial] : nullptr;
+  if (trial) {
+    batch.values<std::string>(c++).push_back(trial->id);
+    batch.values<std::int32_t>(c++).push_back(static_cast<std::int32_t>(d.trial.replicate));
+    for (const std::string& value : trial->factors) batch.values<std::string>(c++).push_back(value);
+  }
   for (double v : d.grid.axis_values) put(v);
   put(d.grid.marker_sigma);
   for (double mu : d.mu) put(mu);
@@ -85,6 +103,7 @@ void append_sample_row(const StudySpec& spec, const SampleRecord& r, RowBatch& b
   put(r.quality.q_eps_signed);
   batch.values<std::int32_t>(c++).push_back(r.quality.n_facets);
   for (double q : r.q_w) put(q);
+  if (!spec.trial_applied.empty()) put(r.q_w[static_cast<std::size_t>(spec.trial_applied[d.trial.trial])]);
   batch.values<std::string>(c++).emplace_back(sample_status_name(d.status));
 }
 

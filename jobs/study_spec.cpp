@@ -1,5 +1,7 @@
 #include "jobs/study_spec.hpp"
 
+#include "jobs/study_schema.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -22,6 +24,9 @@ constexpr double kMinTruncatedMass = 1e-3;
 constexpr double kMaxMassRelSd = 0.5;
 
 double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+// Replicates per trial: a study of a million trials x this stays far below the sample limit.
+constexpr std::uint64_t kMaxReplicates = 1'000'000;
 
 std::uint64_t as_integer_at_least(const TomlFields& f, const toml::node& node,
                                   std::string_view path, std::int64_t minimum) {
@@ -190,14 +195,55 @@ QualityOptions read_output(const TomlFields& f, const toml::table& root) {
   return options;
 }
 
-void read_grasp(const TomlFields& f, const toml::table& root, StudySpec& spec) {
+// [grasp] trials = "FILE": the fingers are the trials file's; each trial's markers are its own.
+void read_trials(const TomlFields& f, const toml::table& t, const std::filesystem::path& source,
+                 StudySpec& spec) {
+  f.reject_unknown_keys(t, "grasp", {"trials", "replicates", "applied"});
+  const toml::node& node = *t.get("trials");
+  const std::filesystem::path path = source.parent_path() / f.as_string(node, "grasp.trials");
+  if (!std::filesystem::is_regular_file(path)) {
+    f.fail(node, "grasp.trials", "no such file: " + path.string());
+  }
+  spec.trials = read_trials_csv(path);  // its errors name the trials file
+  spec.markers = true;
+  if (const toml::node* n = t.get("replicates")) {
+    spec.replicates = as_integer_at_least(f, *n, "grasp.replicates", 1);
+    if (spec.replicates > kMaxReplicates) {
+      f.fail(*n, "grasp.replicates", "must be at most " + std::to_string(kMaxReplicates));
+    }
+  }
+  spec.applied_factor = "disturbance";
+  if (const toml::node* n = t.get("applied")) {
+    spec.applied_factor = f.as_string(*n, "grasp.applied");
+    if (spec.trials->factor_index(spec.applied_factor) < 0) {
+      f.fail(*n, "grasp.applied",
+             "the trials file " + path.string() + " has no factor column " +
+                 quoted_for_message(spec.applied_factor));
+    }
+  } else if (spec.trials->factor_index(spec.applied_factor) < 0) {
+    spec.applied_factor.clear();  // the default factor is optional
+  }
+  for (const std::string& name : spec.trials->fingers) {
+    StudyFinger finger;
+    finger.name = name;
+    finger.position = spec.trials->trials.front().fingers[spec.fingers.size()].marker;
+    spec.fingers.push_back(std::move(finger));
+  }
+}
+
+void read_grasp(const TomlFields& f, const toml::table& root, const std::filesystem::path& source,
+                StudySpec& spec) {
   const toml::table& t = f.as_table(f.required(root, "", "grasp"), "grasp");
-  f.reject_unknown_keys(t, "grasp", {"markers", "contacts"});
+  if (t.get("trials")) {
+    read_trials(f, t, source, spec);
+    return;
+  }
+  f.reject_unknown_keys(t, "grasp", {"markers", "contacts", "trials"});
   const toml::node* markers = t.get("markers");
   const toml::node* contacts = t.get("contacts");
   if (markers && contacts)
     f.fail(*contacts, "grasp.contacts", "give markers or contacts, not both");
-  if (!markers && !contacts) f.fail(t, "grasp", "needs markers or contacts");
+  if (!markers && !contacts) f.fail(t, "grasp", "needs markers, contacts or trials");
   spec.markers = markers != nullptr;
   const std::string list_key = spec.markers ? "grasp.markers" : "grasp.contacts";
   const toml::array& list = f.as_array(spec.markers ? *markers : *contacts, list_key);
@@ -406,6 +452,11 @@ std::uint64_t StudySpec::grid_points() const {
 
 std::uint64_t StudySpec::total_samples() const { return grid_points() * samples_per_point; }
 
+TrialSample trial_sample(const StudySpec& spec, std::uint64_t index) {
+  const std::uint64_t within = index % spec.samples_per_point;
+  return {static_cast<std::size_t>(within / spec.replicates), within % spec.replicates};
+}
+
 GridPoint grid_point(const StudySpec& spec, std::uint64_t index) {
   GridPoint point;
   point.index = index;
@@ -431,6 +482,36 @@ GridPoint grid_point(const StudySpec& spec, std::uint64_t index) {
   return point;
 }
 
+namespace {
+
+// The trials' applied disturbances: every value of the applied factor must name one of the
+// object's sets; those the study does not list already are added (in the object's order), and
+// each trial is mapped to its set's index. Sets samples_per_point to trials x replicates.
+void add_applied_disturbances(const TomlFields& f, const toml::node& grasp_node, StudySpec& spec) {
+  spec.samples_per_point = spec.trials->trials.size() * spec.replicates;
+  if (spec.applied_factor.empty()) return;
+  std::vector<std::string> known;
+  for (const DisturbanceSpec& d : spec.object.disturbances) known.push_back(d.name);
+  require_factor_values(*spec.trials, spec.applied_factor, known);
+  const int factor = spec.trials->factor_index(spec.applied_factor);
+  for (const DisturbanceSpec& d : spec.object.disturbances) {
+    bool used = false, listed = false;
+    for (const TrialRecord& t : spec.trials->trials) used = used || t.factors[factor] == d.name;
+    for (const DisturbanceSpec& s : spec.disturbances) listed = listed || s.name == d.name;
+    if (used && !listed) add_disturbance(f, grasp_node, "grasp.applied", d, spec);
+  }
+  for (const TrialRecord& t : spec.trials->trials) {
+    for (std::size_t k = 0; k < spec.disturbances.size(); ++k) {
+      if (spec.disturbances[k].name == t.factors[factor]) {
+        spec.trial_applied.push_back(static_cast<int>(k));
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 StudySpec parse_study_spec(const std::string& text, const std::filesystem::path& source) {
   const TomlFields f(source);
   toml::table root;
@@ -442,10 +523,21 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   }
   f.reject_unknown_keys(root, "",
                         {"seed", "object", "samples_per_point", "contact", "space", "grasp",
-                         "disturbances", "perturb", "sweep", "output"});
+                         "disturbances", "perturb", "sweep", "output", "analysis"});
   const std::uint64_t seed = as_integer_at_least(f, f.required(root, "", "seed"), "seed", 0);
-  const std::uint64_t samples_per_point =
-      as_integer_at_least(f, f.required(root, "", "samples_per_point"), "samples_per_point", 1);
+  // With trials the samples per grid point are trials x replicates, so the key must be absent.
+  const toml::node* grasp_node = root.get("grasp");
+  const bool with_trials = grasp_node && grasp_node->is_table() && grasp_node->as_table()->get("trials");
+  std::uint64_t samples_per_point = 0;
+  if (with_trials) {
+    if (const toml::node* n = root.get("samples_per_point")) {
+      f.fail(*n, "samples_per_point",
+             "not with [grasp] trials: each grid point has trials x replicates samples");
+    }
+  } else {
+    samples_per_point =
+        as_integer_at_least(f, f.required(root, "", "samples_per_point"), "samples_per_point", 1);
+  }
   const toml::node& object_node = f.required(root, "", "object");
   const std::filesystem::path object_path =
       source.parent_path() / f.as_string(object_node, "object");
@@ -461,8 +553,9 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   spec.eval.frame = spec.object.torque_frame;
   spec.eval.space = read_space(f, root);
   spec.eval.quality = read_output(f, root);
-  read_grasp(f, root, spec);
+  read_grasp(f, root, source, spec);
   read_disturbances(f, root, spec);
+  if (spec.trials) add_applied_disturbances(f, *grasp_node, spec);
   for (const DisturbanceSpec& d : spec.disturbances) {
     spec.nominal_disturbances.push_back(disturbance_from_spec(d, spec.object));
   }
@@ -485,8 +578,23 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   if (root.get("sweep") && spec.grid_points() > kMaxGridPoints) {
     f.fail(*root.get("sweep"), "sweep", "the grid has more than 2^31 - 1 points");
   }
+  if (spec.trials) {
+    // A factor column must not take the name of another output column (a finger's "thumb_x",
+    // a disturbance's "mass_D1_g", ...): the file could not be written.
+    const TableSchema schema = study_schema(spec);
+    for (const std::string& factor : spec.trials->factor_names) {
+      int uses = 0;
+      for (const ColumnSpec& column : schema) uses += column.name == factor;
+      if (uses > 1) {
+        f.fail(*grasp_node->as_table()->get("trials"), "grasp.trials",
+               "the factor column " + quoted_for_message(factor) + " of " +
+                   spec.trials->path.string() + " has the name of another output column");
+      }
+    }
+  }
   if (spec.grid_points() > kMaxSamples / spec.samples_per_point) {
-    f.fail(*root.get("samples_per_point"), "samples_per_point", "the study has too many samples");
+    const toml::node* n = with_trials ? grasp_node : root.get("samples_per_point");
+    f.fail(*n, with_trials ? "grasp" : "samples_per_point", "the study has too many samples");
   }
   return spec;
 }

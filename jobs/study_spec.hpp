@@ -16,6 +16,11 @@
 //              fixed_values = [0,0,0]    slice only
 //   [grasp]    markers = [{finger = "thumb", position = [x,y,z]}, ...]   projected onto the surface
 //           or contacts = [{finger = "thumb", point = [x,y,z], normal = [x,y,z]}, ...] (inward)
+//           or trials = "trials.csv"     recorded trials (engine/formats/trials_csv.hpp), relative
+//              replicates = 1            to the study file: samples per trial per grid point
+//              applied = "disturbance"   the factor naming the set each trial was lifted against
+//                                        (q_w_applied); its sets are added to the disturbances
+//              With trials, samples_per_point is not given: it is trials x replicates.
 //   [disturbances]  names = ["D1", ...]            sets of the object file
 //                   [disturbances.extra.NAME]  masses = [{site = "bin0", mass_g = 100} or
 //                       {position = [x,y,z], mass_g = 50}], include_object_weight = false
@@ -42,6 +47,7 @@
 
 #include "engine/evaluation/grasp_evaluation.hpp"
 #include "engine/formats/object_spec.hpp"
+#include "engine/formats/trials_csv.hpp"
 
 namespace gwsweep {
 
@@ -91,7 +97,16 @@ struct StudySpec {
   ObjectSpec object;
   GraspEvalOptions eval;  ///< contact model, the object's torque frame, space
   bool markers = true;    ///< fingers are markers (projected) or fixed contacts
+  /// The fingers: names, mu distributions and (without trials) the nominal markers or contacts.
+  /// With trials, the names are the trials file's fingers and each sample's markers are its
+  /// trial's (position holds the first trial's, unused).
   std::vector<StudyFinger> fingers;
+  /// Recorded trials as the grasp source ([grasp] trials), or none.
+  std::optional<TrialsFile> trials;
+  std::uint64_t replicates = 1;  ///< samples per trial per grid point (trials only)
+  std::string applied_factor;    ///< the factor naming each trial's applied disturbance ("" none)
+  /// Per trial: index into `disturbances` of its applied disturbance (empty without one).
+  std::vector<int> trial_applied;
   std::vector<DisturbanceSpec> disturbances;      ///< resolved masses, in study order
   std::vector<Disturbance> nominal_disturbances;  ///< the same at nominal masses (N, N*mm)
   /// Per disturbance: its random bins, or empty for a fixed set. For a random one,
@@ -100,7 +115,7 @@ struct StudySpec {
   double marker_sigma = 0.0;  ///< mm
   double mass_rel_sd = 0.0;
   std::vector<SweepAxis> sweep;  ///< empty: one grid point
-  std::uint64_t samples_per_point = 1;
+  std::uint64_t samples_per_point = 1;  ///< with trials: trials x replicates
   std::uint64_t seed = 0;
 
   /// Number of grid points: the product of the axes' sizes (1 without a sweep).
@@ -108,6 +123,13 @@ struct StudySpec {
   /// grid_points() * samples_per_point.
   std::uint64_t total_samples() const;
 };
+
+/// Which trial and replicate sample `index` is (trials only): within a grid point, trial-major.
+struct TrialSample {
+  std::size_t trial = 0;
+  std::uint64_t replicate = 0;
+};
+TrialSample trial_sample(const StudySpec& spec, std::uint64_t index);
 
 /// The values of every parameter at one grid point, after the sweep replaced the [perturb] ones.
 struct GridPoint {

@@ -11,8 +11,8 @@
 namespace gwsweep {
 namespace {
 
-// The columns before the Q_w block, in output order.
-constexpr std::array<std::string_view, 5> kMetricColumns = {"grasp", "force_closure", "q_eps",
+// The metric columns before the Q_w block, in output order (after the id and factor columns).
+constexpr std::array<std::string_view, 4> kMetricColumns = {"force_closure", "q_eps",
                                                             "q_eps_signed", "n_facets"};
 constexpr std::string_view kQwColumnPrefix = "q_w_";
 // The contact columns of one finger, <finger>_<suffix>, in output order; contact_values gives
@@ -52,9 +52,12 @@ EvalTableLayout indexed_layout(std::size_t disturbance_count) {
 }
 
 std::vector<std::string> eval_table_columns(const EvalTableLayout& layout) {
-  std::vector<std::string> columns(kMetricColumns.begin(), kMetricColumns.end());
+  std::vector<std::string> columns = {layout.id_column};
+  columns.insert(columns.end(), layout.factor_names.begin(), layout.factor_names.end());
+  columns.insert(columns.end(), kMetricColumns.begin(), kMetricColumns.end());
   for (const std::string& label : layout.disturbance_labels)
     columns.push_back(std::string(kQwColumnPrefix) + label);
+  if (layout.applied) columns.push_back(std::string(kQwColumnPrefix) + "applied");
   for (const std::string& finger : layout.fingers)
     for (std::string_view suffix : kContactColumnSuffixes)
       columns.push_back(finger + "_" + std::string(suffix));
@@ -93,6 +96,10 @@ void write_eval_table(std::ostream& out, std::span<const EvalRow> rows,
       throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
                                   std::to_string(row.q_w.size()) + " Q_w values, expected " +
                                   std::to_string(disturbance_count));
+    if (row.factors.size() != layout.factor_names.size())
+      throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
+                                  std::to_string(row.factors.size()) + " factors, expected " +
+                                  std::to_string(layout.factor_names.size()));
     if (row.contacts.size() != layout.fingers.size())
       throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
                                   std::to_string(row.contacts.size()) +
@@ -105,10 +112,13 @@ void write_eval_table(std::ostream& out, std::span<const EvalRow> rows,
   out << '\n';
 
   for (const EvalRow& row : rows) {
-    out << csv_field(row.grasp) << ',' << (row.quality.force_closure ? 1 : 0) << ','
+    out << csv_field(row.grasp);
+    for (const std::string& value : row.factors) out << ',' << csv_field(value);
+    out << ',' << (row.quality.force_closure ? 1 : 0) << ','
         << format_metric(row.quality.q_eps) << ',' << format_metric(row.quality.q_eps_signed)
         << ',' << std::to_string(row.quality.n_facets);
     for (double q : row.q_w) out << ',' << format_metric(q);
+    if (layout.applied) out << ',' << format_metric(row.q_w_applied);
     for (const EvalContact& contact : row.contacts)
       for (double v : contact_values(contact)) out << ',' << format_metric(v);
     out << '\n';

@@ -39,12 +39,18 @@ struct EvalRow {
   QualityResult quality;
   std::vector<double> q_w;
   std::vector<EvalContact> contacts;
+  std::vector<std::string> factors;  ///< trials: one value per layout factor
+  double q_w_applied = 0.0;          ///< trials with an applied disturbance: its Q_w
 };
 
-/// What varies between tables: the Q_w column labels (q_w_<label>, in order) and the fingers
-/// with contact columns (none for grasps given as contacts).
+/// What varies between tables: the id column's name, the factor columns after it (trials), the
+/// Q_w column labels (q_w_<label>, in order), whether a q_w_applied column follows them, and the
+/// fingers with contact columns (none for grasps given as contacts).
 struct EvalTableLayout {
+  std::string id_column = "grasp";
+  std::vector<std::string> factor_names;
   std::vector<std::string> disturbance_labels;
+  bool applied = false;
   std::vector<std::string> fingers;
 };
 

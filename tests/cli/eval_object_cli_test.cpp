@@ -359,7 +359,7 @@ TEST_F(EvalObjectCli, GraspSourcesAreExclusiveAndComplete) {
   expect_failure("--object " + quoted(kApparatus), kExitUsage, "--object needs --markers .*");
   expect_failure("--markers " + quoted(kSphereMarkers), kExitUsage, "--markers needs --object .*");
   expect_failure(quoted(grasps) + " " + object_args(kApparatus, kSphereMarkers), kExitUsage,
-                 "GRASPS.csv cannot be combined with --object/--markers: .*");
+                 "GRASPS.csv cannot be combined with --object/--markers/--trials: .*");
   expect_failure(quoted(grasps) + " --markers " + quoted(kSphereMarkers), kExitUsage,
                  "GRASPS.csv cannot be combined .*");
   expect_failure("--disturbance D1", kExitUsage,

@@ -383,7 +383,7 @@ TEST(StudyRunner, ProgramIsSilentWithoutATerminal) {
   EXPECT_EQ(file_bytes(dir.file("log")),
             "gwsweep: error: " + dir.file("bad.toml") +
                 ":2: field 'sampels_per_point': unknown key (expected one of: seed, object, "
-                "samples_per_point, contact, space, grasp, disturbances, perturb, sweep, output)\n");
+                "samples_per_point, contact, space, grasp, disturbances, perturb, sweep, output, analysis)\n");
 }
 
 TEST(StudyRunner, ResumeWithoutCheckpointSaysSo) {
