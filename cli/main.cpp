@@ -1,6 +1,7 @@
 // The gwsweep program: one CLI11 app, one file per subcommand, one error boundary (run_cli).
 #include <CLI/CLI.hpp>
 
+#include "cli/analyze_command.hpp"
 #include "cli/eval_command.hpp"
 #include "cli/run_cli.hpp"
 #include "cli/run_command.hpp"
@@ -14,5 +15,6 @@ int main(int argc, char** argv) {
   gwsweep::cli::add_eval_command(app);
   gwsweep::cli::add_run_command(app);
   gwsweep::cli::add_summarize_command(app);
+  gwsweep::cli::add_analyze_command(app);
   return gwsweep::cli::run_cli(app, argc, argv);
 }

@@ -7,5 +7,5 @@ file(GLOB GWSWEEP_JOBS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(gwsweep_jobs STATIC ${GWSWEEP_JOBS_SOURCES})
 gwsweep_expose_headers(gwsweep_jobs jobs)
 target_include_directories(gwsweep_jobs SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine gwsweep_parquet gwsweep_table gwsweep_io
+target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine gwsweep_parquet gwsweep_stats gwsweep_table gwsweep_io
   PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)

@@ -1,6 +1,7 @@
 #include "jobs/study_spec.hpp"
 
 #include "jobs/study_schema.hpp"
+#include "stats/analysis_spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -554,6 +555,12 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   spec.eval.space = read_space(f, root);
   spec.eval.quality = read_output(f, root);
   read_grasp(f, root, source, spec);
+  // The analyses run later (gwsweep analyze), but a malformed [analysis] fails the run now.
+  if (root.get("analysis")) {
+    if (!grasp_node->as_table()->get("trials"))
+      f.fail(*root.get("analysis"), "analysis", "analyses need [grasp] trials");
+    static_cast<void>(parse_analysis_spec(text, source));
+  }
   read_disturbances(f, root, spec);
   if (spec.trials) add_applied_disturbances(f, *grasp_node, spec);
   for (const DisturbanceSpec& d : spec.disturbances) {
