@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -45,8 +47,18 @@ void run(const RunArguments& args) {
   options.resume = args.resume;
   options.progress = !args.quiet && ::isatty(STDERR_FILENO);
 
+  // Test hooks of the resume tests (docs/testing.md): never set them in production.
+  if (const char* rows = std::getenv("GWSWEEP_TEST_KILL_AFTER_ROWS"))
+    options.test_kill_after_rows = std::strtoull(rows, nullptr, 10);
+  if (const char* k = std::getenv("GWSWEEP_TEST_KILL_IN_CHECKPOINT"))
+    options.test_kill_in_checkpoint = std::strtoull(k, nullptr, 10);
+
   const StudySpec spec = load_study_spec(args.study);
   const RunOutcome outcome = run_study(spec, options);
+  if (outcome.already_complete) {
+    std::cerr << "gwsweep: " << options.out << " is complete: nothing to resume\n";
+    return;
+  }
   if (!outcome.completed) {
     throw std::runtime_error("interrupted after " + std::to_string(outcome.samples_written) +
                              " of " + std::to_string(outcome.total_samples) + " samples; " +

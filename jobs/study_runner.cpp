@@ -69,13 +69,35 @@ struct Checkpoint {
   std::string footer;
 };
 
-void write_checkpoint(const std::string& path, const Checkpoint& c) {
+// Writes the checkpoint atomically. `kill_before_rename` is the test hook: the temporary is
+// written as write_file_atomically would, then the process dies before the rename.
+void write_checkpoint(const std::string& path, const Checkpoint& c, bool kill_before_rename) {
   std::string text = std::string(kCheckpointMagic) + "\npartial_bytes " +
                      std::to_string(c.partial_bytes) + "\nrow_group_rows " +
                      std::to_string(c.row_group_rows) + "\nfooter_bytes " +
                      std::to_string(c.footer.size()) + "\n";
   text += c.footer;
+  if (kill_before_rename) {
+    std::ofstream(path + ".tmp." + std::to_string(::getpid()) + ".0", std::ios::binary) << text;
+    std::raise(SIGKILL);
+  }
   write_file_atomically(path, text);
+}
+
+// Removes "<checkpoint>.tmp.*" files that killed writers left (only called while holding the
+// partial file's lock, so no live writer of this output is writing one).
+void remove_stale_checkpoint_temporaries(const std::string& checkpoint_path) {
+  const std::filesystem::path checkpoint(checkpoint_path);
+  std::filesystem::path directory = checkpoint.parent_path();
+  if (directory.empty()) directory = ".";
+  const std::string prefix = checkpoint.filename().string() + ".tmp.";
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -161,7 +183,17 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   RunOutcome outcome;
   outcome.total_samples = total;
   if (!streamed) outcome.partial_path = PartialFile::partial_path_for(target.path);
-  if (options.resume) {
+  bool resume = options.resume;
+  if (resume && !std::filesystem::exists(checkpoint_path)) {
+    if (!std::filesystem::exists(outcome.partial_path) && std::filesystem::exists(target.path)) {
+      // Finished earlier: the partial file was renamed and the checkpoint removed.
+      outcome.already_complete = true;
+      outcome.completed = true;
+      return outcome;
+    }
+    resume = false;  // killed before the first checkpoint: nothing kept, start from sample 0
+  }
+  if (resume) {
     const Checkpoint c = read_checkpoint(checkpoint_path);
     parquet_format::DecodedFileMetaData decoded;
     try {
@@ -175,7 +207,8 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     expected.insert(expected.end(), metadata.begin(), metadata.end());
     std::string differs;
     if (c.row_group_rows != options.row_group_rows) {
-      differs = "--row-group-rows " + std::to_string(c.row_group_rows);
+      differs = "--row-group-rows: it was written with " + std::to_string(c.row_group_rows) +
+                ", this run has " + std::to_string(options.row_group_rows);
     } else if (decoded.schema.size() != schema.size() + 1 ||
                decoded.key_value_metadata.size() != expected.size()) {
       differs = "its columns";
@@ -197,6 +230,8 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     writer.open(target, schema, writer_options, metadata);
     if (!streamed) std::filesystem::remove(checkpoint_path);
   }
+  if (!streamed) remove_stale_checkpoint_temporaries(checkpoint_path);
+  std::uint64_t checkpoints_written = 0;  // by this process (the test hook counts them)
 
   StopSignals signals(options.handle_signals);
   Progress progress(options.progress, total, writer.num_rows());
@@ -219,12 +254,15 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     batch.clear();
     for (std::uint64_t s = begin; s < end; ++s) append_sample_row(spec, chunk[s - begin], batch);
     writer.append(batch);
+    if (options.test_kill_after_rows != 0 && end >= options.test_kill_after_rows) std::raise(SIGKILL);
     progress.update(end);
     if (end % options.row_group_rows != 0 || end == total) return false;
     if (streamed) return g_stop_requested.load();
     writer.checkpoint();
-    write_checkpoint(checkpoint_path, {writer.checkpoint_bytes(), options.row_group_rows,
-                                       writer.checkpoint_footer()});
+    ++checkpoints_written;
+    write_checkpoint(checkpoint_path,
+                     {writer.checkpoint_bytes(), options.row_group_rows, writer.checkpoint_footer()},
+                     checkpoints_written == options.test_kill_in_checkpoint);
     return g_stop_requested.load();
   };
 

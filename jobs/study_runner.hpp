@@ -18,6 +18,11 @@
 // sample's numbers depend only on (seed, index) and row groups always hold row_group_rows rows,
 // the finished file is byte for byte the file an uninterrupted run writes.
 //
+// Resume from any kill: without a checkpoint (killed before the first row group was complete)
+// --resume starts from sample 0; when the final file exists and nothing is partial, it reports
+// the run complete and does nothing. Temporary checkpoint files a kill left behind
+// ("<out>.partial.checkpoint.tmp.PID.N") are removed once the run holds the partial file.
+//
 // Signals: while run_study runs, the first SIGINT or SIGTERM asks it to stop; it finishes the
 // current row group, checkpoints, keeps the partial file, and returns completed = false (the
 // chunk of the next row group computed meanwhile is dropped). A second
@@ -43,6 +48,12 @@ struct RunOptions {
   bool progress = false;                 ///< a progress line on stderr (the CLI sets it for a tty)
   std::uint64_t row_group_rows = 16384;  ///< > 0
   bool handle_signals = true;            ///< install the SIGINT/SIGTERM handlers for the run
+  /// Test hook (the resume tests): the process kills itself with SIGKILL once this many rows
+  /// have been handed to the writer (0: never). Set from GWSWEEP_TEST_KILL_AFTER_ROWS by the CLI.
+  std::uint64_t test_kill_after_rows = 0;
+  /// Test hook: SIGKILL while writing checkpoint number K (1-based), after its temporary file
+  /// is on disk and before it is renamed into place (0: never). GWSWEEP_TEST_KILL_IN_CHECKPOINT.
+  std::uint64_t test_kill_in_checkpoint = 0;
 };
 
 struct RunOutcome {
@@ -50,6 +61,7 @@ struct RunOutcome {
   std::uint64_t samples_written = 0;  ///< rows in the file (or in its complete row groups)
   std::uint64_t total_samples = 0;
   std::uint64_t resumed_from = 0;  ///< rows already there when resuming
+  bool already_complete = false;   ///< --resume found the finished file and nothing to resume
   std::string partial_path;        ///< the partial file kept when not completed ("" for a stream)
 };
 

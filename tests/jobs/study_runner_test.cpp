@@ -104,10 +104,12 @@ void expect_same_data(const std::string& a, const std::string& b) {
   }
 }
 
-// A child `gwsweep run` with stdout and stderr sent to files.
-pid_t spawn_gwsweep(const std::vector<std::string>& args, const std::string& log) {
+// A child `gwsweep run` with stdout and stderr sent to files, and `env` (NAME, VALUE) set.
+pid_t spawn_gwsweep(const std::vector<std::string>& args, const std::string& log,
+                    const std::vector<std::pair<std::string, std::string>>& env = {}) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    for (const auto& [name, value] : env) ::setenv(name.c_str(), value.c_str(), 1);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
@@ -386,14 +388,84 @@ TEST(StudyRunner, ProgramIsSilentWithoutATerminal) {
                 "samples_per_point, contact, space, grasp, disturbances, perturb, sweep, output, analysis)\n");
 }
 
-TEST(StudyRunner, ResumeWithoutCheckpointSaysSo) {
+// --resume with nothing there (never run, or killed before anything was written) is a run from
+// sample 0.
+TEST(StudyRunner, ResumeWithNothingThereRunsFromTheStart) {
   ScratchDir dir;
   const StudySpec spec = load_study_spec(write_study(dir, 10));
+  run_in_process(spec, dir.file("reference.parquet"), 1, 8);
+  const RunOutcome r = run_in_process(spec, dir.file("none.parquet"), 1, 8, /*resume=*/true);
+  EXPECT_TRUE(r.completed);
+  EXPECT_FALSE(r.already_complete);
+  EXPECT_EQ(r.resumed_from, 0u);
+  EXPECT_EQ(file_bytes(dir.file("reference.parquet")), file_bytes(dir.file("none.parquet")));
+}
+
+// Killed (SIGKILL, by the test hook, at a chosen point rather than after a guessed time) before
+// the first checkpoint, inside a row group, right after a checkpoint, and between a checkpoint's
+// temporary file and its rename: each time --resume gives the uninterrupted file, and no
+// temporary is left behind.
+TEST(StudyRunner, ResumeFromAnyKillPointGivesTheUninterruptedFile) {
+  ScratchDir dir;
+  constexpr std::uint64_t kRowGroup = 16;
+  const std::string study = write_study(dir, 40);  // 2 grid points: 80 samples, 5 row groups
+  const StudySpec spec = load_study_spec(study);
+  run_in_process(spec, dir.file("reference.parquet"), 1, kRowGroup);
+  const std::string reference = file_bytes(dir.file("reference.parquet"));
+  const std::vector<std::pair<std::string, std::string>> kill_points = {
+      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "1"},  {"GWSWEEP_TEST_KILL_AFTER_ROWS", "15"},
+      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "16"}, {"GWSWEEP_TEST_KILL_AFTER_ROWS", "17"},
+      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "79"}, {"GWSWEEP_TEST_KILL_IN_CHECKPOINT", "1"},
+      {"GWSWEEP_TEST_KILL_IN_CHECKPOINT", "3"}};
+  int case_number = 0;
+  for (const auto& kill : kill_points) {
+    SCOPED_TRACE(kill.first + "=" + kill.second);
+    const std::string out = dir.file("killed" + std::to_string(case_number++) + ".parquet");
+    const std::vector<std::string> args = {"run", study, "--out", out, "--threads", "1", "--quiet",
+                                           "--row-group-rows", std::to_string(kRowGroup)};
+    const int status = wait_exit(spawn_gwsweep(args, dir.file("child.log"), {kill}));
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << file_bytes(dir.file("child.log"));
+    ASSERT_FALSE(fs::exists(out));
+    ASSERT_TRUE(fs::exists(PartialFile::partial_path_for(out)));
+    std::vector<std::string> resume = args;
+    resume.push_back("--resume");
+    EXPECT_EQ(wait_exit(spawn_gwsweep(resume, dir.file("resume.log"))), 0)
+        << file_bytes(dir.file("resume.log"));
+    EXPECT_EQ(file_bytes(out), reference);
+    for (const auto& entry : fs::directory_iterator(dir.file("")))
+      EXPECT_EQ(entry.path().filename().string().find(fs::path(out).filename().string() + ".partial"),
+                std::string::npos)
+          << "left behind: " << entry.path();
+  }
+}
+
+TEST(StudyRunner, ResumeOfAFinishedFileSaysItIsComplete) {
+  ScratchDir dir;
+  const std::string study = write_study(dir, 10);
+  const std::string out = dir.file("done.parquet");
+  ASSERT_EQ(wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet"}, dir.file("a.log"))), 0);
+  const std::string before = file_bytes(out);
+  EXPECT_EQ(wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet", "--resume"},
+                                    dir.file("b.log"))),
+            0);
+  EXPECT_EQ(file_bytes(dir.file("b.log")), "gwsweep: " + out + " is complete: nothing to resume\n");
+  EXPECT_EQ(file_bytes(out), before);
+}
+
+TEST(StudyRunner, ADifferentRowGroupSizeNamesBothValues) {
+  ScratchDir dir;
+  const std::string study = write_study(dir, 40);
+  const std::string out = dir.file("k.parquet");
+  const int status = wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet", "--row-group-rows", "16"},
+                                             dir.file("a.log"), {{"GWSWEEP_TEST_KILL_AFTER_ROWS", "40"}}));
+  ASSERT_TRUE(WIFSIGNALED(status));
   try {
-    run_in_process(spec, dir.file("none.parquet"), 1, 64, /*resume=*/true);
-    ADD_FAILURE() << "resumed nothing";
+    run_in_process(load_study_spec(study), out, 1, 32, /*resume=*/true);
+    ADD_FAILURE() << "resumed with another row-group size";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("nothing to resume"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--row-group-rows: it was written with 16, this run has 32"),
+              std::string::npos)
+        << e.what();
   }
 }
 
