@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/option_values.hpp"
+#include "cli/results_file.hpp"
 #include "cli/run_cli.hpp"
 #include "engine/formats/input_error.hpp"
 #include "io/durable_file.hpp"
@@ -55,6 +56,7 @@ void run_analyze(const AnalyzeArguments& args) {
   std::optional<OutputTarget> out;
   if (!args.out.empty()) out = resolve_output_target(args.out);
 
+  require_finished_results(args.results_path);
   ParquetReader reader(args.results_path);
   // The analyses: the study's own (its text is in the file), or another file's [analysis].
   AnalysisSpec spec;
@@ -69,8 +71,12 @@ void run_analyze(const AnalyzeArguments& args) {
     spec = parse_analysis_spec(text, study.empty() ? args.results_path : study);
   }
   if (spec.empty())
-    throw usage_error("no analyses: the study has no [[analysis.spread]] or [[analysis.compare]] "
-                      "(docs/analyses.md), and no --analyses FILE.toml was given");
+    throw usage_error(args.analyses_path.empty()
+                          ? "no analyses: the study has no [[analysis.spread]] or "
+                            "[[analysis.compare]] (docs/analyses.md), and no --analyses FILE.toml "
+                            "was given"
+                          : "no analyses: " + args.analyses_path +
+                                " has no [[analysis.spread]] or [[analysis.compare]]");
   if (resamples) spec.resamples = *resamples;
   if (permutations) spec.permutations = *permutations;
   if (seed) spec.seed = *seed;
@@ -112,7 +118,7 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of the intervals and p-values (overrides the study's)")
       ->check(integer_at_least(0));
   cmd->add_option("--threads", args->threads, "Threads (default: all cores); results do not depend on it")
-      ->check(integer_at_least(0));
+      ->check(integer_in_range(0, kMaxThreads));
   cmd->callback([args] { run_analyze(*args); });
 }
 

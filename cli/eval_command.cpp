@@ -474,7 +474,7 @@ void add_eval_command(CLI::App& app) {
       ->type_name("M")
       ->capture_default_str();
   options.edges = eval->add_option("--edges", args->edges, "Friction-cone edges (pcwf)")
-                      ->check(integer_at_least(3))
+                      ->check(integer_in_range(3, kMaxFrictionEdges))
                       ->type_name("N")
                       ->capture_default_str();
   options.torsion_length =

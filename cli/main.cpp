@@ -6,6 +6,7 @@
 #include "cli/run_cli.hpp"
 #include "cli/run_command.hpp"
 #include "cli/summarize_command.hpp"
+#include "cli/synthesize_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"gwsweep: grasp-quality metrics (force closure, Q_eps, Q_w) in batch", "gwsweep"};
@@ -16,5 +17,6 @@ int main(int argc, char** argv) {
   gwsweep::cli::add_run_command(app);
   gwsweep::cli::add_summarize_command(app);
   gwsweep::cli::add_analyze_command(app);
+  gwsweep::cli::add_synthesize_command(app);
   return gwsweep::cli::run_cli(app, argc, argv);
 }

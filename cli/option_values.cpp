@@ -101,6 +101,20 @@ CLI::Validator integer_at_least(int minimum) {
       "");
 }
 
+CLI::Validator integer_in_range(int minimum, int maximum) {
+  return CLI::Validator(
+      [minimum, maximum](std::string& text) -> std::string {
+        int value = 0;
+        std::string problem = integer_problem(text, &value);
+        if (!problem.empty()) return problem;
+        if (value < minimum || value > maximum)
+          return quoted_for_message(text) + " must be in [" + std::to_string(minimum) + ", " +
+                 std::to_string(maximum) + "]";
+        return {};
+      },
+      "");
+}
+
 CLI::Validator number_list(std::size_t count, std::string shape) {
   return CLI::Validator(
       [count, shape](std::string& text) -> std::string {

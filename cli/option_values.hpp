@@ -22,6 +22,12 @@ CLI::Validator finite_number(double minimum, bool strictly_above = false);
 
 /// Accepts one integer >= minimum.
 CLI::Validator integer_at_least(int minimum);
+/// Accepts one integer in [minimum, maximum].
+CLI::Validator integer_in_range(int minimum, int maximum);
+
+/// The most threads any command accepts (--threads): far above any machine's cores, and low
+/// enough that OpenMP can create them (100,000 overflowed libgomp's stack).
+inline constexpr int kMaxThreads = 1024;
 
 /// Accepts exactly `count` comma-separated finite numbers; `shape` (e.g. "X,Y,Z") is what the
 /// message says was expected.

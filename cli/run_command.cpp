@@ -81,7 +81,7 @@ void add_run_command(CLI::App& app) {
                   "as FILE.partial and renamed when complete. A symlink's target is written; a "
                   "device, FIFO or '-' (standard output) is written straight (no resume)");
   cmd->add_option("--threads", args->threads, "Threads (default: all cores, or OMP_NUM_THREADS)")
-      ->check(integer_at_least(1));
+      ->check(integer_in_range(1, kMaxThreads));
   cmd->add_option("--row-group-rows", args->row_group_rows,
                   "Rows per Parquet row group, and samples between checkpoints (default 16384)")
       ->check(integer_at_least(1));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/option_values.hpp"
+#include "cli/results_file.hpp"
 #include "cli/run_cli.hpp"
 #include "io/durable_file.hpp"
 #include "io/output_target.hpp"
@@ -131,6 +132,7 @@ void run_summarize(const SummarizeArguments& args) {
     }
   }
 
+  require_finished_results(args.results_path);
   ParquetReader reader(args.results_path);  // a foreign file fails here, with the reader's message
   const RowBatch rows = reader.read_all();
   Summary summary;
@@ -187,7 +189,7 @@ void add_summarize_command(CLI::App& app) {
                   "(within each --by group)")
       ->type_name("COL=A,B");
   cmd->add_option("--threads", args->threads, "OpenMP threads for the bootstrap; 0: all cores")
-      ->check(integer_at_least(0))
+      ->check(integer_in_range(0, kMaxThreads))
       ->type_name("N")
       ->capture_default_str();
   cmd->callback([args] { run_summarize(*args); });

@@ -29,6 +29,20 @@ double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 // Replicates per trial: a study of a million trials x this stays far below the sample limit.
 constexpr std::uint64_t kMaxReplicates = 1'000'000;
 
+// An integer in [minimum, maximum], checked before any narrowing (2^31 must not become negative,
+// 2^32 + 1 must not become 1).
+int as_integer_in_range(const TomlFields& f, const toml::node& node, std::string_view path,
+                        std::int64_t minimum, std::int64_t maximum) {
+  const auto* i = node.as_integer();
+  if (!i) f.fail(node, path, "must be an integer");
+  if (i->get() < minimum || i->get() > maximum) {
+    f.fail(node, path,
+           "must be in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " +
+               std::to_string(i->get()));
+  }
+  return static_cast<int>(i->get());
+}
+
 std::uint64_t as_integer_at_least(const TomlFields& f, const toml::node& node,
                                   std::string_view path, std::int64_t minimum) {
   const auto* i = node.as_integer();
@@ -119,7 +133,7 @@ ContactModel read_contact(const TomlFields& f, const toml::table& root) {
     return n;
   };
   if (const toml::node* n = only_for("edges", ContactModelKind::pcwf, "pcwf")) {
-    model.edges = static_cast<int>(as_integer_at_least(f, *n, "contact.edges", 3));
+    model.edges = static_cast<int>(as_integer_in_range(f, *n, "contact.edges", 3, kMaxFrictionEdges));
   }
   const toml::node* e = only_for("torsion_length", ContactModelKind::sfc, "sfc");
   const toml::node* a = only_for("patch_radius", ContactModelKind::sfc, "sfc");
@@ -341,8 +355,8 @@ void read_disturbances(const TomlFields& f, const toml::table& root, StudySpec& 
         }
         bins.sites.push_back(*found);
       }
-      bins.count = static_cast<int>(
-          as_integer_at_least(f, f.required(r, path, "count"), join_key(path, "count"), 1));
+      bins.count = as_integer_in_range(f, f.required(r, path, "count"), join_key(path, "count"), 1,
+                                       std::numeric_limits<std::int32_t>::max());
       if (static_cast<std::size_t>(bins.count) > bins.sites.size()) {
         f.fail(*r.get("count"), join_key(path, "count"),
                "must be at most the number of sites (" + std::to_string(bins.sites.size()) + ")");

@@ -8,6 +8,11 @@
 
 namespace gwsweep {
 
+/// The most friction-cone edges a pcwf contact may have (the input files and the command line
+/// refuse more): 256 edges approximate the circular cone within 0.008% of its radius, and more
+/// only multiply the hull's size.
+inline constexpr int kMaxFrictionEdges = 256;
+
 enum class ContactModelKind { frictionless, pcwf, sfc };
 
 /// How the sfc model maps its 20 unit directions onto the limit surface.
@@ -17,7 +22,7 @@ enum class SfcSampling { parametric, graspit };
 
 struct ContactModel {
   ContactModelKind kind = ContactModelKind::pcwf;
-  int edges = 8;                ///< pcwf friction-cone edges, >= 3
+  int edges = 8;                ///< pcwf friction-cone edges, in [3, kMaxFrictionEdges]
   double torsion_length = 0.0;  ///< sfc torsion length e (mm), >= 0
   SfcSampling sampling = SfcSampling::parametric;
 };

@@ -14,6 +14,8 @@ namespace {
 
 constexpr char kGroupSeparator = '\x1f';  // joins group values into one map key
 constexpr std::string_view kGridPrefix = "grid_";
+// A level needs this many trials for its bootstrap interval to mean anything.
+constexpr std::size_t kMinTrialsPerLevel = 2;
 
 int find_column(const TableSchema& schema, const std::string& name) {
   for (std::size_t c = 0; c < schema.size(); ++c)
@@ -334,6 +336,13 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
           row.compare.reason = ta.empty() ? "no trial in level A" : "no trial in level B";
         } else {
           row.compare = compare_levels(ta, tb, options);
+          // One trial in a level: resampling it always gives it back, so the interval would
+          // show no trial-to-trial variation at all. The estimates stay; no interval, no verdict.
+          if (ta.size() < kMinTrialsPerLevel || tb.size() < kMinTrialsPerLevel) {
+            row.compare.defined = false;
+            row.compare.reason = "fewer than " + std::to_string(kMinTrialsPerLevel) +
+                                 " trials in a level: no interval";
+          }
         }
         report.rows.push_back(std::move(row));
       }

@@ -280,7 +280,7 @@ TEST_F(EvalCli, BadOptionValuesNameTheOption) {
   expect_usage_error("--torque-scale forty", "--torque-scale: .*not a number.*");
   expect_usage_error("--torque-scale 40 --mu -0.1", "--mu: .*>= 0.*");
   expect_usage_error("--torque-scale 40 --mu nan", "--mu: .*not finite.*");
-  expect_usage_error("--torque-scale 40 --edges 2", "--edges: .*>= 3.*");
+  expect_usage_error("--torque-scale 40 --edges 2", "--edges: '2' must be in \\[3, 256\\]");
   expect_usage_error("--torque-scale 40 --edges 8.5", "--edges: .*not an integer.*");
   expect_usage_error("--torque-scale 40 --model soft", "--model: .*");
   expect_usage_error("--torque-scale 40 --model sfc --torsion-length -1", "--torsion-length: .*");

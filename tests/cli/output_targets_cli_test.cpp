@@ -152,4 +152,33 @@ TEST_F(OutputTargetsCli, SummarizeIntoADirectoryFailsBeforeReadingTheInput) {
   EXPECT_EQ(r.err, "gwsweep: error: " + out + ": cannot write: it is a directory\n");
 }
 
+// Hardening item 7: when the comparison table cannot be written, no output at all appears.
+TEST_F(OutputTargetsCli, SummarizeWritesNoTableWhenTheComparisonCannotBeWritten) {
+  const std::string results = (dir_ / "r.parquet").string();
+  ASSERT_EQ(run("run " + quoted(small_study()) + " --quiet --out " + quoted(results)).status, 0);
+  fs::create_directory(dir_ / "cmp.compare.csv");
+  const Result r = run("summarize " + quoted(results) + " --metrics q_eps --resamples 200 "
+                       "--compare grid_mu=0.5,1 --out " + quoted((dir_ / "cmp.csv").string()));
+  EXPECT_EQ(r.status, kExitInputData);
+  EXPECT_NE(r.err.find("cmp.compare.csv: cannot write: it is a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "cmp.csv"));
+}
+
+// Hardening item 9: an unfinished run's file is named as such, with how to finish it.
+TEST_F(OutputTargetsCli, AnUnfinishedRunIsNamedAsSuch) {
+  const std::string results = (dir_ / "r.parquet").string();
+  write("r.parquet.partial", "PAR1 half a row group");
+  for (const std::string& command : {std::string("summarize"), std::string("analyze")}) {
+    Result r = run(command + " " + quoted(results + ".partial"));
+    EXPECT_EQ(r.status, kExitInputData);
+    EXPECT_NE(r.err.find("an unfinished run (no footer yet); finish it with: gwsweep run STUDY.toml "
+                         "--out " + results + " --resume"),
+              std::string::npos)
+        << r.err;
+    r = run(command + " " + quoted(results));
+    EXPECT_EQ(r.status, kExitInputData);
+    EXPECT_NE(r.err.find("its run is unfinished"), std::string::npos) << r.err;
+  }
+}
+
 }  // namespace

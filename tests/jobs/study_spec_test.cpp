@@ -204,6 +204,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "field 'sweep.mu': is both swept and set in [perturb]"},
         BadCase{"sweep_unknown", study_text("", "[sweep]\nedges = [4, 8]\n"),
                 "field 'sweep.edges': unknown key"},
+        // Integers are range-checked before narrowing (2^31 used to become negative, 2^32 + 3
+        // to become 3, and a count of 2^32 + 1 to become 1).
+        BadCase{"edges_overflow", study_text("[contact]\nmodel = \"pcwf\"\nedges = 2147483648\n"),
+                "field 'contact.edges': must be in [3, 256], got 2147483648"},
+        BadCase{"edges_wrap", study_text("[contact]\nmodel = \"pcwf\"\nedges = 4294967299\n"),
+                "field 'contact.edges': must be in [3, 256], got 4294967299"},
+        BadCase{"bins_count_wrap",
+                study_text("", "[disturbances.random.R]\nsites = [\"bin0\"]\ncount = 4294967297\nmass_g = 1\n"),
+                "field 'disturbances.random.R.count': must be in [1, 2147483647], got 4294967297"},
         BadCase{"edges_wrong_model", study_text("[contact]\nmodel = \"sfc\"\nedges = 6\n"),
                 "field 'contact.edges': applies only to model pcwf"},
         BadCase{"model_unknown", study_text("[contact]\nmodel = \"hard\"\n"),
