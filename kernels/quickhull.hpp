@@ -179,7 +179,15 @@ class ConvexHull {
   double vertex_residual(int facet) const;
   void add_outside(int facet, int point, double dist);
   bool add_point(int start_facet, int apex, double apex_dist);
+  // The build's steps (quickhull.cpp: build_impl), in order.
   HullStatus build_impl(std::span<const Point> points, double eps, std::span<const Point> rays, bool targeted);
+  bool build_small_hull(std::span<const Point> points, double eps, std::span<const Point> rays, bool targeted);
+  void start_build(std::span<const Point> points, double eps);
+  void assign_ridge_codes();
+  bool make_initial_simplex();
+  void assign_initial_outside_sets();
+  bool can_target(std::span<const Point> rays) const;
+  bool build_whole();
   int build_targets(std::span<const Point> rays);
   int furthest_pending_above(int facet, double& distance_out);
   int nearest_facet() const;

@@ -6,6 +6,9 @@
 
 #include <Eigen/Geometry>
 
+#include "kernels/hull/union_find.hpp"
+#include "kernels/tolerances.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -24,7 +27,8 @@ constexpr int kPrev[3] = {2, 0, 1};
 // accepts only when its initial tetrahedron is thicker than kMargin * eps in every direction: then
 // no plane has every point within eps of it, so the general hull would find the input full-
 // dimensional too, and the two never disagree about whether a hull exists.
-constexpr double kMargin = 8.0;
+constexpr double kMargin = tol::kSmallHullMargin;
+using hull_constants::kPointPadding;
 
 int lowest_bit(std::uint64_t m) { return __builtin_ctzll(m); }
 
@@ -40,6 +44,60 @@ constexpr auto kBack = [] {
         if (kNeighbors[kNeighbors[f][i]][j] == f) back[f][i] = j;
   return back;
 }();
+
+// The passes over the points are written once, over the lane width: Lanes<W> has the same
+// operations for W = 4 (AVX2), 2 (SSE2) and 1 (plain doubles), so every width computes each
+// point's distance by the same operations in the same order and gives the same bits.
+template <int W>
+struct Lanes;
+#if defined(__AVX2__)
+template <>
+struct Lanes<4> {
+  using V = __m256d;
+  static V set1(double x) { return _mm256_set1_pd(x); }
+  static V load(const double* p) { return _mm256_load_pd(p); }  // 32-byte aligned
+  static void store(double* p, V v) { _mm256_store_pd(p, v); }
+  static V add(V a, V b) { return _mm256_add_pd(a, b); }
+  static V mul(V a, V b) { return _mm256_mul_pd(a, b); }
+  static V max(V a, V b) { return _mm256_max_pd(a, b); }
+  static double max_lane(V v) {
+    const __m128d half = _mm_max_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+    return std::max(_mm_cvtsd_f64(half), _mm_cvtsd_f64(_mm_unpackhi_pd(half, half)));
+  }
+};
+#endif
+#if defined(__SSE2__)
+template <>
+struct Lanes<2> {
+  using V = __m128d;
+  static V set1(double x) { return _mm_set1_pd(x); }
+  static V load(const double* p) { return _mm_load_pd(p); }  // 16-byte aligned
+  static void store(double* p, V v) { _mm_store_pd(p, v); }
+  static V add(V a, V b) { return _mm_add_pd(a, b); }
+  static V mul(V a, V b) { return _mm_mul_pd(a, b); }
+  static V max(V a, V b) { return _mm_max_pd(a, b); }
+  static double max_lane(V v) { return std::max(_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))); }
+};
+#endif
+template <>
+struct Lanes<1> {
+  using V = double;
+  static V set1(double x) { return x; }
+  static V load(const double* p) { return *p; }
+  static void store(double* p, V v) { *p = v; }
+  static V add(V a, V b) { return a + b; }
+  static V mul(V a, V b) { return a * b; }
+  static V max(V a, V b) { return std::max(a, b); }
+  static double max_lane(V v) { return v; }
+};
+#if defined(__AVX2__)
+constexpr int kPointLanes = 4;
+#elif defined(__SSE2__)
+constexpr int kPointLanes = 2;
+#else
+constexpr int kPointLanes = 1;
+#endif
+static_assert(2 * kPointLanes <= hull_constants::kPointPadding, "the passes read past the last point");
 
 }  // namespace
 
@@ -63,7 +121,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   eps2_ = eps * eps;
   n_points_ = n;
   // The lanes past the last point (the passes take up to eight at a time): zero points, never pending.
-  for (int i = n; i < n + 8; ++i) px_[i] = py_[i] = pz_[i] = 0.0;
+  for (int i = n; i < n + kPointPadding; ++i) px_[i] = py_[i] = pz_[i] = 0.0;
   for (int i = 0; i < n; ++i) {
     px_[i] = points[i][0];
     py_[i] = points[i][1];
@@ -317,7 +375,7 @@ bool SmallHull3::initial_simplex(int n, double eps) {
     pending_points_ = rest;
     for (int i = 0; i < n; ++i) pending_bias_[i] = 0.0;
     for (int v : t) pending_bias_[v] = -std::numeric_limits<double>::infinity();
-    for (int i = n; i < n + 8; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
+    for (int i = n; i < n + kPointPadding; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
   } else {
     distribute(rest, 0, 4);
     for (int f = 0; f < 4; ++f) {
@@ -639,59 +697,31 @@ int SmallHull3::furthest_pending_above(int facet) {
 
 // The point furthest above the plane n.x + offset = 0 by more than eps (threshold2 = eps^2 |n|^2),
 // or -1; only pending points when kPendingOnly. Being above by eps grows with the distance, so the
-// furthest point decides. Every point's distance, four per iteration in two SSE2 pairs with their
-// own running maxima (one chain of dependent maximums would cost their latency per pair), plus
-// pending_bias_ (0 for a pending point, -inf otherwise) when kPendingOnly; the maximum; then the
-// first point that has it. The four lanes past the last point are zero points, never pending,
-// and the origin is inside every plane passed here, so they never win above the plane.
+// furthest point decides. Every point's distance, 2 * kPointLanes per iteration in two registers with
+// their own running maxima (one chain of dependent maximums would cost their latency per
+// register), plus pending_bias_ (0 for a pending point, -inf otherwise) when kPendingOnly; the
+// maximum; then the first point that has it. The lanes past the last point are zero points, never
+// pending, and the origin is inside every plane passed here, so they never win above the plane.
 template <bool kPendingOnly>
 int SmallHull3::furthest_above(double nx, double ny, double nz, double offset, double threshold2) {
+  using L = Lanes<kPointLanes>;
+  using V = L::V;
   const int n = n_points_;
-#if defined(__AVX2__)
-  // The same operations, four points per instruction.
-  const __m256d vx = _mm256_set1_pd(nx), vy = _mm256_set1_pd(ny), vz = _mm256_set1_pd(nz), off = _mm256_set1_pd(offset);
-  __m256d best0 = _mm256_set1_pd(-std::numeric_limits<double>::infinity()), best1 = best0;
+  const V vx = L::set1(nx), vy = L::set1(ny), vz = L::set1(nz), off = L::set1(offset);
+  V best0 = L::set1(-std::numeric_limits<double>::infinity()), best1 = best0;
   auto distance = [&](int i) {
-    const __m256d d = _mm256_add_pd(
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, _mm256_load_pd(&px_[i])), _mm256_mul_pd(vy, _mm256_load_pd(&py_[i]))),
-                      _mm256_mul_pd(vz, _mm256_load_pd(&pz_[i]))),
-        off);
-    const __m256d biased = kPendingOnly ? _mm256_add_pd(d, _mm256_load_pd(&pending_bias_[i])) : d;
-    _mm256_store_pd(&point_distance_[i], biased);
+    const V d = L::add(L::add(L::add(L::mul(vx, L::load(&px_[i])), L::mul(vy, L::load(&py_[i]))),
+                              L::mul(vz, L::load(&pz_[i]))),
+                       off);
+    const V biased = kPendingOnly ? L::add(d, L::load(&pending_bias_[i])) : d;
+    L::store(&point_distance_[i], biased);
     return biased;
   };
-  for (int i = 0; i < n; i += 8) {
-    best0 = _mm256_max_pd(best0, distance(i));
-    best1 = _mm256_max_pd(best1, distance(i + 4));
+  for (int i = 0; i < n; i += 2 * kPointLanes) {
+    best0 = L::max(best0, distance(i));
+    best1 = L::max(best1, distance(i + kPointLanes));
   }
-  best0 = _mm256_max_pd(best0, best1);
-  const __m128d half = _mm_max_pd(_mm256_castpd256_pd128(best0), _mm256_extractf128_pd(best0, 1));
-  const double best = std::max(_mm_cvtsd_f64(half), _mm_cvtsd_f64(_mm_unpackhi_pd(half, half)));
-#elif defined(__SSE2__)
-  const __m128d vx = _mm_set1_pd(nx), vy = _mm_set1_pd(ny), vz = _mm_set1_pd(nz), off = _mm_set1_pd(offset);
-  __m128d best0 = _mm_set1_pd(-std::numeric_limits<double>::infinity()), best1 = best0;
-  auto distance = [&](int i) {
-    const __m128d d = _mm_add_pd(
-        _mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, _mm_load_pd(&px_[i])), _mm_mul_pd(vy, _mm_load_pd(&py_[i]))),
-                   _mm_mul_pd(vz, _mm_load_pd(&pz_[i]))),
-        off);
-    const __m128d biased = kPendingOnly ? _mm_add_pd(d, _mm_load_pd(&pending_bias_[i])) : d;
-    _mm_store_pd(&point_distance_[i], biased);
-    return biased;
-  };
-  for (int i = 0; i < n; i += 4) {
-    best0 = _mm_max_pd(best0, distance(i));
-    best1 = _mm_max_pd(best1, distance(i + 2));
-  }
-  best0 = _mm_max_pd(best0, best1);
-  const double best = std::max(_mm_cvtsd_f64(best0), _mm_cvtsd_f64(_mm_unpackhi_pd(best0, best0)));
-#else
-  double best = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    point_distance_[i] = nx * px_[i] + ny * py_[i] + nz * pz_[i] + offset + (kPendingOnly ? pending_bias_[i] : 0.0);
-    best = std::max(best, point_distance_[i]);
-  }
-#endif
+  const double best = L::max_lane(L::max(best0, best1));
   if (!((best > 0.0) & (best * best > threshold2))) return -1;
   if constexpr (kPendingOnly) {
     for (std::uint64_t m = pending_points_; m != 0; m &= m - 1) {
@@ -723,7 +753,7 @@ int SmallHull3::furthest_above(double nx, double ny, double nz, double offset, d
 // kMaxPivots pivots (degenerate pivots can cycle).
 bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double& ratio) {
   constexpr int kMaxPivots = 2 * kMaxPoints;
-  constexpr double kInsideTolerance = 1e-12;  // relative: how far outside the triangle the ray may pass
+  constexpr double kInsideTolerance = tol::kPivotInside;  // relative: how far outside the triangle the ray may pass
   auto point = [&](int i) { return Eigen::Vector3d(px_[i], py_[i], pz_[i]); };
   std::array<int, 3> v = {topo_[start].vertex[0], topo_[start].vertex[1], topo_[start].vertex[2]};
   Eigen::Vector3d n(nx_[start], ny_[start], nz_[start]);
@@ -732,9 +762,10 @@ bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double&
   for (int pivot = 0;; ++pivot) {
     // Rays often meet the same triangles: each one's pricing is remembered for this build.
     const int lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
-    const int key = lo | (v[0] + v[1] + v[2] - lo - hi) << 8 | hi << 16;
-    const std::uint64_t tag = priced_build_ << 24 | static_cast<std::uint64_t>(key);
-    const int slot = static_cast<int>((static_cast<std::uint32_t>(key) * 0x9E3779B1u) >> (32 - kPricedBits));
+    using namespace hull_constants;
+    const int key = lo | (v[0] + v[1] + v[2] - lo - hi) << kPricedVertexBits | hi << (2 * kPricedVertexBits);
+    const std::uint64_t tag = priced_build_ << (3 * kPricedVertexBits) | static_cast<std::uint64_t>(key);
+    const int slot = static_cast<int>((static_cast<std::uint32_t>(key) * kGoldenRatio32) >> (32 - kPricedBits));
     int p = priced_point_[slot];
     if (priced_tag_[slot] != tag) {
       p = furthest_above<false>(n[0], n[1], n[2], offset, threshold2);
@@ -841,7 +872,7 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         pivots_tried = true;
         // A new number forgets the pricings of earlier builds. The tags hold 40 bits of it: after
         // 2^40 builds the numbers would repeat, so the tags are cleared and counting restarts.
-        if (++priced_build_ == std::uint64_t{1} << 40) {
+        if (++priced_build_ == std::uint64_t{1} << hull_constants::kPricedBuildBits) {
           priced_tag_.fill(0);
           priced_build_ = 1;
         }
@@ -954,19 +985,7 @@ int SmallHull3::merged_facet_count() {
     merge_pairs_[n_coplanar] = {static_cast<std::uint16_t>(f), static_cast<std::uint16_t>(g)};
     n_coplanar += coplanar;
   }
-  auto root = [&](int i) {
-    while (union_parent_[i] != i) i = union_parent_[i] = union_parent_[union_parent_[i]];
-    return i;
-  };
-  int groups = n_packed_;
-  for (int p = 0; p < n_coplanar; ++p) {
-    const int a = root(merge_pairs_[p][0]), b = root(merge_pairs_[p][1]);
-    if (a != b) {
-      union_parent_[a] = static_cast<std::uint16_t>(b);
-      --groups;
-    }
-  }
-  return groups;
+  return hull_detail::count_merged_groups(union_parent_.data(), merge_pairs_.data(), n_coplanar, n_packed_);
 }
 
 }  // namespace gwsweep

@@ -27,6 +27,8 @@
 
 #include <Eigen/Core>
 
+#include "kernels/hull/constants.hpp"
+
 namespace gwsweep {
 
 class SmallHull3 {
@@ -124,10 +126,10 @@ class SmallHull3 {
   std::uint32_t step_ = 0;
 
   int n_points_ = 0;
-  // Eight slots past kMaxPoints: the passes over the points take up to eight at a time (AVX2).
-  alignas(64) std::array<double, kMaxPoints + 8> px_, py_, pz_;
-  alignas(64) std::array<double, kMaxPoints + 8> pending_bias_;    // 0 pending, -inf not
-  alignas(64) std::array<double, kMaxPoints + 8> point_distance_;  // furthest_above's scratch
+  // kPointPadding slots past kMaxPoints: the passes over the points take that many at a time.
+  alignas(64) std::array<double, kMaxPoints + hull_constants::kPointPadding> px_, py_, pz_;
+  alignas(64) std::array<double, kMaxPoints + hull_constants::kPointPadding> pending_bias_;    // 0 pending, -inf not
+  alignas(64) std::array<double, kMaxPoints + hull_constants::kPointPadding> point_distance_;  // furthest_above's scratch
   alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;  // unnormalised plane
   std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
   std::array<double, kMaxFacets> inv_length_;   // 1 / |n|
@@ -147,7 +149,7 @@ class SmallHull3 {
   // Triangles the rays' pivots have priced in this build (vertex triple -> entering point or -1):
   // a direct-mapped cache whose tags hold the build's number above the triple (24 bits), so that
   // a new build forgets the old entries without clearing them. A collision only costs a pricing.
-  static constexpr int kPricedBits = 6;
+  static constexpr int kPricedBits = hull_constants::kPricedBits;
   std::array<std::uint64_t, 1 << kPricedBits> priced_tag_{};
   std::array<std::int8_t, 1 << kPricedBits> priced_point_{};
   std::uint64_t priced_build_ = 0;

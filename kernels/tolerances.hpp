@@ -27,6 +27,23 @@ inline constexpr double kParallel = 1e-12;
 /// A hull build whose topology rounding broke is retried once with a tolerance this much thicker.
 inline constexpr double kRetryFactor = 100.0;
 
+/// ConvexHull's rotated planes (kernels/hull/planes.hpp): a new facet's plane, rotated from its
+/// parents', carries a bound on its vertices' distance from it; above kPlaneCheck * eps the
+/// vertices are measured, and the plane is recomputed when they are that far off.
+inline constexpr double kPlaneCheck = 1e-3;
+/// The rounding of one plane rotation, in units of the largest |coordinate| times the machine
+/// epsilon: what each rotation adds to that bound.
+inline constexpr double kPlaneRoundingUlps = 32.0;
+
+/// SmallHull3 accepts an input only when its first tetrahedron is wider than kSmallHullMargin *
+/// eps in every direction: then the general hull finds it full-dimensional too, and the two
+/// builds never disagree about whether a hull exists.
+inline constexpr double kSmallHullMargin = 8.0;
+
+/// SmallHull3's ray pivots: the final triangle may miss the ray by at most kPivotInside relative
+/// (to the sum of |s_i|) before the ray is handed back to hull steps.
+inline constexpr double kPivotInside = 1e-12;
+
 /// Floor for the scale, so that an all-zero input still gets a positive absolute tolerance.
 inline constexpr double kMinScale = 1e-300;
 
