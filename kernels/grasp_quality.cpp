@@ -164,7 +164,7 @@ void q_w_without_full_dimension(QualityWorkspace::Impl& ws, std::span<const Poin
 // The metrics of a point set in its own space (6d, or projection).
 template <int D>
 // whole_hull: every facet is needed (the facet count, or the slice's metrics); otherwise only the
-// facets that Q_eps and the rays read are built (ConvexHull::build_for_metrics).
+// facets that Q_eps and the rays read are built (ConvexHull::build_targeted).
 QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK<D>> points,
                               std::span<const PointK<D>> directions, std::span<double> q_w, bool count_facets,
                               bool whole_hull) {
@@ -179,7 +179,7 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
     return r;
   }
   auto build = [&] {
-    return whole_hull ? s.hull.build(points, eps) : s.hull.build_for_metrics(points, eps, directions);
+    return whole_hull ? s.hull.build(points, eps) : s.hull.build_targeted(points, eps, directions);
   };
   HullStatus status = build();
   if (status == HullStatus::numerical_failure) {
@@ -195,7 +195,7 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
     return r;
   }
   r.full_dimensional = true;
-  if (!s.hull.complete()) {
+  if (!s.hull.whole()) {
     // Stopped early with the origin strictly inside: the target facets give the metrics.
     r.q_eps_signed = s.hull.nearest_depth();
     r.force_closure = r.q_eps_signed > eps;
@@ -204,7 +204,7 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
     for (std::size_t k = 0; k < directions.size(); ++k) q_w[k] = s.hull.ray_exit_ratio(static_cast<int>(k));
     return r;
   }
-  r.q_eps_signed = min_facet_distance<D>(s.hull);
+  r.q_eps_signed = nearest_depth<D>(s.hull);
   r.force_closure = r.q_eps_signed > eps;
   r.q_eps = std::max(0.0, r.q_eps_signed);
   r.n_facets = count_facets ? s.hull.merged_facet_count() : -1;

@@ -50,7 +50,7 @@ struct QualityOptions {
   /// Count the facets after merging coplanar simplices (QualityResult::n_facets; in `slice`
   /// space this builds the slice's dual hull). The count needs the whole hull. With false,
   /// n_facets is -1 and, in `6d` and `projection` space, only the facets that Q_eps and the Q_w
-  /// rays read are built when the origin is strictly inside (ConvexHull::build_for_metrics):
+  /// rays read are built when the origin is strictly inside (ConvexHull::build_targeted):
   /// 3.9x faster on a 6-D pcwf-8 tripod, 2.3x in 3-D; the other outputs are the same up to
   /// rounding (within 1e-9 relative; the tests hold both to Qhull and the LP).
   bool count_facets = true;

@@ -18,7 +18,7 @@ namespace gwsweep {
 /// Four running minima, combined at the end: one chain of dependent minimum instructions would
 /// cost their latency per facet (the result is the same: a minimum does not depend on order).
 template <int D>
-double min_facet_distance(const ConvexHull<D>& hull) {
+double nearest_depth(const ConvexHull<D>& hull) {
   const double* off = hull.offsets();
   const int nf = hull.facet_count();
   constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -34,7 +34,7 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 }
 
 template <int D>
-HullStatus ConvexHull<D>::build_for_metrics(std::span<const Point> points, double eps, std::span<const Point> rays) {
+HullStatus ConvexHull<D>::build_targeted(std::span<const Point> points, double eps, std::span<const Point> rays) {
   return build_impl(points, eps, rays, true);
 }
 
@@ -47,9 +47,9 @@ template <int D>
     if (linking_ == Linking::automatic && static_cast<int>(points.size()) <= SmallHull3::kMaxPoints &&
         points.size() >= 4) {
       if (!small_) small_ = std::make_unique<SmallHull3>();
-      if (targeted ? small_->build_for_metrics(points, eps, rays) : small_->build(points, eps)) {
+      if (targeted ? small_->build_targeted(points, eps, rays) : small_->build(points, eps)) {
         small_active_ = true;
-        partial_ = !small_->complete();
+        stopped_early_ = !small_->whole();
         basis_.dim = 3;
         return true;
       }
@@ -68,7 +68,7 @@ template <int D>
   used_facets_ = 0;
   n_free_ = 0;
   created_ = D + 1;
-  pending_.clear();
+  outside_facets_.clear();
   packed_count_ = 0;
 }
 
@@ -85,7 +85,7 @@ template <int D>
 HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, std::span<const Point> rays,
                                      bool targeted) {
   small_active_ = false;
-  partial_ = false;
+  stopped_early_ = false;
   targeting_ = false;
   if (build_small_hull(points, eps, rays, targeted)) return status_ = HullStatus::ok;
   start_build(points, eps);
@@ -100,7 +100,7 @@ HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, 
     const int outcome = build_targets(rays);
     if (outcome < 0) return status_ = HullStatus::numerical_failure;
     if (outcome == 0) {
-      partial_ = true;
+      stopped_early_ = true;
       pack();
       return status_ = HullStatus::ok;
     }

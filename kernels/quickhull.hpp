@@ -16,9 +16,9 @@
 // furthest above its facet over all facets; coin-flip decisions in the hot loops are data, not
 // branches, where that measured faster.
 //
-// Only what the metrics need (build_for_metrics): when the origin is strictly inside, the build
+// Only what the metrics need (build_targeted): when the origin is strictly inside, the build
 // refines just the facet nearest the origin and the rays' exit facets until no pending point is
-// above them, and stops; Q_eps and Q_w are then exact (the argument is at build_for_metrics) from
+// above them, and stops; Q_eps and Q_w are then exact (the argument is at build_targeted) from
 // a hull with a quarter of the facets (6-D pcwf-8 tripod: 211 created instead of 811).
 //
 // Small 3-D inputs (4 to 64 points, the projection space's usual size) go first to SmallHull3
@@ -27,6 +27,23 @@
 //
 // Memory: all storage lives in the object and only grows; rebuilding for a grasp of a size
 // seen before does not allocate.
+//
+// Vocabulary (one word per concept, here, in small_hull3.* and kernels/hull/; docs/kernel.md):
+// - whole build / whole hull: build(), every facet of the hull (whole() is true).
+// - targeted build: build_targeted(), which refines only the target facets (the facet nearest
+//   the origin and each ray's exit facet) and stops early once every target is final; the facets
+//   it leaves are the targeted hull (whole() is false). When it cannot stop early it goes on as
+//   the whole build. ("build_for_metrics", "partial" and "complete" were older names of these.)
+// - final: a facet that no pending point is above by more than eps.
+// - depth: the origin's distance inside a facet's plane, -offset (positive when the origin is
+//   inside); the nearest facet has the smallest depth, the nearest depth, which is q_eps_signed
+//   (nearest_depth(): of the target facet after a targeted build; the free nearest_depth() in
+//   hull_metrics.hpp: over the packed facets).
+// - pending point: an input point not added yet that is above some facet by more than eps (the
+//   only candidates for an apex). A facet's outside set is its share of them while outside sets
+//   are kept; outside facets (outside_facets_) are the facets that may have a non-empty one.
+// - exit facet: the facet through which a ray from the origin leaves the hull; its exit ratio
+//   is (a . u) / depth = 1 / t_exit.
 
 #include <algorithm>
 #include <array>
@@ -50,6 +67,17 @@ enum class HullStatus {
   too_many_points,       ///< more than ConvexHull<D>::kMaxPoints input points
 };
 
+/// Test hook (HullTestAccess::set_linking): how new facets are linked to each other (link_cone_in_order, link_cone_by_keys,
+/// link_cone_by_walks). `automatic`: in 3-D along the horizon chain; otherwise, or when the
+/// chain breaks, by ridge keys (point bits when there are at most 64 points, 64-bit hashes of
+/// the point index beyond, each pair verified); the walk around ridges when a horizon is not a
+/// manifold. The others force one path, so that tests can hold each against Qhull; the hull is
+/// the same. `keys`: no chain; `hashed_codes`: no chain, hashed codes whatever the number of
+/// points (in 3-D the keys are horizon vertices, so this is `keys` there); `walks`: walks only.
+/// In 3-D, `automatic` first tries SmallHull3 (at most 64 points), which builds the same hull
+/// with less machinery and declines anything unusual; the forced values skip it.
+enum class HullLinking { automatic, keys, hashed_codes, walks };
+
 template <int D>
 class ConvexHull {
  public:
@@ -63,7 +91,7 @@ class ConvexHull {
   /// Builds as much of the hull as the metrics need: Q_eps (the facet nearest the origin) and
   /// the exit facets of the rays from the origin along `rays` (zero rays are ignored). When the
   /// origin turns out strictly inside (by more than eps), the build stops as soon as those facets
-  /// are final (no pending point above them) and complete() is false: the facets are then those
+  /// are final (no pending point above them) and whole() is false: the facets are then those
   /// of the hull of the points added so far, a subset, which contains every target facet of the
   /// full hull; min over facets of -offset and each ray's exit are the full hull's (every facet a
   /// later step would create is a combination of two existing ones with positive weights, so it
@@ -75,11 +103,11 @@ class ConvexHull {
   /// exit facets: read Q_w from ray_exit_ratio(). Otherwise (the origin not strictly inside, a
   /// ray with a non-finite coordinate, more than kMaxTargetedPoints points, or in 3-D more than
   /// SmallHull3::kMaxRays rays for a SmallHull3 build) the full hull is built, as by build().
-  [[nodiscard]] HullStatus build_for_metrics(std::span<const Point> points, double eps,
+  [[nodiscard]] HullStatus build_targeted(std::span<const Point> points, double eps,
                                              std::span<const Point> rays);
-  /// False when the last build stopped early (build_for_metrics): merged_facet_count() is then -1.
-  bool complete() const { return !partial_; }
-  /// After a build_for_metrics that stopped early (complete() false), the metrics as the target
+  /// False when the last build stopped early (build_targeted): merged_facet_count() is then -1.
+  bool whole() const { return !stopped_early_; }
+  /// After a build_targeted that stopped early (whole() false), the metrics as the target
   /// facets give them (equal to the passes of hull_metrics.hpp over all facets up to rounding):
   /// min over facets of -offset, and for ray k, |u_k| / (its exit distance) (0 for a zero ray).
   double nearest_depth() const { return small() ? small_->nearest_depth() : nearest_depth_; }
@@ -87,10 +115,6 @@ class ConvexHull {
   /// Simplicial facets the last build created, the initial simplex's included (what its time
   /// follows).
   int facets_created() const { return small() ? small_->facets_created() : created_; }
-  /// 3-D with SmallHull3, after an early stop: rays whose exits came from simplex pivots, and rays
-  /// that hull steps refined after the pivots gave up (0 and 0 otherwise).
-  int rays_by_pivots() const { return small() ? small_->rays_by_pivots() : 0; }
-  int rays_by_steps() const { return small() ? small_->rays_by_steps() : 0; }
 
   HullStatus status() const { return status_; }
   /// Affine dimension of the input (-1 for no points).
@@ -115,21 +139,11 @@ class ConvexHull {
   /// reports with its default merging). 0 unless status() == ok.
   int merged_facet_count();
 
-  /// How new facets are linked to each other (link_cone_in_order, link_cone_by_keys,
-  /// link_cone_by_walks). `automatic`: in 3-D along the horizon chain; otherwise, or when the
-  /// chain breaks, by ridge keys (point bits when there are at most 64 points, 64-bit hashes of
-  /// the point index beyond, each pair verified); the walk around ridges when a horizon is not a
-  /// manifold. The others force one path, so that tests can hold each against Qhull; the hull is
-  /// the same. `keys`: no chain; `hashed_codes`: no chain, hashed codes whatever the number of
-  /// points (in 3-D the keys are horizon vertices, so this is `keys` there); `walks`: walks only.
-  /// In 3-D, `automatic` first tries SmallHull3 (at most 64 points), which builds the same hull
-  /// with less machinery and declines anything unusual; the forced values skip it.
-  enum class Linking { automatic, keys, hashed_codes, walks };
-  void set_linking(Linking linking) { linking_ = linking; }
-  /// Whether the last build's hull came from SmallHull3 (tests check that it is exercised).
-  bool used_small_hull() const { return small(); }
 
  private:
+  using Linking = HullLinking;
+  friend struct HullTestAccess;  // the test hooks: linking, which build made the hull, ray counts
+
   // Storage is split by use. `Facet` holds the topology that the visibility search and the cone
   // construction read; planes live in their own array (the point reassignment and the metric
   // passes read only those); per-step flags are dense byte/word arrays, so the breadth-first
@@ -163,7 +177,7 @@ class ConvexHull {
  public:
   /// Largest number of input points a build accepts.
   static constexpr long long kMaxPoints = 1LL << 30;
-  /// build_for_metrics builds the whole hull beyond this many points (its finality checks cost
+  /// build_targeted builds the whole hull beyond this many points (its finality checks cost
   /// a pass over the pending points per target; grasps have at most a few hundred wrenches).
   static constexpr int kMaxTargetedPoints = 1024;
 
@@ -228,7 +242,7 @@ class ConvexHull {
   std::vector<unsigned char> live_ray_;
   std::vector<double> point_scratch_;
   std::vector<double> depth_;             // -offset of a live facet, +inf once freed
-  bool partial_ = false;
+  bool stopped_early_ = false;
   double nearest_depth_ = 0.0;
   std::vector<double> ray_ratio_;
   bool targeting_ = false;                // build_targets' steps keep no outside sets
@@ -248,7 +262,7 @@ class ConvexHull {
   std::vector<RidgeSlot> edge_table_;  // 3-D: cone ridges indexed by their horizon vertex
   std::uint16_t ridge_generation_ = 0;
   int ridge_sink_ = 0;  // target of the branch-free linking's stores when a key is first seen
-  std::vector<int> pending_;       // facets that may have outside points
+  std::vector<int> outside_facets_;       // facets that may have outside points
   std::vector<int> visible_;      // grow-only scratch, counts kept by add_point
   std::vector<int> chain_start_;  // 3-D: vertex -> horizon edge starting there (link_cone_in_order)
   std::vector<int> new_facets_;   // new_facets_[i] is built on horizon_[i]
@@ -262,6 +276,23 @@ class ConvexHull {
   std::vector<double> packed_offset_;
   std::vector<int> packed_facet_;
   int packed_count_ = 0;  // the packed arrays only grow; this many entries are valid
+};
+
+/// The test hooks, kept out of ConvexHull's interface: only tests (tests/kernels) use them.
+struct HullTestAccess {
+  /// Forces one cone-linking path (HullLinking) for the next builds; the hull is the same.
+  template <int D>
+  static void set_linking(ConvexHull<D>& hull, HullLinking linking) { hull.linking_ = linking; }
+  /// Whether the last build's hull came from SmallHull3 (tests check that it is exercised).
+  template <int D>
+  static bool used_small_hull(const ConvexHull<D>& hull) { return hull.small(); }
+  /// 3-D with SmallHull3, after a targeted build that stopped early: rays whose exits came from
+  /// simplex pivots, and rays that hull steps refined after the pivots gave up (0 and 0
+  /// otherwise; the tests require the pivots to carry almost all of them).
+  template <int D>
+  static int rays_by_pivots(const ConvexHull<D>& hull) { return hull.small() ? hull.small_->rays_by_pivots_ : 0; }
+  template <int D>
+  static int rays_by_steps(const ConvexHull<D>& hull) { return hull.small() ? hull.small_->rays_by_steps_ : 0; }
 };
 
 extern template class ConvexHull<2>;

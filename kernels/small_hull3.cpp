@@ -105,7 +105,7 @@ bool SmallHull3::build(std::span<const Eigen::Vector3d> points, double eps) {
   return build_impl(points, eps, {}, false);
 }
 
-bool SmallHull3::build_for_metrics(std::span<const Eigen::Vector3d> points, double eps,
+bool SmallHull3::build_targeted(std::span<const Eigen::Vector3d> points, double eps,
                                    std::span<const Eigen::Vector3d> rays) {
   return build_impl(points, eps, rays, true);
 }
@@ -115,7 +115,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   const int n = static_cast<int>(points.size());
   n_packed_ = 0;
   packed_ = true;
-  complete_ = true;
+  whole_ = true;
   targeting_ = false;
   if (n < 4 || n > kMaxPoints || !(eps > 0.0)) return false;
   eps2_ = eps * eps;
@@ -129,7 +129,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
   }
 
   used_ = 0;
-  n_pending_ = 0;
+  n_outside_facets_ = 0;
   step_ = 0;
   // Targeting needs every ray finite, and at most kMaxRays of them; otherwise the whole hull.
   if (targeted) {
@@ -142,7 +142,7 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
     const int outcome = build_targets(rays);
     if (outcome < 0) return false;
     if (outcome == 0) {
-      complete_ = false;
+      whole_ = false;
       packed_ = false;  // packed on first use
       return true;
     }
@@ -158,15 +158,15 @@ bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
     int best = -1;
     std::int64_t best_key = 0;
     int kept = 0;
-    for (int k = 0; k < n_pending_; ++k) {
-      const int f = pending_[k];
+    for (int k = 0; k < n_outside_facets_; ++k) {
+      const int f = outside_facets_[k];
       const std::int64_t key = std::bit_cast<std::int64_t>(furthest_distance_[f]);
-      pending_[kept] = static_cast<std::uint16_t>(f);
+      outside_facets_[kept] = static_cast<std::uint16_t>(f);
       kept += key > 0;
       best = key > best_key ? f : best;
       best_key = std::max(best_key, key);
     }
-    n_pending_ = kept;
+    n_outside_facets_ = kept;
     if (best < 0) break;
     if (!add_point(best, furthest_[best])) return false;
   }
@@ -380,8 +380,8 @@ bool SmallHull3::initial_simplex(int n, double eps) {
     distribute(rest, 0, 4);
     for (int f = 0; f < 4; ++f) {
       furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
-      pending_[n_pending_] = static_cast<std::uint16_t>(f);
-      n_pending_ += outside_[f] != 0;
+      outside_facets_[n_outside_facets_] = static_cast<std::uint16_t>(f);
+      n_outside_facets_ += outside_[f] != 0;
     }
   }
   return true;
@@ -629,8 +629,8 @@ bool SmallHull3::add_point(int start_facet, int p) {
   for (int k = 0; k < n_horizon; ++k) {
     const int f = base + k;
     furthest_distance_[f] = furthest_raw_[f] * inv_length_[f];
-    pending_[n_pending_] = static_cast<std::uint16_t>(f);
-    n_pending_ += outside_[f] != 0;
+    outside_facets_[n_outside_facets_] = static_cast<std::uint16_t>(f);
+    n_outside_facets_ += outside_[f] != 0;
   }
   used_ += n_horizon;
   return true;
@@ -921,7 +921,7 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
 // is above (the targeted steps kept no outside sets).
 void SmallHull3::rebuild_outside_sets() {
   targeting_ = false;
-  n_pending_ = 0;
+  n_outside_facets_ = 0;
   for (int f = 0; f < used_; ++f) {
     outside_[f] = 0;
     furthest_raw_[f] = 0.0;
@@ -939,8 +939,8 @@ void SmallHull3::rebuild_outside_sets() {
   }
   for (int f = 0; f < used_; ++f) {
     furthest_distance_[f] = alive_[f] ? furthest_raw_[f] * inv_length_[f] : -1.0;
-    pending_[n_pending_] = static_cast<std::uint16_t>(f);
-    n_pending_ += alive_[f] && outside_[f] != 0;
+    outside_facets_[n_outside_facets_] = static_cast<std::uint16_t>(f);
+    n_outside_facets_ += alive_[f] && outside_[f] != 0;
   }
 }
 
@@ -967,7 +967,7 @@ void SmallHull3::pack() const {
 // listed once each and both tests run on every pair, appending without a jump (whether a pair is
 // listed, and whether it is coplanar, are coin flips).
 int SmallHull3::merged_facet_count() {
-  if (!complete()) return -1;  // a partial build has no whole hull to count (as ConvexHull)
+  if (!whole()) return -1;  // a partial build has no whole hull to count (as ConvexHull)
   int n_pairs = 0;
   for (int k = 0; k < n_packed_; ++k) {
     const int f = packed_slot_[k];

@@ -40,23 +40,18 @@ class SmallHull3 {
   /// Returns false when it declines; the caller must then use the general build.
   [[nodiscard]] bool build(std::span<const Eigen::Vector3d> points, double eps);
   /// The same, built only as far as Q_eps and the rays along `rays` need when the origin is
-  /// strictly inside (ConvexHull::build_for_metrics has the rules); complete() says whether it
+  /// strictly inside (ConvexHull::build_targeted has the rules); whole() says whether it
   /// stopped early.
-  [[nodiscard]] bool build_for_metrics(std::span<const Eigen::Vector3d> points, double eps,
+  [[nodiscard]] bool build_targeted(std::span<const Eigen::Vector3d> points, double eps,
                                        std::span<const Eigen::Vector3d> rays);
-  bool complete() const { return complete_; }
-  /// After a build_for_metrics that stopped early: min over facets of -offset, and for ray k
+  bool whole() const { return whole_; }
+  /// After a build_targeted that stopped early: min over facets of -offset, and for ray k
   /// |u_k| / (its exit distance) (0 for a zero ray), read off the target facets.
   double nearest_depth() const { return nearest_depth_; }
   double ray_exit_ratio(int k) const { return ray_ratio_[k]; }
-  static constexpr int kMaxRays = 64;  // build_for_metrics with more rays builds the whole hull
+  static constexpr int kMaxRays = 64;  // build_targeted with more rays builds the whole hull
   /// Facets the last build created, the initial four included (what its time follows).
   int facets_created() const { return used_; }
-  /// After a build_for_metrics that stopped early: rays whose exits the simplex pivots found, and
-  /// rays whose pivots gave up and that hull steps refined instead (tests check that the pivots
-  /// carry almost all of them: the hull steps are the safety net, not the method).
-  int rays_by_pivots() const { return rays_by_pivots_; }
-  int rays_by_steps() const { return rays_by_steps_; }
 
   /// The last accepted build's simplicial facets, packed: unit outward normal
   /// (normal(0)[f], normal(1)[f], normal(2)[f]) and offset offsets()[f]; inside is a.x + d <= 0.
@@ -67,10 +62,11 @@ class SmallHull3 {
   const double* offsets() const { ensure_packed(); return packed_offset_.data(); }
   const std::array<int, 3>& facet_vertices(int f) const { ensure_packed(); return packed_vertices_[f]; }
   /// Facets after merging adjacent coplanar simplices (within eps), as ConvexHull counts them;
-  /// -1 after a build_for_metrics that stopped early (complete() false), as ConvexHull.
+  /// -1 after a build_targeted that stopped early (whole() false), as ConvexHull.
   int merged_facet_count();
 
  private:
+  friend struct HullTestAccess;  // reads rays_by_pivots_ and rays_by_steps_ (quickhull.hpp)
   static constexpr int kMaxAlive = 2 * kMaxPoints;  // a simplicial 3-polytope has 2V - 4 facets
 
   // Vertex i is opposite edge i, which runs vertex[i + 1] -> vertex[i + 2] (indices mod 3);
@@ -142,7 +138,7 @@ class SmallHull3 {
   std::array<std::uint8_t, kMaxFacets> alive_;
   std::array<std::uint8_t, kMaxFacets> final_;     // targeted build: no pending point above it
   std::uint64_t pending_points_ = 0;  // targeted build: points not added yet (none is dropped)
-  bool complete_ = true;
+  bool whole_ = true;
   double nearest_depth_ = 0.0;
   std::array<double, kMaxRays> ray_ratio_;
   bool targeting_ = false;
@@ -153,14 +149,16 @@ class SmallHull3 {
   std::array<std::uint64_t, 1 << kPricedBits> priced_tag_{};
   std::array<std::int8_t, 1 << kPricedBits> priced_point_{};
   std::uint64_t priced_build_ = 0;
-  int rays_by_pivots_ = 0, rays_by_steps_ = 0;  // targeted steps keep no outside sets (rebuild_outside_sets)
+  // After a targeted build that stopped early: rays whose exits the simplex pivots found, and rays
+  // whose pivots gave up and that hull steps refined instead (test hooks: HullTestAccess).
+  int rays_by_pivots_ = 0, rays_by_steps_ = 0;
   std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
 
   // Facets that may have outside points: every facet that got some when created; dead or empty
   // ones are dropped when the next apex is chosen.
-  std::array<std::uint16_t, kMaxFacets> pending_;
-  int n_pending_ = 0;
+  std::array<std::uint16_t, kMaxFacets> outside_facets_;
+  int n_outside_facets_ = 0;
 
   // Per step.
   std::array<std::uint16_t, kMaxAlive + 1> visible_list_;

@@ -10,7 +10,7 @@
 //
 // Prints microseconds per grasp and a checksum of the results (equal checksums: same results);
 // `facets` prints, per grasp on average, the facets created and kept by ConvexHull::build and by
-// build_for_metrics (rays = the four disturbances), in 6-D and in the projection.
+// build_targeted (rays = the four disturbances), in 6-D and in the projection.
 
 #include <chrono>
 #include <cmath>
@@ -50,7 +50,7 @@ int clock_rate() {
   return 0;
 }
 
-// Facets created and kept, per grasp on average, by the whole build and by build_for_metrics.
+// Facets created and kept, per grasp on average, by the whole build and by build_targeted.
 template <int D>
 void facets_of(const char* label, const std::vector<std::vector<Eigen::Matrix<double, D, 1>>>& points,
                const std::vector<std::vector<Eigen::Matrix<double, D, 1>>>& rays) {
@@ -63,7 +63,7 @@ void facets_of(const char* label, const std::vector<std::vector<Eigen::Matrix<do
     const double eps = 1e-9 * scale;
     // Only hulls that built count: a failed build has no facets to report.
     if (whole.build(points[g], eps) != gwsweep::HullStatus::ok ||
-        targeted.build_for_metrics(points[g], eps, rays[g]) != gwsweep::HullStatus::ok) {
+        targeted.build_targeted(points[g], eps, rays[g]) != gwsweep::HullStatus::ok) {
       std::fprintf(stderr, "%s: grasp %zu: the hull did not build\n", label, g);
       std::exit(1);
     }
@@ -71,10 +71,10 @@ void facets_of(const char* label, const std::vector<std::vector<Eigen::Matrix<do
     kept[0] += whole.facet_count();
     created[1] += targeted.facets_created();
     kept[1] += targeted.facet_count();
-    early += !targeted.complete();
+    early += !targeted.whole();
   }
   const double n = static_cast<double>(points.size());
-  std::printf("%s: whole build %.1f facets created, %.1f kept; build_for_metrics %.1f created, %.1f kept "
+  std::printf("%s: whole build %.1f facets created, %.1f kept; build_targeted %.1f created, %.1f kept "
               "(stopped early on %d of %zu)\n",
               label, created[0] / n, kept[0] / n, created[1] / n, kept[1] / n, early, points.size());
 }

@@ -21,7 +21,7 @@ namespace gwsweep {
 template <int D>
 int ConvexHull<D>::merged_facet_count() {
   if (status_ != HullStatus::ok) return 0;
-  if (partial_) return -1;
+  if (stopped_early_) return -1;
   if (small_active_) return small_->merged_facet_count();
   const int n = static_cast<int>(facets_.size());
   union_parent_.resize(n);

@@ -21,7 +21,7 @@ namespace gwsweep {
 template <int D>
 void ConvexHull<D>::add_outside(int facet, int point, double dist) {
   Facet& f = facets_[facet];
-  if (f.outside_head < 0) pending_.push_back(facet);
+  if (f.outside_head < 0) outside_facets_.push_back(facet);
   next_point_[point] = f.outside_head;
   f.outside_head = point;
   if (dist > f.furthest_distance) {
@@ -56,7 +56,7 @@ template <int D>
 template <int D>
 void ConvexHull<D>::rebuild_outside_sets() {
   targeting_ = false;
-  pending_.clear();
+  outside_facets_.clear();
   for (int id = 0; id < used_facets_; ++id) {
     facets_[id].outside_head = -1;
     facets_[id].furthest = -1;

@@ -69,7 +69,7 @@ int ConvexHull<D>::ray_facet(const int* ids, int count, const Point& u) {
 
 // Builds only the part of the hull that Q_eps and the rays need, when the origin is inside.
 // Returns 0 when every target facet is final (the hull built so far gives exact metrics: see
-// build_for_metrics), 1 when the full build must go on (the origin is not strictly inside), -1 on
+// build_targeted), 1 when the full build must go on (the origin is not strictly inside), -1 on
 // a numerical failure.
 template <int D>
 int ConvexHull<D>::build_targets(std::span<const Point> rays) {

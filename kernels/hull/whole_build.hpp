@@ -15,24 +15,24 @@ namespace gwsweep {
 // facets are built only to be deleted. False on a numerical failure.
 template <int D>
 [[gnu::always_inline]] inline bool ConvexHull<D>::build_whole() {
-  while (!pending_.empty()) {
+  while (!outside_facets_.empty()) {
     std::size_t best = 0, kept = 0;
     double best_distance = -1.0;
-    for (std::size_t k = 0; k < pending_.size(); ++k) {
-      const int f = pending_[k];
+    for (std::size_t k = 0; k < outside_facets_.size(); ++k) {
+      const int f = outside_facets_[k];
       if (!alive_[f] || facets_[f].outside_head < 0) continue;
       const double d = facets_[f].furthest_distance;
       if (d > best_distance) {
         best_distance = d;
         best = kept;
       }
-      pending_[kept++] = f;
+      outside_facets_[kept++] = f;
     }
-    pending_.resize(kept);
+    outside_facets_.resize(kept);
     if (kept == 0) break;
-    const int f = pending_[best];
-    pending_[best] = pending_.back();
-    pending_.pop_back();
+    const int f = outside_facets_[best];
+    outside_facets_[best] = outside_facets_.back();
+    outside_facets_.pop_back();
     if (!add_point(f, facets_[f].furthest, facets_[f].furthest_distance)) return false;
   }
   return true;

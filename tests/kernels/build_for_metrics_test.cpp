@@ -1,4 +1,4 @@
-// ConvexHull::build_for_metrics: the hull built only as far as Q_eps and the rays need. Held
+// ConvexHull::build_targeted: the hull built only as far as Q_eps and the rays need. Held
 // against the full build and Qhull on random clouds around the origin and grasp wrench sets:
 // the same nearest-facet distance and ray exits, the target facets final (no input point above
 // them), the early stop actually taken, and the whole hull whenever the origin is not strictly
@@ -71,24 +71,24 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
   SCOPED_TRACE(testing::Message() << what << " trial " << trial);
   const double eps = oracle::hull_eps<D>(pts);
   const HullStatus fs = full.build(pts, eps);
-  const HullStatus ts = targeted.build_for_metrics(pts, eps, rays);
+  const HullStatus ts = targeted.build_targeted(pts, eps, rays);
   EXPECT_EQ(ts, fs);
   if (fs != HullStatus::ok || ts != HullStatus::ok) return false;
-  EXPECT_TRUE(full.complete());
+  EXPECT_TRUE(full.whole());
 
-  const double q_full = min_facet_distance<D>(full), q_part = min_facet_distance<D>(targeted);
+  const double q_full = nearest_depth<D>(full), q_part = nearest_depth<D>(targeted);
   EXPECT_NEAR(q_part, q_full, kRoundingTol * std::max(1.0, std::abs(q_full)));
   // SmallHull3 finds the rays' exits by simplex pivots, whose triangles need not be facets of
   // the partial hull; the general build refines the exit facets themselves, so its partial hull
   // must give each ray's exit too.
-  const bool pivoted_rays = !targeted.complete() && targeted.used_small_hull();
+  const bool pivoted_rays = !targeted.whole() && HullTestAccess::used_small_hull(targeted);
   for (const P<D>& u : rays) {
     if (u.squaredNorm() == 0.0 || pivoted_rays) continue;
     const double t_full = ray_exit_distance<D>(full, u.normalized(), eps);
     const double t_part = ray_exit_distance<D>(targeted, u.normalized(), eps);
     EXPECT_NEAR(t_part, t_full, kRoundingTol * std::max(1.0, std::abs(t_full)));
   }
-  if (targeted.complete()) {
+  if (targeted.whole()) {
     // The whole hull, as build() makes it (its coplanar faces may be triangulated differently:
     // the points went in in another order).
     EXPECT_EQ(targeted.merged_facet_count(), full.merged_facet_count());
@@ -107,8 +107,8 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
   }
   facets_built[0] += targeted.facet_count();
   facets_built[1] += full.facet_count();
-  rays_pivoted += targeted.rays_by_pivots();
-  rays_stepped += targeted.rays_by_steps();
+  rays_pivoted += HullTestAccess::rays_by_pivots(targeted);
+  rays_stepped += HullTestAccess::rays_by_steps(targeted);
   EXPECT_EQ(targeted.merged_facet_count(), -1);
   // The nearest facet is final. When several facets are exactly as near (symmetric inputs), the
   // build certifies one of them: at least one must be final.
@@ -143,14 +143,14 @@ std::vector<P<D>> random_rays(std::mt19937_64& rng, int count) {
 // Gaussian clouds: centred (origin inside), shifted so that the origin is near or outside the
 // boundary, and rounded to a grid (coplanar and duplicate points).
 template <int D>
-void clouds(int trials, int min_n, int max_n, unsigned seed, typename ConvexHull<D>::Linking linking,
+void clouds(int trials, int min_n, int max_n, unsigned seed, HullLinking linking,
             bool expect_small_hull = false) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_int_distribution<int> size(min_n, max_n), grid(-2, 2), rays_count(0, 5);
   ConvexHull<D> full, targeted;
-  full.set_linking(linking);
-  targeted.set_linking(linking);
+  HullTestAccess::set_linking(full, linking);
+  HullTestAccess::set_linking(targeted, linking);
   Tally tally;
   int small = 0;  // 3-D: builds that SmallHull3 made
   facets_built[0] = facets_built[1] = 0;
@@ -164,7 +164,7 @@ void clouds(int trials, int min_n, int max_n, unsigned seed, typename ConvexHull
     if (!rays.empty() && t % 5 == 0) rays[0].setZero();  // a zero ray is ignored
     const bool early = compare_builds<D>(full, targeted, pts, rays, "cloud", t);
     (early ? tally.partial : tally.whole) += 1;
-    small += early && targeted.used_small_hull();
+    small += early && HullTestAccess::used_small_hull(targeted);
     if (::testing::Test::HasFailure()) return;
   }
   // Both outcomes are exercised.
@@ -185,13 +185,13 @@ void clouds(int trials, int min_n, int max_n, unsigned seed, typename ConvexHull
               D, tally.partial, facets_built[0], facets_built[1], tally.whole, rays_pivoted, rays_stepped);
 }
 
-TEST(BuildForMetrics, CloudsIn6D) { clouds<6>(150, 8, 40, 1, ConvexHull<6>::Linking::automatic); }
-TEST(BuildForMetrics, CloudsIn6DBeyond64Points) { clouds<6>(20, 65, 90, 2, ConvexHull<6>::Linking::automatic); }
-TEST(BuildForMetrics, CloudsIn6DLinkedByWalks) { clouds<6>(40, 8, 30, 3, ConvexHull<6>::Linking::walks); }
-TEST(BuildForMetrics, CloudsIn4D) { clouds<4>(200, 6, 40, 4, ConvexHull<4>::Linking::automatic); }
-TEST(BuildForMetrics, CloudsIn3DGeneralBuild) { clouds<3>(300, 5, 60, 5, ConvexHull<3>::Linking::keys); }
-TEST(BuildForMetrics, CloudsIn3DSmallHull) { clouds<3>(300, 5, 64, 6, ConvexHull<3>::Linking::automatic, true); }
-TEST(BuildForMetrics, CloudsIn3DBeyond64Points) { clouds<3>(60, 65, 150, 7, ConvexHull<3>::Linking::automatic); }
+TEST(BuildForMetrics, CloudsIn6D) { clouds<6>(150, 8, 40, 1, HullLinking::automatic); }
+TEST(BuildForMetrics, CloudsIn6DBeyond64Points) { clouds<6>(20, 65, 90, 2, HullLinking::automatic); }
+TEST(BuildForMetrics, CloudsIn6DLinkedByWalks) { clouds<6>(40, 8, 30, 3, HullLinking::walks); }
+TEST(BuildForMetrics, CloudsIn4D) { clouds<4>(200, 6, 40, 4, HullLinking::automatic); }
+TEST(BuildForMetrics, CloudsIn3DGeneralBuild) { clouds<3>(300, 5, 60, 5, HullLinking::keys); }
+TEST(BuildForMetrics, CloudsIn3DSmallHull) { clouds<3>(300, 5, 64, 6, HullLinking::automatic, true); }
+TEST(BuildForMetrics, CloudsIn3DBeyond64Points) { clouds<3>(60, 65, 150, 7, HullLinking::automatic); }
 
 // Grasp wrench sets (coplanar by construction) in 6-D and their force projections, against the
 // full build and against Qhull.
@@ -220,7 +220,7 @@ TEST(BuildForMetrics, TripodWrenchSetsAgainstQhull) {
       std::vector<Eigen::VectorXd> dyn6(pts6.begin(), pts6.end());
       const oracle::QhullResult q = oracle::qhull_hull(dyn6, "");
       ASSERT_TRUE(q.ok) << q.error;
-      EXPECT_NEAR(min_facet_distance<6>(part6), oracle::qhull_q_eps_signed(q), kOracleTol);
+      EXPECT_NEAR(nearest_depth<6>(part6), oracle::qhull_q_eps_signed(q), kOracleTol);
       const double eps = oracle::hull_eps<6>(pts6);
       for (const P<6>& u : rays6) {
         const double ours = q_w_from_exit(1.0, ray_exit_distance<6>(part6, u.normalized(), eps), eps);
@@ -244,12 +244,12 @@ TEST(BuildForMetrics, TripodWrenchSetsAgainstQhull) {
 // any number), and rays with an infinite or NaN coordinate (the whole hull): the metrics equal
 // the whole hull's.
 template <int D>
-void many_or_non_finite_rays(typename ConvexHull<D>::Linking linking, unsigned seed, bool many_build_whole) {
+void many_or_non_finite_rays(HullLinking linking, unsigned seed, bool many_build_whole) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   ConvexHull<D> full, targeted;
-  full.set_linking(linking);
-  targeted.set_linking(linking);
+  HullTestAccess::set_linking(full, linking);
+  HullTestAccess::set_linking(targeted, linking);
   std::vector<P<D>> pts(30);
   for (auto& p : pts)
     for (int c = 0; c < D; ++c) p[c] = g(rng);
@@ -260,38 +260,38 @@ void many_or_non_finite_rays(typename ConvexHull<D>::Linking linking, unsigned s
   odd[2][D - 1] = std::numeric_limits<double>::quiet_NaN();
   ASSERT_EQ(full.build(pts, eps), HullStatus::ok);
   for (const auto* rays : {&many, &odd}) {
-    ASSERT_EQ(targeted.build_for_metrics(pts, eps, *rays), HullStatus::ok);
+    ASSERT_EQ(targeted.build_targeted(pts, eps, *rays), HullStatus::ok);
     if (many_build_whole || rays == &odd) {
-      EXPECT_TRUE(targeted.complete());
+      EXPECT_TRUE(targeted.whole());
     }
-    if (targeted.complete()) {
+    if (targeted.whole()) {
       EXPECT_EQ(targeted.merged_facet_count(), full.merged_facet_count());
     }
-    EXPECT_NEAR(min_facet_distance<D>(targeted), min_facet_distance<D>(full), kRoundingTol);
+    EXPECT_NEAR(nearest_depth<D>(targeted), nearest_depth<D>(full), kRoundingTol);
     for (const P<D>& u : many)
       EXPECT_NEAR(ray_exit_distance<D>(targeted, u.normalized(), eps), ray_exit_distance<D>(full, u.normalized(), eps),
                   kRoundingTol);
   }
 }
 
-TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3D) { many_or_non_finite_rays<3>(ConvexHull<3>::Linking::automatic, 10, true); }
-TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3DGeneralBuild) { many_or_non_finite_rays<3>(ConvexHull<3>::Linking::keys, 11, false); }
-TEST(BuildForMetrics, ManyOrNonFiniteRaysIn6D) { many_or_non_finite_rays<6>(ConvexHull<6>::Linking::automatic, 12, false); }
+TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3D) { many_or_non_finite_rays<3>(HullLinking::automatic, 10, true); }
+TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3DGeneralBuild) { many_or_non_finite_rays<3>(HullLinking::keys, 11, false); }
+TEST(BuildForMetrics, ManyOrNonFiniteRaysIn6D) { many_or_non_finite_rays<6>(HullLinking::automatic, 12, false); }
 
 // The origin exactly on the boundary (a face, an edge, a vertex of a cube): not strictly inside,
 // so the whole hull is built.
 TEST(BuildForMetrics, OriginOnTheBoundaryBuildsTheWholeHull) {
   const P<3> shifts[] = {P<3>(1, 0, 0), P<3>(1, 1, 0), P<3>(1, 1, 1)};
   ConvexHull<3> hull;
-  hull.set_linking(ConvexHull<3>::Linking::keys);
+  HullTestAccess::set_linking(hull, HullLinking::keys);
   for (const P<3>& shift : shifts) {
     std::vector<P<3>> pts;
     for (int i = 0; i < 8; ++i) pts.push_back(P<3>(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1) + shift);
     const std::vector<P<3>> rays = {P<3>(-1, 0.2, 0.1)};
-    ASSERT_EQ(hull.build_for_metrics(pts, oracle::hull_eps<3>(pts), rays), HullStatus::ok);
-    EXPECT_TRUE(hull.complete());
+    ASSERT_EQ(hull.build_targeted(pts, oracle::hull_eps<3>(pts), rays), HullStatus::ok);
+    EXPECT_TRUE(hull.whole());
     EXPECT_EQ(hull.merged_facet_count(), 6);
-    EXPECT_NEAR(min_facet_distance<3>(hull), 0.0, 1e-12);
+    EXPECT_NEAR(nearest_depth<3>(hull), 0.0, 1e-12);
   }
 }
 
@@ -314,8 +314,8 @@ TEST(BuildForMetrics, CrossPolytopeKnownAnswer) {
   }
   ConvexHull<6> hull;
   const std::vector<P<6>> rays = {P<6>::Unit(0), P<6>::Zero()};
-  ASSERT_EQ(hull.build_for_metrics(pts, oracle::hull_eps<6>(pts), rays), HullStatus::ok);
-  EXPECT_NEAR(min_facet_distance<6>(hull), 1.0 / std::sqrt(6.0), 1e-14);
+  ASSERT_EQ(hull.build_targeted(pts, oracle::hull_eps<6>(pts), rays), HullStatus::ok);
+  EXPECT_NEAR(nearest_depth<6>(hull), 1.0 / std::sqrt(6.0), 1e-14);
   EXPECT_NEAR(ray_exit_distance<6>(hull, P<6>::Unit(0), oracle::hull_eps<6>(pts)), 1.0, 1e-14);
 }
 

@@ -136,7 +136,7 @@ void run_case(const Case& c, unsigned seed) {
     std::vector<double> q_w(disturbances.size());
     const QualityResult r = evaluate_quality(wrenches, disturbances, c.space, ws, q_w);
 
-    // Without the facet count only the facets the metrics need are built (build_for_metrics):
+    // Without the facet count only the facets the metrics need are built (build_targeted):
     // the same status, the same metrics to rounding, and n_facets says "not counted". Both
     // results are then held against the oracles.
     std::vector<double> q_w_uncounted(disturbances.size());

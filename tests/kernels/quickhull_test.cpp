@@ -52,7 +52,7 @@ void expect_matches_qhull(ConvexHull<D>& hull, const std::vector<P<D>>& pts) {
   const oracle::QhullResult q = oracle::qhull_hull(dyn<D>(pts), "");
   ASSERT_TRUE(q.ok) << q.error;
   EXPECT_EQ(hull.merged_facet_count(), q.n_facets);
-  EXPECT_NEAR(min_facet_distance<D>(hull), oracle::qhull_q_eps_signed(q), kOracleTol);
+  EXPECT_NEAR(nearest_depth<D>(hull), oracle::qhull_q_eps_signed(q), kOracleTol);
 }
 
 std::vector<P<3>> cube_points() {
@@ -67,7 +67,7 @@ TEST(QuickhullExact, CubeHasTwelveTrianglesAndSixFaces) {
   ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
   EXPECT_EQ(hull.facet_count(), 12);
   EXPECT_EQ(hull.merged_facet_count(), 6);
-  EXPECT_NEAR(min_facet_distance<3>(hull), 1.0, 1e-15);
+  EXPECT_NEAR(nearest_depth<3>(hull), 1.0, 1e-15);
   expect_hull_properties<3>(hull, pts, oracle::hull_eps<3>(pts));
 }
 
@@ -83,7 +83,7 @@ TEST(QuickhullExact, CubeWithFacePointsDuplicatesAndInteriorPoints) {
   ConvexHull<3> hull;
   ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
   EXPECT_EQ(hull.merged_facet_count(), 6);
-  EXPECT_NEAR(min_facet_distance<3>(hull), 1.0, 1e-15);
+  EXPECT_NEAR(nearest_depth<3>(hull), 1.0, 1e-15);
   expect_hull_properties<3>(hull, pts, oracle::hull_eps<3>(pts));
 }
 
@@ -101,13 +101,13 @@ TEST(QuickhullExact, SixDimensionalHypercubeAndCrossPolytope) {
   ConvexHull<6> hull;
   ASSERT_EQ(hull.build(cube, oracle::hull_eps<6>(cube)), HullStatus::ok);
   EXPECT_EQ(hull.merged_facet_count(), 12);  // 2 * 6 facets
-  EXPECT_NEAR(min_facet_distance<6>(hull), 1.0, 1e-14);
+  EXPECT_NEAR(nearest_depth<6>(hull), 1.0, 1e-14);
   expect_hull_properties<6>(hull, cube, oracle::hull_eps<6>(cube));
 
   ASSERT_EQ(hull.build(cross, oracle::hull_eps<6>(cross)), HullStatus::ok);
   EXPECT_EQ(hull.facet_count(), 64);  // 2^6 simplices, none coplanar
   EXPECT_EQ(hull.merged_facet_count(), 64);
-  EXPECT_NEAR(min_facet_distance<6>(hull), 1.0 / std::sqrt(6.0), 1e-14);
+  EXPECT_NEAR(nearest_depth<6>(hull), 1.0 / std::sqrt(6.0), 1e-14);
 }
 
 TEST(QuickhullExact, SquareInTwoDimensions) {
@@ -151,12 +151,12 @@ TEST(QuickhullDegenerate, PointsOnASphereGreatCircleAreFlatIn3D) {
 // with the given way of linking the cone.
 template <int D>
 void random_cloud_against_qhull(int trials, int n, bool rounded, unsigned seed,
-                                typename ConvexHull<D>::Linking linking = ConvexHull<D>::Linking::automatic) {
+                                HullLinking linking = HullLinking::automatic) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_int_distribution<int> grid(-2, 2);
   ConvexHull<D> hull;
-  hull.set_linking(linking);
+  HullTestAccess::set_linking(hull, linking);
   for (int t = 0; t < trials; ++t) {
     std::vector<P<D>> pts(n);
     for (auto& p : pts)
@@ -227,13 +227,13 @@ namespace {
 // around ridges) builds the same hull as Qhull, on random clouds and on grasp wrench sets; and
 // clouds of more than 64 points (where the automatic choice switches to hashed codes) do too.
 template <int D>
-void linking_against_qhull(typename ConvexHull<D>::Linking linking, int trials, int n, unsigned seed) {
+void linking_against_qhull(HullLinking linking, int trials, int n, unsigned seed) {
   random_cloud_against_qhull<D>(trials, n, false, seed, linking);
 }
 
-using Linking6 = ConvexHull<6>::Linking;
-using Linking4 = ConvexHull<4>::Linking;
-using Linking3 = ConvexHull<3>::Linking;
+using Linking6 = HullLinking;
+using Linking4 = HullLinking;
+using Linking3 = HullLinking;
 
 TEST(QuickhullLinking, HashedCodesMatchQhull) {
   linking_against_qhull<6>(Linking6::hashed_codes, 20, 30, 41);
@@ -264,8 +264,8 @@ TEST(QuickhullLinking, GraspWrenchSetsAreTheSameHullWhicheverWay) {
   const ContactModel pcwf{ContactModelKind::pcwf, 8, 0.0, SfcSampling::parametric};
   const ContactModel sfc{ContactModelKind::sfc, 8, 4.0, SfcSampling::parametric};
   ConvexHull<6> automatic, hashed, walks;
-  hashed.set_linking(Linking6::hashed_codes);
-  walks.set_linking(Linking6::walks);
+  HullTestAccess::set_linking(hashed, Linking6::hashed_codes);
+  HullTestAccess::set_linking(walks, Linking6::walks);
   for (int g = 0; g < 20; ++g) {
     // Tripods (24 and 60 wrenches) and a five-finger soft grasp (100 wrenches: hashed codes).
     const auto contacts = g % 4 == 3 ? oracle::random_sphere_grasp(rng, 5, 40, 0.5) : oracle::random_tripod(rng, 40, 0.5);
@@ -280,8 +280,8 @@ TEST(QuickhullLinking, GraspWrenchSetsAreTheSameHullWhicheverWay) {
     EXPECT_EQ(walks.merged_facet_count(), automatic.merged_facet_count()) << "grasp " << g;
     EXPECT_EQ(hashed.facet_count(), automatic.facet_count()) << "grasp " << g;
     EXPECT_EQ(walks.facet_count(), automatic.facet_count()) << "grasp " << g;
-    EXPECT_NEAR(min_facet_distance<6>(hashed), min_facet_distance<6>(automatic), kOracleTol);
-    EXPECT_NEAR(min_facet_distance<6>(walks), min_facet_distance<6>(automatic), kOracleTol);
+    EXPECT_NEAR(nearest_depth<6>(hashed), nearest_depth<6>(automatic), kOracleTol);
+    EXPECT_NEAR(nearest_depth<6>(walks), nearest_depth<6>(automatic), kOracleTol);
     expect_hull_properties<6>(walks, pts, eps);
     expect_hull_properties<6>(hashed, pts, eps);
     if (::testing::Test::HasFailure()) return;
@@ -306,23 +306,23 @@ bool expect_small_hull_matches_general(const std::vector<P<3>>& pts, const std::
                                        bool thin = false) {
   SCOPED_TRACE(what);
   ConvexHull<3> hull, general;
-  general.set_linking(ConvexHull<3>::Linking::keys);
+  HullTestAccess::set_linking(general, HullLinking::keys);
   const double eps = oracle::hull_eps<3>(pts);
   const HullStatus status = hull.build(pts, eps);
   EXPECT_EQ(status, general.build(pts, eps));
-  EXPECT_FALSE(general.used_small_hull());
-  if (status != HullStatus::ok || general.status() != HullStatus::ok || thin) return hull.used_small_hull();
+  EXPECT_FALSE(HullTestAccess::used_small_hull(general));
+  if (status != HullStatus::ok || general.status() != HullStatus::ok || thin) return HullTestAccess::used_small_hull(hull);
   expect_hull_properties<3>(hull, pts, eps);
   EXPECT_EQ(hull.merged_facet_count(), general.merged_facet_count());
   const double scale = eps / tol::kRelative;
-  EXPECT_NEAR(min_facet_distance<3>(hull), min_facet_distance<3>(general), 1e-12 * scale);
+  EXPECT_NEAR(nearest_depth<3>(hull), nearest_depth<3>(general), 1e-12 * scale);
   std::mt19937_64 rng(7);
   for (int k = 0; k < 8; ++k) {
     const P<3> u = oracle::random_unit_vector(rng);
     EXPECT_NEAR(ray_exit_distance<3>(hull, u, eps), ray_exit_distance<3>(general, u, eps), 1e-9 * scale) << "ray " << k;
   }
   expect_matches_qhull<3>(hull, pts);
-  return hull.used_small_hull();
+  return HullTestAccess::used_small_hull(hull);
 }
 
 TEST(QuickhullSmall3D, GaussianCloudsOfEverySizeUpTo64) {
@@ -425,16 +425,16 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
       const bool small = expect_small_hull_matches_general(pts, what, true);
       used += small;
       ConvexHull<3> general_only;
-      general_only.set_linking(ConvexHull<3>::Linking::keys);
+      HullTestAccess::set_linking(general_only, HullLinking::keys);
       if (general_only.build(pts, oracle::hull_eps<3>(pts)) == HullStatus::ok)
         general_worst = std::max(general_worst, worst_outside(general_only, pts));
       if (small && thickness >= 512.0) {
         ConvexHull<3> hull, general;
-        general.set_linking(ConvexHull<3>::Linking::keys);
+        HullTestAccess::set_linking(general, HullLinking::keys);
         ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
         ASSERT_EQ(general.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
         if (thickness >= 4096.0) expect_hull_properties<3>(hull, pts, oracle::hull_eps<3>(pts));
-        EXPECT_NEAR(min_facet_distance<3>(hull), min_facet_distance<3>(general), 4 * oracle::hull_eps<3>(pts)) << what;
+        EXPECT_NEAR(nearest_depth<3>(hull), nearest_depth<3>(general), 4 * oracle::hull_eps<3>(pts)) << what;
       }
       if (::testing::Test::HasFailure()) return;
     }
