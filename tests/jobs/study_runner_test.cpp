@@ -171,7 +171,7 @@ TEST(StudyRunner, FacetCountOffChangesOnlyTheFacetColumnAndRounding) {
   for (std::size_t c = 0; c < a.columns.size(); ++c) {
     if (ra.schema()[c].name != "n_facets") {
       // Without the count only the facets the metrics need are built (ConvexHull::
-      // build_for_metrics): the same metrics up to rounding, everything else identical.
+      // build_targeted): the same metrics up to rounding, everything else identical.
       if (const auto* x = std::get_if<std::vector<double>>(&a.columns[c])) {
         const auto& y = b.values<double>(c);
         ASSERT_EQ(x->size(), y.size());

@@ -185,17 +185,17 @@ void clouds(int trials, int min_n, int max_n, unsigned seed, HullLinking linking
               D, tally.partial, facets_built[0], facets_built[1], tally.whole, rays_pivoted, rays_stepped);
 }
 
-TEST(BuildForMetrics, CloudsIn6D) { clouds<6>(150, 8, 40, 1, HullLinking::automatic); }
-TEST(BuildForMetrics, CloudsIn6DBeyond64Points) { clouds<6>(20, 65, 90, 2, HullLinking::automatic); }
-TEST(BuildForMetrics, CloudsIn6DLinkedByWalks) { clouds<6>(40, 8, 30, 3, HullLinking::walks); }
-TEST(BuildForMetrics, CloudsIn4D) { clouds<4>(200, 6, 40, 4, HullLinking::automatic); }
-TEST(BuildForMetrics, CloudsIn3DGeneralBuild) { clouds<3>(300, 5, 60, 5, HullLinking::keys); }
-TEST(BuildForMetrics, CloudsIn3DSmallHull) { clouds<3>(300, 5, 64, 6, HullLinking::automatic, true); }
-TEST(BuildForMetrics, CloudsIn3DBeyond64Points) { clouds<3>(60, 65, 150, 7, HullLinking::automatic); }
+TEST(BuildTargeted, CloudsIn6D) { clouds<6>(150, 8, 40, 1, HullLinking::automatic); }
+TEST(BuildTargeted, CloudsIn6DBeyond64Points) { clouds<6>(20, 65, 90, 2, HullLinking::automatic); }
+TEST(BuildTargeted, CloudsIn6DLinkedByWalks) { clouds<6>(40, 8, 30, 3, HullLinking::walks); }
+TEST(BuildTargeted, CloudsIn4D) { clouds<4>(200, 6, 40, 4, HullLinking::automatic); }
+TEST(BuildTargeted, CloudsIn3DGeneralBuild) { clouds<3>(300, 5, 60, 5, HullLinking::keys); }
+TEST(BuildTargeted, CloudsIn3DSmallHull) { clouds<3>(300, 5, 64, 6, HullLinking::automatic, true); }
+TEST(BuildTargeted, CloudsIn3DBeyond64Points) { clouds<3>(60, 65, 150, 7, HullLinking::automatic); }
 
 // Grasp wrench sets (coplanar by construction) in 6-D and their force projections, against the
 // full build and against Qhull.
-TEST(BuildForMetrics, TripodWrenchSetsAgainstQhull) {
+TEST(BuildTargeted, TripodWrenchSetsAgainstQhull) {
   std::mt19937_64 rng(8);
   const TorqueFrame frame{Vec3(0, 0, -40), 80};
   rays_pivoted = rays_stepped = 0;
@@ -274,13 +274,13 @@ void many_or_non_finite_rays(HullLinking linking, unsigned seed, bool many_build
   }
 }
 
-TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3D) { many_or_non_finite_rays<3>(HullLinking::automatic, 10, true); }
-TEST(BuildForMetrics, ManyOrNonFiniteRaysIn3DGeneralBuild) { many_or_non_finite_rays<3>(HullLinking::keys, 11, false); }
-TEST(BuildForMetrics, ManyOrNonFiniteRaysIn6D) { many_or_non_finite_rays<6>(HullLinking::automatic, 12, false); }
+TEST(BuildTargeted, ManyOrNonFiniteRaysIn3D) { many_or_non_finite_rays<3>(HullLinking::automatic, 10, true); }
+TEST(BuildTargeted, ManyOrNonFiniteRaysIn3DGeneralBuild) { many_or_non_finite_rays<3>(HullLinking::keys, 11, false); }
+TEST(BuildTargeted, ManyOrNonFiniteRaysIn6D) { many_or_non_finite_rays<6>(HullLinking::automatic, 12, false); }
 
 // The origin exactly on the boundary (a face, an edge, a vertex of a cube): not strictly inside,
 // so the whole hull is built.
-TEST(BuildForMetrics, OriginOnTheBoundaryBuildsTheWholeHull) {
+TEST(BuildTargeted, OriginOnTheBoundaryBuildsTheWholeHull) {
   const P<3> shifts[] = {P<3>(1, 0, 0), P<3>(1, 1, 0), P<3>(1, 1, 1)};
   ConvexHull<3> hull;
   HullTestAccess::set_linking(hull, HullLinking::keys);
@@ -297,7 +297,7 @@ TEST(BuildForMetrics, OriginOnTheBoundaryBuildsTheWholeHull) {
 
 // A known answer: the cross-polytope |x|_1 <= 1 in 6-D with extra points inside. Every facet is
 // at distance 1/sqrt(6); the ray along e_0 leaves at t = 1.
-TEST(BuildForMetrics, CrossPolytopeKnownAnswer) {
+TEST(BuildTargeted, CrossPolytopeKnownAnswer) {
   std::vector<P<6>> pts;
   for (int c = 0; c < 6; ++c)
     for (double s : {1.0, -1.0}) {
