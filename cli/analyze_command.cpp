@@ -29,6 +29,7 @@ struct AnalyzeArguments {
   std::string permutations;
   std::string seed;
   std::string threads = "0";
+  bool verdicts = false;
 };
 
 std::string metadata_value(const ParquetReader& reader, const std::string& key) {
@@ -91,7 +92,7 @@ void run_analyze(const AnalyzeArguments& args) {
   // Everything is computed: write the file, then print (a failed write shows no table).
   if (out) write_output(*out, format_analysis_csv(report, args.results_path));
   if (out && out->kind == OutputKind::standard_output) return;
-  std::cout << format_analysis_text(report, args.results_path) << std::flush;
+  std::cout << format_analysis_text(report, args.results_path, args.verdicts) << std::flush;
   if (!std::cout) throw std::runtime_error("standard output: write failed");
 }
 
@@ -119,6 +120,8 @@ void add_analyze_command(CLI::App& app) {
       ->check(integer_at_least(0));
   cmd->add_option("--threads", args->threads, "Threads (default: all cores); results do not depend on it")
       ->check(integer_in_range(0, kMaxThreads));
+  cmd->add_flag("--verdicts", args->verdicts,
+                "Print only the verdicts of each compare (its verdict matrices on a two-axis sweep)");
   cmd->callback([args] { run_analyze(*args); });
 }
 

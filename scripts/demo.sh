@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# The README's first command: install, build, and run gwsweep on the bundled examples: the main
-# job (a Monte Carlo study of a tripod grasp on the reference apparatus, 8,000 samples written to
-# Parquet), its bootstrap summary, and a one-shot evaluation of three hand-made grasps.
+# The README's first command: install, build, and run gwsweep's main job on the bundled examples:
+# the reference paper's whole analysis of a data set of trials (SYNTHETIC: 6 subjects x 80 trials,
+# examples/trials/reference_trials.csv) and how its conclusions move with mu and marker noise
+# (153,600 samples, then the analyses' verdicts); then the single-grasp study with its bootstrap
+# summary, and a one-shot evaluation of three hand-made grasps.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 gwsweep=build/cli/gwsweep
+trials="${GWSWEEP_DEMO_TRIALS_OUT:-build/trials.parquet}"
+echo "== gwsweep run examples/studies/reference_trials_study.toml --out $trials"
+"$gwsweep" run examples/studies/reference_trials_study.toml --out "$trials"
+echo "== gwsweep analyze $trials --verdicts   (full tables: without --verdicts)"
+"$gwsweep" analyze "$trials" --verdicts
+
 out="${GWSWEEP_DEMO_OUT:-build/tripod.parquet}"
 echo "== gwsweep run examples/studies/reference_tripod_study.toml --out $out"
 "$gwsweep" run examples/studies/reference_tripod_study.toml --out "$out"

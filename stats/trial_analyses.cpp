@@ -12,7 +12,6 @@
 namespace gwsweep {
 namespace {
 
-constexpr char kGroupSeparator = '\x1f';  // joins group values into one map key
 constexpr std::string_view kGridPrefix = "grid_";
 // A level needs this many trials for its bootstrap interval to mean anything.
 constexpr std::size_t kMinTrialsPerLevel = 2;
@@ -110,7 +109,7 @@ std::vector<std::string> contact_fingers(const TableSchema& schema) {
   return fingers;
 }
 
-// Rows of each group, in order of first appearance.
+// Rows of each group, groups in increasing order of their values (text order: S1 < S2, D1 < D2).
 struct Groups {
   std::vector<std::vector<std::string>> keys;
   std::vector<std::vector<std::size_t>> rows;
@@ -118,19 +117,16 @@ struct Groups {
 
 Groups group_rows(const std::vector<std::size_t>& rows,
                   const std::vector<const std::vector<std::string>*>& by) {
-  Groups groups;
-  std::map<std::string, std::size_t> index;
+  std::map<std::vector<std::string>, std::vector<std::size_t>> sorted;
+  std::vector<std::string> values(by.size());
   for (std::size_t row : rows) {
-    std::string key;
-    for (const auto* texts : by) key += (*texts)[row] + kGroupSeparator;
-    auto [it, inserted] = index.emplace(key, groups.keys.size());
-    if (inserted) {
-      std::vector<std::string> values;
-      for (const auto* texts : by) values.push_back((*texts)[row]);
-      groups.keys.push_back(std::move(values));
-      groups.rows.emplace_back();
-    }
-    groups.rows[it->second].push_back(row);
+    for (std::size_t i = 0; i < by.size(); ++i) values[i] = (*by[i])[row];
+    sorted[values].push_back(row);
+  }
+  Groups groups;
+  for (auto& [key, members] : sorted) {
+    groups.keys.push_back(key);
+    groups.rows.push_back(std::move(members));
   }
   return groups;
 }
@@ -351,7 +347,8 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
   return report;
 }
 
-std::string format_analysis_text(const AnalysisReport& report, const std::string& source) {
+std::string format_analysis_text(const AnalysisReport& report, const std::string& source,
+                                 bool verdicts_only) {
   std::ostringstream out;
   const AnalysisSpec& spec = report.spec;
   out << source << ": " << report.names.size() << " analyses at " << report.grid_points.size()
@@ -360,6 +357,7 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
       << number(100.0 * spec.level, 4) << "% intervals\n";
   for (std::size_t a = 0; a < report.names.size(); ++a) {
     const bool is_compare = a >= spec.spreads.size();
+    if (verdicts_only && !is_compare) continue;
     std::vector<std::vector<std::string>> table;
     std::vector<std::string> header = report.grid_columns;
     header.push_back("group");
@@ -398,12 +396,17 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
         line.push_back(number(row.spread.rms_3d, 4));
         for (double v : row.spread.rms_axis) line.push_back(number(v, 4));
       }
+      if (verdicts_only && is_compare) line.erase(line.begin() + static_cast<long>(header.size()) - 8, line.end() - 1);
       table.push_back(std::move(line));
     }
-    out << aligned(table);
+    const bool matrix = is_compare && report.grid_columns.size() == 2;
+    if (verdicts_only && is_compare) {
+      table.front().erase(table.front().begin() + static_cast<long>(header.size()) - 8, table.front().end() - 1);
+    }
+    if (!(verdicts_only && matrix)) out << aligned(table);
 
     // The sensitivity matrix of a compare on a two-axis sweep: one per group.
-    if (!is_compare || report.grid_columns.size() != 2) continue;
+    if (!matrix) continue;
     std::vector<double> axis0, axis1;
     for (const AnalysisGridPoint& g : report.grid_points) {
       if (std::find(axis0.begin(), axis0.end(), g.values[0]) == axis0.end()) axis0.push_back(g.values[0]);

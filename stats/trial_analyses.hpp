@@ -59,7 +59,10 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
 /// The report for a terminal: per analysis a table, and for a compare on a two-axis sweep, a
 /// verdict matrix per group ('+' the CI of B - A is above 0, '-' below, '.' it contains 0,
 /// ' ' undefined).
-std::string format_analysis_text(const AnalysisReport& report, const std::string& source);
+/// With `verdicts_only`, a compare prints only its title and verdict matrices (or, without a
+/// two-axis sweep, its verdict column), and spreads are left out.
+std::string format_analysis_text(const AnalysisReport& report, const std::string& source,
+                                 bool verdicts_only = false);
 
 /// The report as one CSV table (one row per AnalysisRow; columns that do not apply are empty).
 std::string format_analysis_csv(const AnalysisReport& report, const std::string& source);

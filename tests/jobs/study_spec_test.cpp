@@ -1,6 +1,7 @@
 // Study file validation: every key is checked, errors name the key with file and line, and the
 // bundled example loads; the sweep grid decodes first-axis-slowest.
 #include "jobs/study_spec.hpp"
+#include "stats/analysis_spec.hpp"
 
 #include <gtest/gtest.h>
 
@@ -43,6 +44,29 @@ TEST(StudySpec, BundledExampleLoads) {
   EXPECT_EQ(spec.total_samples(), 16u * 500u);
   EXPECT_EQ(spec.eval.model.kind, ContactModelKind::pcwf);
   EXPECT_EQ(spec.eval.space.kind, SpaceKind::full6d);
+}
+
+// The bundled study of the paper's whole design: 480 trials x 20 replicates x a 4 x 4 grid, the
+// applied sets D1..D4, and its analyses (Tables 1-3, both readings of Table 2).
+TEST(StudySpec, BundledTrialsStudiesLoad) {
+  for (const char* name : {"reference_trials_study.toml", "reference_trials_projection.toml"}) {
+    const std::string path = std::string(GWSWEEP_SOURCE_DIR) + "/examples/studies/" + name;
+    const StudySpec spec = load_study_spec(path);
+    ASSERT_TRUE(spec.trials.has_value()) << name;
+    EXPECT_EQ(spec.trials->trials.size(), 480u);
+    EXPECT_EQ(spec.trials->fingers, (std::vector<std::string>{"thumb", "index", "middle"}));
+    EXPECT_EQ(spec.replicates, 20u);
+    EXPECT_EQ(spec.samples_per_point, 480u * 20u);
+    EXPECT_EQ(spec.total_samples(), 16u * 480u * 20u);
+    EXPECT_EQ(spec.applied_factor, "disturbance");
+    ASSERT_EQ(spec.disturbances.size(), 4u);
+    EXPECT_EQ(spec.trial_applied.size(), 480u);
+    EXPECT_EQ(spec.eval.model.kind, ContactModelKind::sfc);
+  }
+  const std::string study = std::string(GWSWEEP_SOURCE_DIR) + "/examples/studies/reference_trials_study.toml";
+  const AnalysisSpec analyses = parse_analysis_spec(load_study_spec(study).text, study);
+  EXPECT_EQ(analyses.spreads.size(), 1u);
+  EXPECT_EQ(analyses.compares.size(), 6u);
 }
 
 TEST(StudySpec, DefaultsAndDistributions) {
