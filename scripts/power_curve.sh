@@ -25,6 +25,13 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 objects="$PWD/examples/objects/reference_apparatus.toml"
 
+# mu: fixed when MU_LO = MU_HI, else uniform per finger and sample.
+if [[ "$mu_lo" == "$mu_hi" ]]; then
+  mu_line="mu = $mu_lo"
+else
+  mu_line="mu = {dist = \"uniform\", lo = $mu_lo, hi = $mu_hi}"
+fi
+
 cat > "$work/analyses.toml" <<TOML
 [analysis]
 resamples = 1000
@@ -68,7 +75,7 @@ trials = "$work/trials.csv"
 replicates = 5
 [perturb]
 marker_sigma = $sigma
-mu = {dist = "uniform", lo = $mu_lo, hi = $mu_hi}
+$mu_line
 [output]
 facet_count = false
 TOML
