@@ -1,5 +1,6 @@
 #include "jobs/study_spec.hpp"
 
+#include "jobs/model_toml.hpp"
 #include "jobs/study_schema.hpp"
 #include "stats/analysis_spec.hpp"
 
@@ -106,100 +107,6 @@ MuDistribution read_mu(const TomlFields& f, const toml::node& node, const std::s
   return d;
 }
 
-ContactModel read_contact(const TomlFields& f, const toml::table& root) {
-  ContactModel model;
-  const toml::node* node = root.get("contact");
-  if (!node) return model;
-  const toml::table& t = f.as_table(*node, "contact");
-  f.reject_unknown_keys(t, "contact",
-                        {"model", "edges", "torsion_length", "patch_radius", "sampling"});
-  std::string kind = "pcwf";
-  if (const toml::node* m = t.get("model")) kind = f.as_string(*m, "contact.model");
-  if (kind == "frictionless") {
-    model.kind = ContactModelKind::frictionless;
-  } else if (kind == "pcwf") {
-    model.kind = ContactModelKind::pcwf;
-  } else if (kind == "sfc") {
-    model.kind = ContactModelKind::sfc;
-  } else {
-    f.fail(*t.get("model"), "contact.model",
-           "unknown model " + quoted_for_message(kind) + " (expected frictionless, pcwf or sfc)");
-  }
-  const auto only_for = [&](std::string_view key, ContactModelKind k, const char* name) {
-    const toml::node* n = t.get(key);
-    if (n && model.kind != k) {
-      f.fail(*n, join_key("contact", key), std::string("applies only to model ") + name);
-    }
-    return n;
-  };
-  if (const toml::node* n = only_for("edges", ContactModelKind::pcwf, "pcwf")) {
-    model.edges = static_cast<int>(as_integer_in_range(f, *n, "contact.edges", 3, kMaxFrictionEdges));
-  }
-  const toml::node* e = only_for("torsion_length", ContactModelKind::sfc, "sfc");
-  const toml::node* a = only_for("patch_radius", ContactModelKind::sfc, "sfc");
-  if (e && a) f.fail(*a, "contact.patch_radius", "give torsion_length or patch_radius, not both");
-  if (e) model.torsion_length = f.as_non_negative(*e, "contact.torsion_length");
-  if (a) model.torsion_length = 8.0 * f.as_non_negative(*a, "contact.patch_radius") / 15.0;
-  if (const toml::node* s = only_for("sampling", ContactModelKind::sfc, "sfc")) {
-    const std::string sampling = f.as_string(*s, "contact.sampling");
-    if (sampling == "graspit") {
-      model.sampling = SfcSampling::graspit;
-    } else if (sampling != "parametric") {
-      f.fail(*s, "contact.sampling", "must be \"parametric\" or \"graspit\"");
-    }
-  }
-  return model;
-}
-
-int coordinate_index(const TomlFields& f, const toml::node& node, const std::string& path) {
-  static constexpr const char* kNames[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
-  const std::string name = f.as_string(node, path);
-  for (int k = 0; k < 6; ++k) {
-    if (name == kNames[k]) return k;
-  }
-  f.fail(node, path,
-         "unknown coordinate " + quoted_for_message(name) + " (expected fx, fy, fz, tx, ty or tz)");
-}
-
-Space read_space(const TomlFields& f, const toml::table& root) {
-  Space space;
-  const toml::node* node = root.get("space");
-  if (!node) return space;
-  const toml::table& t = f.as_table(*node, "space");
-  f.reject_unknown_keys(t, "space", {"kind", "free", "fixed_values"});
-  if (const toml::node* k = t.get("kind")) {
-    const std::string kind = f.as_string(*k, "space.kind");
-    if (kind == "6d") {
-      space.kind = SpaceKind::full6d;
-    } else if (kind == "slice") {
-      space.kind = SpaceKind::slice;
-    } else if (kind == "projection") {
-      space.kind = SpaceKind::projection;
-    } else {
-      f.fail(*k, "space.kind", "must be \"6d\", \"slice\" or \"projection\"");
-    }
-  }
-  if (const toml::node* n = t.get("free")) {
-    if (space.kind == SpaceKind::full6d)
-      f.fail(*n, "space.free", "applies only to slice or projection");
-    const toml::array& a = f.as_array(*n, "space.free");
-    if (a.size() != 3) f.fail(*n, "space.free", "must list 3 coordinates");
-    for (std::size_t i = 0; i < 3; ++i) {
-      space.free[i] = coordinate_index(f, a[i], "space.free[" + std::to_string(i) + "]");
-    }
-    if (!(space.free[0] < space.free[1] && space.free[1] < space.free[2])) {
-      f.fail(*n, "space.free", "must list 3 distinct coordinates in the order fx fy fz tx ty tz");
-    }
-  }
-  if (const toml::node* n = t.get("fixed_values")) {
-    if (space.kind != SpaceKind::slice) f.fail(*n, "space.fixed_values", "applies only to slice");
-    const Vec3 v = f.as_vec3(*n, "space.fixed_values");
-    space.fixed_values = {v[0], v[1], v[2]};
-  }
-  return space;
-}
-
-// [output] facet_count = true: whether n_facets is computed (-1 in every row when false).
 QualityOptions read_output(const TomlFields& f, const toml::table& root) {
   QualityOptions options;
   const toml::node* node = root.get("output");
@@ -564,9 +471,9 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   spec.text = text;
   spec.seed = seed;
   spec.samples_per_point = samples_per_point;
-  spec.eval.model = read_contact(f, root);
+  spec.eval.model = read_contact_section(f, root);
   spec.eval.frame = spec.object.torque_frame;
-  spec.eval.space = read_space(f, root);
+  spec.eval.space = read_space_section(f, root);
   spec.eval.quality = read_output(f, root);
   read_grasp(f, root, source, spec);
   // The analyses run later (gwsweep analyze), but a malformed [analysis] fails the run now.

@@ -16,6 +16,7 @@
 #include "engine/formats/object_loader.hpp"
 #include "engine/formats/toml_fields.hpp"
 #include "engine/formats/trials_csv.hpp"
+#include "jobs/model_toml.hpp"
 #include "jobs/sampler.hpp"
 
 namespace gwsweep {
@@ -54,98 +55,13 @@ const toml::node& required_top(const TomlFields& f, const toml::table& root, std
   f.fail_at_line(1, key, "missing required key");
 }
 
+// [contact] as in a study (jobs/model_toml.hpp), plus the design's `mu`.
 ContactModel read_contact(const TomlFields& f, const toml::table& root, double& mu) {
-  ContactModel model;
-  const toml::node* node = root.get("contact");
-  if (!node) return model;
-  const toml::table& t = f.as_table(*node, "contact");
-  f.reject_unknown_keys(t, "contact",
-                        {"model", "edges", "torsion_length", "patch_radius", "sampling", "mu"});
-  std::string kind = "pcwf";
-  if (const toml::node* m = t.get("model")) kind = f.as_string(*m, "contact.model");
-  if (kind == "frictionless") {
-    model.kind = ContactModelKind::frictionless;
-  } else if (kind == "pcwf") {
-    model.kind = ContactModelKind::pcwf;
-  } else if (kind == "sfc") {
-    model.kind = ContactModelKind::sfc;
-  } else {
-    f.fail(*t.get("model"), "contact.model",
-           "unknown model " + quoted_for_message(kind) + " (expected frictionless, pcwf or sfc)");
+  const ContactModel model = read_contact_section(f, root, {"mu"});
+  if (const toml::node* node = root.get("contact")) {
+    if (const toml::node* m = node->as_table()->get("mu")) mu = f.as_non_negative(*m, "contact.mu");
   }
-  const auto only_for = [&](std::string_view key, ContactModelKind k, const char* name) {
-    const toml::node* n = t.get(key);
-    if (n && model.kind != k) {
-      f.fail(*n, join_key("contact", key), std::string("applies only to model ") + name);
-    }
-    return n;
-  };
-  if (const toml::node* n = only_for("edges", ContactModelKind::pcwf, "pcwf")) {
-    model.edges = static_cast<int>(as_integer_in(f, *n, "contact.edges", 3, 4096));
-  }
-  const toml::node* e = only_for("torsion_length", ContactModelKind::sfc, "sfc");
-  const toml::node* a = only_for("patch_radius", ContactModelKind::sfc, "sfc");
-  if (e && a) f.fail(*a, "contact.patch_radius", "give torsion_length or patch_radius, not both");
-  if (e) model.torsion_length = f.as_non_negative(*e, "contact.torsion_length");
-  if (a) model.torsion_length = 8.0 * f.as_non_negative(*a, "contact.patch_radius") / 15.0;
-  if (const toml::node* s = only_for("sampling", ContactModelKind::sfc, "sfc")) {
-    const std::string sampling = f.as_string(*s, "contact.sampling");
-    if (sampling == "graspit") {
-      model.sampling = SfcSampling::graspit;
-    } else if (sampling != "parametric") {
-      f.fail(*s, "contact.sampling", "must be \"parametric\" or \"graspit\"");
-    }
-  }
-  if (const toml::node* m = t.get("mu")) mu = f.as_non_negative(*m, "contact.mu");
   return model;
-}
-
-int coordinate_index(const TomlFields& f, const toml::node& node, const std::string& path) {
-  static constexpr const char* kNames[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
-  const std::string name = f.as_string(node, path);
-  for (int k = 0; k < 6; ++k) {
-    if (name == kNames[k]) return k;
-  }
-  f.fail(node, path,
-         "unknown coordinate " + quoted_for_message(name) + " (expected fx, fy, fz, tx, ty or tz)");
-}
-
-Space read_space(const TomlFields& f, const toml::table& root) {
-  Space space;
-  const toml::node* node = root.get("space");
-  if (!node) return space;
-  const toml::table& t = f.as_table(*node, "space");
-  f.reject_unknown_keys(t, "space", {"kind", "free", "fixed_values"});
-  if (const toml::node* k = t.get("kind")) {
-    const std::string kind = f.as_string(*k, "space.kind");
-    if (kind == "6d") {
-      space.kind = SpaceKind::full6d;
-    } else if (kind == "slice") {
-      space.kind = SpaceKind::slice;
-    } else if (kind == "projection") {
-      space.kind = SpaceKind::projection;
-    } else {
-      f.fail(*k, "space.kind", "must be \"6d\", \"slice\" or \"projection\"");
-    }
-  }
-  if (const toml::node* n = t.get("free")) {
-    if (space.kind == SpaceKind::full6d)
-      f.fail(*n, "space.free", "applies only to slice or projection");
-    const toml::array& a = f.as_array(*n, "space.free");
-    if (a.size() != 3) f.fail(*n, "space.free", "must list 3 coordinates");
-    for (std::size_t i = 0; i < 3; ++i) {
-      space.free[i] = coordinate_index(f, a[i], "space.free[" + std::to_string(i) + "]");
-    }
-    if (!(space.free[0] < space.free[1] && space.free[1] < space.free[2])) {
-      f.fail(*n, "space.free", "must list 3 distinct coordinates in the order fx fy fz tx ty tz");
-    }
-  }
-  if (const toml::node* n = t.get("fixed_values")) {
-    if (space.kind != SpaceKind::slice) f.fail(*n, "space.fixed_values", "applies only to slice");
-    const Vec3 v = f.as_vec3(*n, "space.fixed_values");
-    space.fixed_values = {v[0], v[1], v[2]};
-  }
-  return space;
 }
 
 bool is_name_character(char c) {
@@ -426,7 +342,7 @@ TrialDesign parse_trial_design(const std::string& text, const std::filesystem::p
   read_trials(f, root, design);
   design.eval.model = read_contact(f, root, design.mu);
   design.eval.frame = design.object.torque_frame;
-  design.eval.space = read_space(f, root);
+  design.eval.space = read_space_section(f, root);
   // Every trial must read back: the trials reader takes at most kMaxTrialRows rows.
   const auto rows = static_cast<long long>(design.subjects.size()) * design.trials_per_subject() *
                     static_cast<long long>(kTripodFingers.size());

@@ -9,125 +9,20 @@
 #include <stdexcept>
 #include <string>
 
+#include "stats/index_stream.hpp"
+#include "stats/quantile.hpp"
+
 namespace gwsweep {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxValues = std::numeric_limits<std::uint32_t>::max();
-
-// The indices of one resample, in [0, n): Philox4x64-10 with key (seed, 0) and counter (block,
-// resample, group, metric); each block gives four 64-bit words, consumed in order. Each word gives
-// K indices at once (K = 3 for n <= 2^21, 2 for n <= 2^32): the batched form of Lemire's
-// multiply-shift (Brackett-Rozinsky and Lemire, 2024), which is Lemire's method for the range n^K
-// with the result read as K base-n digits. A word whose final low part falls below
-// 2^64 mod n^K is rejected (all K digits), which makes every index exactly uniform and
-// independent; rejections are rare (probability < n^K / 2^64) and take the next word.
-class IndexStream {
- public:
-  IndexStream(std::uint64_t seed, BootstrapStream stream, std::uint32_t resample, std::uint32_t n)
-      : n_(n) {
-    key_ = {{seed, 0}};
-    counter_ = {{0, resample, stream.group, stream.metric}};
-    std::uint64_t range = n;
-    while (per_word_ < 3 && range <= std::numeric_limits<std::uint64_t>::max() / n) {
-      range *= n;
-      ++per_word_;
-    }
-    threshold_ = (0 - range) % range;  // 2^64 mod n^K
-  }
-
-  // Writes the next `count` indices of the stream to out; how the stream is cut into calls does
-  // not change the sequence.
-  void fill(std::uint32_t* out, std::size_t count) {
-    std::size_t i = 0;
-    while (i < count && pending_position_ < per_word_) out[i++] = pending_[pending_position_++];
-    // Finish the current generator block word by word, then take whole blocks (the fast path:
-    // the same words in the same order), then the tail word by word.
-    while (position_ != 4 && count - i >= std::size_t(per_word_)) {
-      draw_group(out + i);
-      i += std::size_t(per_word_);
-    }
-    switch (per_word_) {
-      case 3: i = fill_blocks<3>(out, i, count); break;
-      case 2: i = fill_blocks<2>(out, i, count); break;
-      default: i = fill_blocks<1>(out, i, count); break;
-    }
-    while (count - i >= std::size_t(per_word_)) {
-      draw_group(out + i);
-      i += std::size_t(per_word_);
-    }
-    if (i < count) {
-      draw_group(pending_);
-      pending_position_ = 0;
-      while (i < count) out[i++] = pending_[pending_position_++];
-    }
-  }
-
- private:
-  // While at a block boundary and room for a whole block's indices: one generator call, then K
-  // indices from each of its four words (a rejected word gives none). Returns the new fill level.
-  template <int K>
-  std::size_t fill_blocks(std::uint32_t* out, std::size_t i, std::size_t count) {
-    const std::uint64_t n = n_, threshold = threshold_;
-    while (position_ == 4 && count - i >= std::size_t(4 * K)) {
-      const r123::Philox4x64::ctr_type words = generator_(counter_, key_);
-      ++counter_[0];
-      for (int w = 0; w < 4; ++w) {
-        std::uint64_t low = words[w];
-        std::uint32_t digits[K];
-        for (int j = 0; j < K; ++j) {
-          const unsigned __int128 product = static_cast<unsigned __int128>(low) * n;
-          digits[j] = static_cast<std::uint32_t>(product >> 64);
-          low = static_cast<std::uint64_t>(product);
-        }
-        if (low < threshold) continue;  // rejected
-        for (int j = 0; j < K; ++j) out[i + std::size_t(j)] = digits[j];
-        i += std::size_t(K);
-      }
-    }
-    return i;
-  }
-
-  std::uint64_t next_word() {
-    if (position_ == 4) {
-      words_ = generator_(counter_, key_);
-      ++counter_[0];
-      position_ = 0;
-    }
-    return words_[position_++];
-  }
-
-  void draw_group(std::uint32_t* out) {
-    const int per_word = per_word_;
-    const std::uint64_t n = n_;
-    for (;;) {
-      std::uint64_t low = next_word();
-      for (int j = 0; j < per_word; ++j) {
-        const unsigned __int128 product = static_cast<unsigned __int128>(low) * n;
-        out[j] = static_cast<std::uint32_t>(product >> 64);
-        low = static_cast<std::uint64_t>(product);
-      }
-      if (low >= threshold_) return;
-    }
-  }
-
-  std::uint64_t n_;
-  int per_word_ = 1;
-  std::uint64_t threshold_ = 0;
-  r123::Philox4x64 generator_;
-  r123::Philox4x64::key_type key_;
-  r123::Philox4x64::ctr_type counter_;
-  r123::Philox4x64::ctr_type words_{};
-  int position_ = 4;
-  std::uint32_t pending_[3] = {0, 0, 0};
-  int pending_position_ = 3;
-};
+// Philox key word of the mean's resample indices (stats/index_stream.hpp lists them all).
+constexpr std::uint64_t kMeanIndexKey = 0;
 
 // Indices are drawn in chunks of this many (a multiple of 4, see mean_replicate).
 constexpr std::size_t kChunk = 1024;
 
-// The midpoint of two ordered values, without overflow; +inf if either is +inf.
-double midpoint(double a, double b) { return a == b ? a : a / 2 + b / 2; }
 
 void check_resamples(const BootstrapOptions& options) {
   if (options.resamples == 0 || options.resamples > kMaxValues) {
@@ -180,7 +75,7 @@ std::vector<double> parallel_replicates(std::size_t resamples, int threads, Repl
 double mean_replicate(std::span<const double> values, std::uint64_t seed, BootstrapStream stream,
                       std::uint32_t b) {
   const auto n = static_cast<std::uint32_t>(values.size());
-  IndexStream draws(seed, stream, b, n);
+  IndexStream draws(seed, kMeanIndexKey, b, stream.group, stream.metric, n);
   std::uint32_t index[kChunk];
   double sum[4] = {0.0, 0.0, 0.0, 0.0};
   const double* x = values.data();
@@ -335,18 +230,6 @@ bool median_acceleration(std::span<const double> sorted, double& a) {
   return acceleration_from(d, a);
 }
 
-// Type-7 quantile of sorted replicates; infinite neighbours give the infinity.
-double quantile(const std::vector<double>& sorted, double p) {
-  const double h = double(sorted.size() - 1) * std::clamp(p, 0.0, 1.0);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  if (lo + 1 >= sorted.size()) return sorted.back();
-  const double frac = h - double(lo);
-  const double x = sorted[lo], y = sorted[lo + 1];
-  if (frac == 0.0 || x == y) return x;
-  if (std::isinf(x)) return x;
-  if (std::isinf(y)) return y;
-  return x + frac * (y - x);
-}
 
 // Percentile and BCa intervals from the replicates, the estimate and the acceleration.
 BootstrapInterval intervals(std::vector<double> replicates, double estimate, double a,

@@ -9,6 +9,9 @@
 #include <numeric>
 #include <string>
 
+#include "stats/index_stream.hpp"
+#include "stats/quantile.hpp"
+
 namespace gwsweep {
 namespace {
 
@@ -18,66 +21,6 @@ constexpr std::size_t kMaxCount = std::numeric_limits<std::uint32_t>::max();
 // (median binomials).
 constexpr std::uint64_t kBootstrapKey = 2;
 constexpr std::uint64_t kPermutationKey = 3;
-
-// Uniform indices in [0, n), the same algorithm as IndexStream in stats/bootstrap.cpp (private
-// there; a candidate for sharing): Philox4x64-10 with key (seed, key_word) and counter (block,
-// resample, group, 0); the four words of each block are consumed in order, and each word gives K
-// indices (K = 3 for n <= 2^21, 2 up to 2^32) as the K base-n digits of Lemire's multiply-shift
-// for the range n^K, the word being rejected when its final low part is below 2^64 mod n^K. With
-// key word 0 this is IndexStream's sequence, drawn one index at a time instead of in blocks.
-class IndexDraws {
- public:
-  IndexDraws(std::uint64_t seed, std::uint64_t key_word, std::uint64_t resample,
-             std::uint64_t group, std::uint32_t n)
-      : n_(n) {
-    key_ = {{seed, key_word}};
-    counter_ = {{0, resample, group, 0}};
-    std::uint64_t range = n;
-    while (per_word_ < 3 && range <= std::numeric_limits<std::uint64_t>::max() / n) {
-      range *= n;
-      ++per_word_;
-    }
-    threshold_ = (0 - range) % range;  // 2^64 mod n^K
-    pending_position_ = per_word_;     // nothing pending
-  }
-
-  std::uint32_t next() {
-    if (pending_position_ == per_word_) {
-      for (;;) {
-        std::uint64_t low = next_word();
-        for (int j = 0; j < per_word_; ++j) {
-          const unsigned __int128 product = static_cast<unsigned __int128>(low) * n_;
-          pending_[j] = static_cast<std::uint32_t>(product >> 64);
-          low = static_cast<std::uint64_t>(product);
-        }
-        if (low >= threshold_) break;
-      }
-      pending_position_ = 0;
-    }
-    return pending_[pending_position_++];
-  }
-
- private:
-  std::uint64_t next_word() {
-    if (position_ == 4) {
-      words_ = generator_(counter_, key_);
-      ++counter_[0];
-      position_ = 0;
-    }
-    return words_[position_++];
-  }
-
-  std::uint64_t n_;
-  int per_word_ = 1;
-  std::uint64_t threshold_ = 0;
-  r123::Philox4x64 generator_;
-  r123::Philox4x64::key_type key_;
-  r123::Philox4x64::ctr_type counter_;
-  r123::Philox4x64::ctr_type words_{};
-  int position_ = 4;
-  std::uint32_t pending_[3] = {0, 0, 0};
-  int pending_position_ = 0;
-};
 
 // Bounded draws for the Monte Carlo permutations: one index in [0, range) per 64-bit word
 // (Lemire's multiply-shift with rejection, exactly uniform), words from Philox4x64-10 with key
@@ -119,22 +62,7 @@ class BoundedDraws {
   int position_ = 4;
 };
 
-// The midpoint of two ordered values; +inf if either is +inf (as in stats/bootstrap.cpp).
-double midpoint(double a, double b) { return a == b ? a : a / 2 + b / 2; }
 
-// Type-7 quantile of sorted values; infinite neighbours give the infinity. A copy of quantile()
-// in stats/bootstrap.cpp (private there; a candidate for sharing).
-double quantile(const std::vector<double>& sorted, double p) {
-  const double h = double(sorted.size() - 1) * std::clamp(p, 0.0, 1.0);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  if (lo + 1 >= sorted.size()) return sorted.back();
-  const double frac = h - double(lo);
-  const double x = sorted[lo], y = sorted[lo + 1];
-  if (frac == 0.0 || x == y) return x;
-  if (std::isinf(x)) return x;
-  if (std::isinf(y)) return y;
-  return x + frac * (y - x);
-}
 
 // A set of trials reduced to what a statistic needs, for any weighting of its trials (a
 // multiplicity per trial: bootstrap counts, or 0/1 for a permutation's level).
@@ -304,9 +232,9 @@ void bootstrap_differences(const TrialSet& a, const TrialSet& b, const CompareOp
       const auto resample = static_cast<std::uint64_t>(r);
       std::fill(weight_a.begin(), weight_a.end(), 0u);
       std::fill(weight_b.begin(), weight_b.end(), 0u);
-      IndexDraws draws_a(options.seed, kBootstrapKey, resample, 0, na);
+      IndexStream draws_a(options.seed, kBootstrapKey, resample, 0, 0, na);
       for (std::uint32_t i = 0; i < na; ++i) ++weight_a[draws_a.next()];
-      IndexDraws draws_b(options.seed, kBootstrapKey, resample, 1, nb);
+      IndexStream draws_b(options.seed, kBootstrapKey, resample, 1, 0, nb);
       for (std::uint32_t i = 0; i < nb; ++i) ++weight_b[draws_b.next()];
       const std::optional<double> d = difference_of(a(weight_a.data()), b(weight_b.data()));
       if (d) {

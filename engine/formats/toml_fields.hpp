@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,9 @@ class TomlFields {
   /// Rejects every key of `table` not in `allowed`, naming the first (in file order).
   void reject_unknown_keys(const toml::table& table, std::string_view path,
                            std::initializer_list<std::string_view> allowed) const;
+  /// The same for a list assembled at run time.
+  void reject_unknown_keys(const toml::table& table, std::string_view path,
+                           std::span<const std::string_view> allowed) const;
 
   /// The node at `key`, or a "missing required key" error naming the table's line.
   const toml::node& required(const toml::table& table, std::string_view parent,
