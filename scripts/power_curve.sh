@@ -20,7 +20,7 @@ mu_hi="${3:-0.7}"
 sigma="${4:-2}"
 adaptations=(${ADAPTATIONS:-0 0.1 0.25 0.5 1})
 disturbance="${DISTURBANCE:-D1}"   # the conclusion tested: for this disturbance
-gwsweep="$PWD/build/cli/gwsweep"
+gwsweep="${GWSWEEP:-$PWD/build/cli/gwsweep}"   # GWSWEEP=... to use another build
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 objects="$PWD/examples/objects/reference_apparatus.toml"

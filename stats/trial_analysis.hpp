@@ -33,7 +33,8 @@
 //   not defined.
 // - Permutation test: under H0 the labels A/B of whole trials are exchangeable: permute the labels
 //   of the trials (replicates travel with their trial), keeping the level sizes. Monte Carlo:
-//   p = (1 + #{|d_perm| >= |d_obs| - 1e-12 max(1, |d_obs|)}) / (1 + permutations). When the number
+//   p = (1 + #{|d_perm| >= |d_obs| - 1e-12 max(1, |d_obs|)}) / (1 + D), D the permutations whose
+//   difference is defined (all of them, usually). When the number
 //   of distinct label assignments C(trials_a + trials_b, trials_a) is <= `permutations`, all are
 //   enumerated and p is exact: #{assignments with |d| >= that threshold} / #assignments, the
 //   observed assignment included. For an infinite |d_obs| the threshold is +inf. Assignments whose
@@ -42,8 +43,7 @@
 //   because definedness is a function of the assignment.
 // - Random numbers: counter-based, Philox4x64-10 (Random123) as in stats/bootstrap.hpp. Bootstrap
 //   resample b, level L (0 = A, 1 = B): key (seed, 2), counter (block, b, L, 0), trial indices by
-//   the same batched Lemire multiply-shift with rejection as the bootstrap's (K indices per 64-bit
-//   word). Monte Carlo permutation p: key (seed, 3), counter (block, p, 0, 0), one bounded index
+//   the bootstrap's IndexStream (stats/index_stream.hpp: K indices per 64-bit word). Monte Carlo permutation p: key (seed, 3), counter (block, p, 0, 0), one bounded index
 //   per word (Lemire with rejection) for a partial Fisher-Yates shuffle of the pooled trials (A's
 //   first, then B's) that picks the smaller level's trials (A's when the sizes are equal).
 //   Key words 2 and 3 keep these streams apart from the bootstrap's (key words 0 and 1) under the
