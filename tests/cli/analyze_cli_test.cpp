@@ -89,7 +89,7 @@ TEST_F(AnalyzeCli, FilesAndAnalysesAreTheSameOnOneAndTwoThreads) {
   const std::string two = (dir_ / "two.parquet").string();
   ASSERT_EQ(run("run " + quoted(s) + " --quiet --threads 1 --out " + quoted(one)).status, 0);
   ASSERT_EQ(run("run " + quoted(s) + " --quiet --threads 2 --out " + quoted(two)).status, 0);
-  EXPECT_EQ(contents_of(one), contents_of(two));
+  EXPECT_EQ(file_bytes(one), file_bytes(two));
   EXPECT_EQ(strings(one, "trial").size(), 4u * 8u * 3u);
   const Result a1 = run("analyze " + quoted(one) + " --threads 1 --out -");
   const Result a2 = run("analyze " + quoted(one) + " --threads 2 --out -");
@@ -113,8 +113,8 @@ TEST_F(AnalyzeCli, AnalysesCanComeFromAnotherFile) {
   const std::string csv = (dir_ / "a.csv").string();
   r = run("analyze " + quoted(results) + " --analyses " + quoted(analyses) + " --out " + quoted(csv));
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(contents_of(csv).find("random_vs_blocked,compare,0,all,q_w_applied"), std::string::npos)
-      << contents_of(csv);
+  EXPECT_NE(file_bytes(csv).find("random_vs_blocked,compare,0,all,q_w_applied"), std::string::npos)
+      << file_bytes(csv);
 }
 
 TEST_F(AnalyzeCli, AnalysesNeedAStudyOfTrials) {
@@ -128,7 +128,7 @@ TEST_F(AnalyzeCli, AnalysesNeedAStudyOfTrials) {
   EXPECT_EQ(r.status, kExitUsage);
   EXPECT_NE(r.err.find("no 'trial' column"), std::string::npos) << r.err;
   // A study that defines analyses without trials fails at once.
-  const std::string both = write("both.toml", contents_of(plain) + kAnalyses);
+  const std::string both = write("both.toml", file_bytes(plain) + kAnalyses);
   const Result run_both = run("run " + quoted(both) + " --quiet --out " + quoted(results));
   EXPECT_EQ(run_both.status, kExitInputData);
   EXPECT_NE(run_both.err.find("field 'analysis': analyses need [grasp] trials"), std::string::npos)
@@ -144,7 +144,7 @@ TEST_F(AnalyzeCli, BadStudiesOfTrialsAreErrorsBeforeAnyWork) {
     EXPECT_FALSE(fs::exists(out + ".partial"));
     return r.err;
   };
-  EXPECT_NE(error_of(write("s1.toml", "samples_per_point = 5\n" + contents_of(study("", ""))))
+  EXPECT_NE(error_of(write("s1.toml", "samples_per_point = 5\n" + file_bytes(study("", ""))))
                 .find("field 'samples_per_point': not with [grasp] trials"),
             std::string::npos);
   EXPECT_NE(error_of(study("applied = \"hand\"\n", "")).find("field 'grasp.applied': the trials file"),
@@ -152,7 +152,7 @@ TEST_F(AnalyzeCli, BadStudiesOfTrialsAreErrorsBeforeAnyWork) {
   EXPECT_NE(error_of(study("replicates = 0\n", "")).find("field 'grasp.replicates': must be >= 1"),
             std::string::npos);
   // A factor named like another output column (a finger's contact coordinate).
-  std::string text = contents_of(kTrials);
+  std::string text = file_bytes(kTrials);
   text.replace(text.find(",disturbance\n"), 13, ",thumb_x\n");
   const std::string clash = write("clash.csv", text);
   const std::string s = write("s2.toml", "seed = 3\nobject = " + quoted(kApparatus) +

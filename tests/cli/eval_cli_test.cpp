@@ -97,7 +97,7 @@ TEST_F(EvalCli, OutFileHoldsExactlyWhatStdoutGets) {
   ASSERT_EQ(to_file.status, 0) << to_file.err;
   EXPECT_EQ(to_file.out, "");
   EXPECT_EQ(to_file.err, "");
-  EXPECT_EQ(contents_of(out), to_stdout.out);
+  EXPECT_EQ(file_bytes(out), to_stdout.out);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1)
       << "no temporary file is left next to --out";
 }

@@ -76,7 +76,7 @@ struct Marker {
 // The markers of a marker file, read independently of the engine (comments and header skipped).
 std::vector<Marker> read_markers(const std::string& path) {
   std::vector<Marker> markers;
-  for (const std::string& line : lines_of(contents_of(path))) {
+  for (const std::string& line : lines_of(file_bytes(path))) {
     if (line.empty() || line[0] == '#' || line.rfind("grasp,", 0) == 0) continue;
     const std::vector<std::string> f = fields_of(line);
     markers.push_back({f.at(0), f.at(1), {number(f.at(2)), number(f.at(3)), number(f.at(4))}});
@@ -310,7 +310,7 @@ TEST_F(EvalObjectCli, OutFileHoldsExactlyWhatStdoutGets) {
   const std::string to_stdout = eval_ok(kBox, kBoxMarkers, "--disturbance all");
   const fs::path out = dir_ / "box.csv";
   EXPECT_EQ(eval_ok(kBox, kBoxMarkers, "--disturbance all --out " + quoted(out.string())), "");
-  EXPECT_EQ(contents_of(out), to_stdout);
+  EXPECT_EQ(file_bytes(out), to_stdout);
 }
 
 // ---- Bad command lines: exit status 2 ------------------------------------------------------------

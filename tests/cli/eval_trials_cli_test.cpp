@@ -30,7 +30,7 @@ class EvalTrialsCli : public TempDirTest {
     std::ostringstream out;
     out << "grasp,finger,mx,my,mz\n";
     bool header = true;
-    for (const std::string& line : lines_of(contents_of(kTrials))) {
+    for (const std::string& line : lines_of(file_bytes(kTrials))) {
       if (line.empty() || line[0] == '#') continue;
       if (header) {
         header = false;
@@ -99,7 +99,7 @@ TEST_F(EvalTrialsCli, TheAppliedDisturbanceIsEvaluatedEvenWithoutItsColumn) {
 }
 
 TEST_F(EvalTrialsCli, AnotherFactorCanNameTheAppliedDisturbance) {
-  std::string text = contents_of(kTrials);
+  std::string text = file_bytes(kTrials);
   // Rename the column: without --applied there is then no q_w_applied.
   const std::size_t at = text.find(",disturbance\n");
   ASSERT_NE(at, std::string::npos);

@@ -67,7 +67,7 @@ TEST_F(OutputTargetsCli, EvalThroughASymlinkWritesItsTargetAndKeepsTheLink) {
   const Result r = run(kEvalArgs + " --out " + quoted((dir_ / "link.csv").string()));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.csv"));
-  EXPECT_EQ(contents_of(dir_ / "target.csv"), expected.out);
+  EXPECT_EQ(file_bytes(dir_ / "target.csv"), expected.out);
 }
 
 TEST_F(OutputTargetsCli, EvalIntoADirectoryIsRefusedAndLeavesIt) {
@@ -90,7 +90,7 @@ TEST_F(OutputTargetsCli, RunToStandardOutputStreamsTheSameParquetFile) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "-"));
   EXPECT_FALSE(fs::exists("-"));
-  EXPECT_EQ(r.out, contents_of(file)) << "the streamed file differs from the regular one";
+  EXPECT_EQ(r.out, file_bytes(file)) << "the streamed file differs from the regular one";
 }
 
 TEST_F(OutputTargetsCli, RunToDevNullLeavesTheDeviceAndNoCheckpoint) {
@@ -139,7 +139,7 @@ TEST_F(OutputTargetsCli, SummarizeToDevNullAndThroughASymlink) {
   r = run(summarize + " --out " + quoted((dir_ / "link.csv").string()));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.csv"));
-  EXPECT_NE(contents_of(dir_ / "real.csv").find("grid_mu"), std::string::npos);
+  EXPECT_NE(file_bytes(dir_ / "real.csv").find("grid_mu"), std::string::npos);
 }
 
 TEST_F(OutputTargetsCli, SummarizeIntoADirectoryFailsBeforeReadingTheInput) {

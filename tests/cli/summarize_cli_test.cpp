@@ -4,8 +4,6 @@
 // bootstrap settings recorded; bad runs must exit non-zero with exactly one stderr line
 // `gwsweep: error: ...` that says what is wrong, and write no output file.
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +19,9 @@
 
 #include "parquet/parquet_reader.hpp"
 #include "parquet/parquet_writer.hpp"
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace {
 
@@ -34,18 +35,10 @@ constexpr int kExitUsage = 2;
 constexpr double kMeanRelativeTolerance = 1e-12;
 constexpr std::size_t kSamplesPerPoint = 50;
 
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string contents_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::file_bytes;
+using testing_support::run_command;
+using testing_support::run_gwsweep;
+std::string quoted(const std::string& text) { return testing_support::shell_quoted(text); }
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -76,11 +69,7 @@ std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text
   return rows;
 }
 
-struct RunResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using RunResult = testing_support::ProcessResult;
 
 // The synthetic study: mu in {0.3, 0.5} x marker_sigma in {0, 1}, 50 samples each, plus one
 // grid point (mu 0.7) with a single sample. q_w_D2 is +inf (not resisted) for every mu = 0.3
@@ -160,28 +149,12 @@ void write_study(const fs::path& path, const Study& study) {
 class SummarizeCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gwsweep_summarize_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     study_ = make_study();
     results_ = dir_ / "results.parquet";
     write_study(results_, study_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  RunResult run(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = quoted(GWSWEEP_BINARY) + " summarize " + args + " >" +
-                                quoted(out.string()) + " 2>" + quoted(err.string());
-    const int raw = std::system(command.c_str());
-    RunResult r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = contents_of(out);
-    r.err = contents_of(err);
-    return r;
-  }
+  RunResult run(const std::string& args) const { return run_gwsweep("summarize " + args, dir_); }
 
   // A failing run: the status, one error line matching `pattern`, and no output file.
   void expect_error(const std::string& args, int status, const std::string& pattern) const {
@@ -209,7 +182,8 @@ class SummarizeCli : public ::testing::Test {
     return sum / double(n);
   }
 
-  fs::path dir_;
+  testing_support::TempDir temp_{"summarize"};
+  const fs::path dir_ = temp_.path();
   fs::path results_;
   Study study_;
 };
@@ -224,7 +198,7 @@ TEST_F(SummarizeCli, TableOnStdoutAndSameNumbersInCsv) {
   EXPECT_NE(r.out.find("500 resamples, seed 9, 95% intervals"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("mean 95% BCa"), std::string::npos) << r.out;
 
-  const std::string text = contents_of(csv);
+  const std::string text = file_bytes(csv);
   EXPECT_NE(text.find("# gwsweep.summarize.resamples: 500\n"), std::string::npos) << text;
   EXPECT_NE(text.find("# gwsweep.summarize.seed: 9\n"), std::string::npos);
   EXPECT_NE(text.find("# gwsweep.summarize.ci_level: 0.95\n"), std::string::npos);
@@ -260,7 +234,7 @@ TEST_F(SummarizeCli, AllInfiniteGroupHasNoMeanAndAnInfiniteMedian) {
   const RunResult r = run(quoted(results_.string()) + " --by mu --metrics q_w_D2 --resamples 200 --out " +
                           quoted(csv.string()));
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = csv_rows(contents_of(csv));
+  const auto rows = csv_rows(file_bytes(csv));
   ASSERT_EQ(rows.size(), 3u);
   const auto& none = rows[0];  // mu = 0.3: every Q_w infinite
   EXPECT_EQ(none.at("mu"), "0.3");
@@ -285,7 +259,7 @@ TEST_F(SummarizeCli, SingleSampleGroupHasADegenerateInterval) {
   const RunResult r = run(quoted(results_.string()) + " --by grid_point --metrics q_eps --resamples 100 --out " +
                           quoted(csv.string()));
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = csv_rows(contents_of(csv));
+  const auto rows = csv_rows(file_bytes(csv));
   ASSERT_EQ(rows.size(), 5u);
   const auto& single = rows[4];
   EXPECT_EQ(single.at("grid_point"), "4");
@@ -312,7 +286,7 @@ TEST_F(SummarizeCli, ParquetOutputHoldsTheSameNumbersAndTheSettings) {
   EXPECT_EQ(kv["gwsweep.summarize.seed"], "5");
   EXPECT_EQ(kv["gwsweep.summarize.methods"], "percentile,bca");
   const RowBatch batch = reader.read_all();
-  const auto rows = csv_rows(contents_of(csv));
+  const auto rows = csv_rows(file_bytes(csv));
   ASSERT_EQ(batch.num_rows(), rows.size());
   std::map<std::string, std::size_t> column;
   for (std::size_t c = 0; c < reader.schema().size(); ++c) column[reader.schema()[c].name] = c;
@@ -339,7 +313,7 @@ TEST_F(SummarizeCli, CompareGivesTheDifferenceOfMeans) {
   EXPECT_NE(r.out.find("difference of means mu=0.3 minus mu=0.5"), std::string::npos) << r.out;
   const fs::path compare = dir_ / "summary.compare.csv";
   ASSERT_TRUE(fs::exists(compare));
-  const auto rows = csv_rows(contents_of(compare));
+  const auto rows = csv_rows(file_bytes(compare));
   ASSERT_EQ(rows.size(), 2u * 2u);  // marker_sigma in {0, 1} x 2 metrics
   const auto& q = rows[0];
   EXPECT_EQ(q.at("marker_sigma"), "0");
@@ -353,7 +327,7 @@ TEST_F(SummarizeCli, CompareGivesTheDifferenceOfMeans) {
   EXPECT_EQ(rows[1].at("has_difference"), "false");
   EXPECT_EQ(rows[1].at("difference"), "");
   // The summary table is grouped by marker_sigma and mu.
-  const auto summary = csv_rows(contents_of(csv));
+  const auto summary = csv_rows(file_bytes(csv));
   EXPECT_EQ(summary.size(), 5u * 2u);  // (0,0.3) (0,0.5) (0,0.7) (1,0.3) (1,0.5)
 }
 
@@ -362,8 +336,8 @@ TEST_F(SummarizeCli, SameCsvOnOneAndTwoThreads) {
   const std::string args = quoted(results_.string()) + " --by marker_sigma --compare mu=0.3,0.5 --resamples 1000 --seed 3";
   ASSERT_EQ(run(args + " --threads 1 --out " + quoted(one.string())).status, 0);
   ASSERT_EQ(run(args + " --threads 2 --out " + quoted(two.string())).status, 0);
-  EXPECT_EQ(contents_of(one), contents_of(two));
-  EXPECT_EQ(contents_of(dir_ / "one.compare.csv"), contents_of(dir_ / "two.compare.csv"));
+  EXPECT_EQ(file_bytes(one), file_bytes(two));
+  EXPECT_EQ(file_bytes(dir_ / "one.compare.csv"), file_bytes(dir_ / "two.compare.csv"));
 }
 
 TEST_F(SummarizeCli, BadOptionsGiveOneClearLine) {
@@ -422,7 +396,8 @@ TEST_F(SummarizeCli, FilesThatAreNotGwsweepsAreRefused) {
       " await c.run(\"COPY (SELECT range AS sample, 0.5 AS q_eps FROM range(10)) TO '" +
       duck.string() + "' (FORMAT parquet)\"); })";
   const std::string command = "cd " + quoted(node_dir.string()) + " && node -e " + quoted(script);
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const RunResult node = run_command(command, dir_);
+  ASSERT_EQ(node.status, 0) << command << "\n" << node.err;
   ASSERT_TRUE(fs::exists(duck));
   expect_error(quoted(duck.string()), kExitInputData, "duck\\.parquet: parquet: unsupported");
 }

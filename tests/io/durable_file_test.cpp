@@ -18,17 +18,15 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string contents_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_support::file_bytes;
 
 std::size_t entries_in(const fs::path& dir) {
   std::size_t n = 0;
@@ -36,26 +34,18 @@ std::size_t entries_in(const fs::path& dir) {
   return n;
 }
 
+// TempDir gives the owner's permissions back before removing the directory (for the
+// unwritable-directory test).
 class AtomicFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gwsweep_atomic_file_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
+  testing_support::TempDir temp_{"atomic_file"};
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(AtomicFile, CreatesTheFileAndLeavesNoTemporary) {
   const fs::path target = dir_ / "out.csv";
   write_file_atomically(target, "a,b\n1,2\n");
-  EXPECT_EQ(contents_of(target), "a,b\n1,2\n");
+  EXPECT_EQ(file_bytes(target), "a,b\n1,2\n");
   EXPECT_EQ(entries_in(dir_), 1u);
 }
 
@@ -63,16 +53,16 @@ TEST_F(AtomicFile, ReplacesAnExistingFile) {
   const fs::path target = dir_ / "out.csv";
   std::ofstream(target) << "old contents that are longer than the new ones\n";
   write_file_atomically(target, "new\n");
-  EXPECT_EQ(contents_of(target), "new\n");
+  EXPECT_EQ(file_bytes(target), "new\n");
   EXPECT_EQ(entries_in(dir_), 1u);
 }
 
 TEST_F(AtomicFile, WritesEmptyAndLargeContents) {
   write_file_atomically(dir_ / "empty", "");
-  EXPECT_EQ(contents_of(dir_ / "empty"), "");
+  EXPECT_EQ(file_bytes(dir_ / "empty"), "");
   const std::string large(8 << 20, 'x');
   write_file_atomically(dir_ / "large", large);
-  EXPECT_EQ(contents_of(dir_ / "large"), large);
+  EXPECT_EQ(file_bytes(dir_ / "large"), large);
 }
 
 TEST_F(AtomicFile, MissingDirectoryThrowsAndCreatesNothing) {
@@ -100,27 +90,17 @@ TEST_F(AtomicFile, UnwritableDirectoryLeavesTheOldFileUntouched) {
   std::ofstream(target) << "old\n";
   fs::permissions(dir_, fs::perms::owner_write, fs::perm_options::remove);
   EXPECT_THROW(write_file_atomically(target, "new\n"), std::runtime_error);
-  EXPECT_EQ(contents_of(target), "old\n");
+  EXPECT_EQ(file_bytes(target), "old\n");
   EXPECT_EQ(entries_in(dir_), 1u);
 }
 
 class PartialFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gwsweep_partial_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string final_path() const { return (dir_ / "out.bin").string(); }
   std::string partial_path() const { return final_path() + ".partial"; }
 
-  static std::string contents(const std::string& path) { return contents_of(path); }
-
-  fs::path dir_;
+  testing_support::TempDir temp_{"partial"};
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(PartialFileTest, CommitRenamesIntoPlace) {
@@ -132,11 +112,11 @@ TEST_F(PartialFileTest, CommitRenamesIntoPlace) {
   EXPECT_EQ(file.size(), 11u);
   file.sync();
   EXPECT_FALSE(fs::exists(final_path()));
-  EXPECT_EQ(contents(partial_path()), "hello world");
+  EXPECT_EQ(file_bytes(partial_path()), "hello world");
   file.commit();
   EXPECT_FALSE(file.is_open());
   EXPECT_FALSE(fs::exists(partial_path()));
-  EXPECT_EQ(contents(final_path()), "hello world");
+  EXPECT_EQ(file_bytes(final_path()), "hello world");
   EXPECT_THROW(file.write("more"), std::logic_error);
 }
 
@@ -163,7 +143,7 @@ TEST_F(PartialFileTest, StalePartialFileIsStartedOver) {
   EXPECT_EQ(fs::file_size(partial_path()), 0u);
   file.write("new");
   file.commit();
-  EXPECT_EQ(contents(final_path()), "new");
+  EXPECT_EQ(file_bytes(final_path()), "new");
 }
 
 TEST_F(PartialFileTest, LiveFileIsNotShared) {
@@ -175,7 +155,7 @@ TEST_F(PartialFileTest, LiveFileIsNotShared) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(partial_path()), std::string::npos) << e.what();
   }
-  EXPECT_EQ(contents(partial_path()), "first");  // not truncated by the failed attempt
+  EXPECT_EQ(file_bytes(partial_path()), "first");  // not truncated by the failed attempt
 }
 
 TEST_F(PartialFileTest, MovedFileKeepsOwnership) {
@@ -184,7 +164,7 @@ TEST_F(PartialFileTest, MovedFileKeepsOwnership) {
   PartialFile b(std::move(a));
   EXPECT_FALSE(a.is_open());  // NOLINT(bugprone-use-after-move): checking the moved-from state
   b.commit();
-  EXPECT_EQ(contents(final_path()), "x");
+  EXPECT_EQ(file_bytes(final_path()), "x");
 }
 
 TEST_F(PartialFileTest, MissingDirectoryIsAnError) {
@@ -197,7 +177,7 @@ TEST_F(PartialFileTest, AStreamIsWrittenStraightAndNeverRemoved) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // The reader must be there before the writer's open returns; it reads until the writer closes.
   std::string received;
-  std::thread reader([&] { received = contents(fifo); });
+  std::thread reader([&] { received = file_bytes(fifo); });
   {
     PartialFile file(OutputTarget{OutputKind::stream, fifo, fifo});
     EXPECT_TRUE(file.is_stream());

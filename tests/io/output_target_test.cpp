@@ -16,6 +16,8 @@
 
 #include "io/durable_file.hpp"
 
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep {
 namespace {
 
@@ -23,14 +25,6 @@ namespace fs = std::filesystem;
 
 class OutputTargetTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gwsweep_output_target_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::size_t entries() const {
@@ -48,7 +42,8 @@ class OutputTargetTest : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
+  testing_support::TempDir temp_{"output_target"};
+  const fs::path dir_ = temp_.path();
 };
 
 TEST_F(OutputTargetTest, DashIsStandardOutput) {

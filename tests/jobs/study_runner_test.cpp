@@ -20,6 +20,9 @@
 #include <vector>
 
 #include "tests/support/duckdb_reader.hpp"
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "engine/evaluation/grasp_evaluation.hpp"
 #include "parquet/parquet_reader.hpp"
 #include "io/durable_file.hpp"
@@ -32,20 +35,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using testing_support::file_bytes;
+using testing_support::spawn_gwsweep;
+using testing_support::wait_exit;
+using testing_support::wait_for_file;
+
+// The test's scratch directory; file() names are strings, as the runner's options take them.
 class ScratchDir {
  public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("gwsweep_run_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string file(const std::string& name) const { return temp_.file(name).string(); }
 
  private:
-  fs::path path_;
+  testing_support::TempDir temp_{"run"};
 };
 
 // A 6-D tripod study on the reference apparatus with every kind of perturbation: mu drawn per
@@ -75,13 +76,6 @@ std::string write_study(const ScratchDir& dir, std::uint64_t samples_per_point,
   return path;
 }
 
-std::string file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 RunOutcome run_in_process(const StudySpec& spec, const std::string& out, int threads,
                           std::uint64_t row_group_rows, bool resume = false) {
   RunOptions options;
@@ -102,43 +96,6 @@ void expect_same_data(const std::string& a, const std::string& b) {
   for (std::size_t c = 0; c < ra.schema().size(); ++c) {
     EXPECT_TRUE(da.columns[c] == db.columns[c]) << "column " << ra.schema()[c].name;
   }
-}
-
-// A child `gwsweep run` with stdout and stderr sent to files, and `env` (NAME, VALUE) set.
-pid_t spawn_gwsweep(const std::vector<std::string>& args, const std::string& log,
-                    const std::vector<std::pair<std::string, std::string>>& env = {}) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    for (const auto& [name, value] : env) ::setenv(name.c_str(), value.c_str(), 1);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(GWSWEEP_BINARY));
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(GWSWEEP_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-// Waits until `path` exists (true), or the child exits or 60 s pass (false).
-bool wait_for_file(const std::string& path, pid_t child) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(path)) return true;
-    int status = 0;
-    if (::waitpid(child, &status, WNOHANG) == child) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return false;
-}
-
-int wait_exit(pid_t child) {
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return status;
 }
 
 TEST(StudyRunner, OneAndTwoThreadsWriteIdenticalFiles) {

@@ -6,8 +6,6 @@
 #include "jobs/trial_synthesis.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,6 +20,9 @@
 
 #include "engine/formats/input_error.hpp"
 #include "engine/formats/trials_csv.hpp"
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace gwsweep {
 namespace {
@@ -55,25 +56,8 @@ std::string subjects_like(int count, double spread, double azimuth = 180, double
   return out;
 }
 
-std::string contents_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A temporary directory removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("trial_synthesis_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using testing_support::file_bytes;
+using testing_support::TempDir;
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
@@ -271,7 +255,7 @@ TEST(TrialSynthesis, CsvReadsBackWithTheTrialsReader) {
             std::string::npos);
 
   TempDir dir;
-  const fs::path path = dir.path / "trials.csv";
+  const fs::path path = dir.path() / "trials.csv";
   std::ofstream(path, std::ios::binary) << csv;
   const TrialsFile file = read_trials_csv(path);
   EXPECT_EQ(file.factor_names, (std::vector<std::string>{"subject", "condition", "block",
@@ -308,7 +292,7 @@ TEST(TrialSynthesis, BundledCsvIsWhatTheBundledDesignGenerates) {
   const std::vector<AdaptedRotation> rotations = adapted_rotations(design);
   const std::vector<SynthesizedTrial> trials = synthesize_trials(design, rotations);
   const std::string expected = format_trials_csv(design, trials, rotations, kBundledLabel);
-  const std::string bundled = contents_of(kBundledCsv);
+  const std::string bundled = file_bytes(kBundledCsv);
   ASSERT_FALSE(bundled.empty()) << kBundledCsv;
   // Regenerate with: gwsweep synthesize-trials examples/trials/reference_design.toml
   //                    --out examples/trials/reference_trials.csv   (from the repository root)
@@ -623,7 +607,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "10: field 'contact.mu': must be >= 0, got -0.5"},
         BadCase{"edges_too_few",
                 design_text(one_subject(), valid_trials(), "[contact]\nedges = 2\n"),
-                "10: field 'contact.edges': must be in [3, 4096], got 2"},
+                "10: field 'contact.edges': must be in [3, 256], got 2"},
         BadCase{"bad_space", design_text(one_subject(), valid_trials(), "[space]\nkind = \"7d\"\n"),
                 "10: field 'space.kind': must be \"6d\", \"slice\" or \"projection\""},
         BadCase{"object_not_a_sphere",
@@ -649,22 +633,8 @@ TEST(TrialSynthesis, UnreadableDesignFileIsAnInputError) {
 // ---------------------------------------------------------------------------------------------
 // The subcommand, end to end (runs once cli/main.cpp registers add_synthesize_command).
 
-struct ProcessResult {
-  int status = -1;
-  std::string out, err;
-};
-
-ProcessResult run_gwsweep(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command =
-      std::string(GWSWEEP_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  ProcessResult run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  run.out = contents_of(out);
-  run.err = contents_of(err);
-  return run;
-}
+using testing_support::ProcessResult;
+using testing_support::run_gwsweep;
 
 // Whether the built gwsweep has the subcommand (an unknown one gets the program's own --help).
 bool has_synthesize_command(const fs::path& dir) {
@@ -675,43 +645,43 @@ bool has_synthesize_command(const fs::path& dir) {
 
 TEST(TrialSynthesisCli, WritesTheSameFileAsTheLibrary) {
   TempDir dir;
-  if (!has_synthesize_command(dir.path)) {
+  if (!has_synthesize_command(dir.path())) {
     GTEST_SKIP() << "gwsweep has no synthesize-trials subcommand (not registered in cli/main.cpp)";
   }
-  const fs::path csv = dir.path / "trials.csv";
+  const fs::path csv = dir.path() / "trials.csv";
   const ProcessResult run =
-      run_gwsweep("synthesize-trials " + kDesign + " --out " + csv.string(), dir.path);
+      run_gwsweep("synthesize-trials " + kDesign + " --out " + csv.string(), dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "");
   const TrialDesign design = load_trial_design(kDesign);
   const std::vector<AdaptedRotation> rotations = adapted_rotations(design);
   const std::string expected =
       format_trials_csv(design, synthesize_trials(design, rotations), rotations, kDesign);
-  EXPECT_EQ(contents_of(csv), expected);
+  EXPECT_EQ(file_bytes(csv), expected);
   // '-' (the default) is standard output.
   const ProcessResult to_stdout =
-      run_gwsweep("synthesize-trials " + kDesign + " --out -", dir.path);
+      run_gwsweep("synthesize-trials " + kDesign + " --out -", dir.path());
   ASSERT_EQ(to_stdout.status, 0) << to_stdout.err;
   EXPECT_EQ(to_stdout.out, expected);
 }
 
 TEST(TrialSynthesisCli, BadDesignIsOneErrorLineAndNoOutput) {
   TempDir dir;
-  if (!has_synthesize_command(dir.path)) {
+  if (!has_synthesize_command(dir.path())) {
     GTEST_SKIP() << "gwsweep has no synthesize-trials subcommand (not registered in cli/main.cpp)";
   }
-  const fs::path design = dir.path / "bad.toml";
+  const fs::path design = dir.path() / "bad.toml";
   std::ofstream(design) << design_text(one_subject("spread_mm = -2"), valid_trials());
-  const fs::path csv = dir.path / "trials.csv";
+  const fs::path csv = dir.path() / "trials.csv";
   const ProcessResult run =
-      run_gwsweep("synthesize-trials " + design.string() + " --out " + csv.string(), dir.path);
+      run_gwsweep("synthesize-trials " + design.string() + " --out " + csv.string(), dir.path());
   EXPECT_EQ(run.status, 1);
   EXPECT_EQ(run.err, "gwsweep: error: " + design.string() +
                          ":4: field 'subjects[0].spread_mm': must be >= 0, got -2\n");
   EXPECT_FALSE(fs::exists(csv));
   // A directory as --out is refused before any work.
   const ProcessResult dir_out =
-      run_gwsweep("synthesize-trials " + kDesign + " --out " + dir.path.string(), dir.path);
+      run_gwsweep("synthesize-trials " + kDesign + " --out " + dir.path().string(), dir.path());
   EXPECT_EQ(dir_out.status, 1);
   EXPECT_NE(dir_out.err.find("cannot write"), std::string::npos) << dir_out.err;
 }

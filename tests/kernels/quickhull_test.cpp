@@ -4,6 +4,7 @@
 #include "kernels/quickhull.hpp"
 
 #include <cstdio>
+#include <map>
 #include <random>
 #include <string>
 
@@ -402,8 +403,8 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
   std::mt19937_64 rng(65);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  // How far outside its own facets the general build leaves a point (in eps): printed, the
-  // docs/semantics.md section 5's figures for such slabs.
+  // How far outside its own facets the general build leaves a point (in eps): printed and held
+  // to the ceilings below, the docs/semantics.md section 5's figures for such slabs.
   auto worst_outside = [](const ConvexHull<3>& hull, const std::vector<P<3>>& pts) {
     double worst = 0.0;
     for (int f = 0; f < hull.facet_count(); ++f)
@@ -412,6 +413,12 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
                                     hull.offsets()[f]);
     return worst / oracle::hull_eps<3>(pts);
   };
+  // Measured figures (seed 65): 0, 0, 1.5, 726.5, 436.5, 72.6, 18.1, 49.6, 14.6 and 0 eps; the
+  // ceilings sit slightly above them, so that a regression of the general build fails here.
+  const std::map<double, double> worst_ceiling = {{0.0, 0.5},    {0.5, 0.5},   {1.0, 2.0},
+                                                  {2.0, 760.0},  {4.0, 460.0}, {8.0, 80.0},
+                                                  {16.0, 20.0},  {64.0, 55.0}, {512.0, 16.0},
+                                                  {4096.0, 0.5}};
   for (double thickness : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 512.0, 4096.0}) {
     int used = 0;
     double general_worst = 0.0;
@@ -440,6 +447,7 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
     }
     std::printf("slab %g eps thick: small build used %d of 40, general build leaves points up to %.1f eps outside\n",
                 thickness, used, general_worst);
+    EXPECT_LE(general_worst, worst_ceiling.at(thickness)) << "thickness " << thickness;
     if (thickness <= 1.0) {
       EXPECT_EQ(used, 0) << "thickness " << thickness;
     }

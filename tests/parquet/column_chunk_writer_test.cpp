@@ -15,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep {
 namespace {
 
@@ -43,8 +46,8 @@ struct Chunk {
 };
 
 Chunk write_chunk(const ColumnSpec& column, const ColumnValues& values, std::size_t page_bytes) {
-  const fs::path path = fs::temp_directory_path() /
-                        ("gwsweep_chunk_" + std::to_string(::getpid()) + ".bin");
+  const testing_support::TempDir dir("chunk");
+  const fs::path path = dir.file("chunk.bin");
   PageCompressor compressor(Codec::uncompressed, 0);
   auto writer = make_column_chunk_writer(column, compressor, page_bytes);
   // Two appends, to cover a chunk built from several batches.
@@ -60,9 +63,7 @@ Chunk write_chunk(const ColumnSpec& column, const ColumnValues& values, std::siz
     EXPECT_EQ(writer->num_values(), 0);  // ready for the next row group
     file.commit();
   }
-  std::ifstream in(path, std::ios::binary);
-  chunk.bytes = std::string(std::istreambuf_iterator<char>(in), {}).substr(4);
-  fs::remove(path);
+  chunk.bytes = testing_support::file_bytes(path).substr(4);
   return chunk;
 }
 

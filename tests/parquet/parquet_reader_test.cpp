@@ -20,6 +20,9 @@
 #include "tests/support/duckdb_reader.hpp"
 #include "parquet/parquet_writer.hpp"
 
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep {
 namespace {
 
@@ -28,17 +31,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 class ParquetReaderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gwsweep_reader_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  std::string file(const std::string& name) const { return temp_.file(name).string(); }
 
-  fs::path dir_;
+  testing_support::TempDir temp_{"reader"};
+  const fs::path dir_ = temp_.path();
 };
 
 TableSchema schema() {
@@ -75,10 +71,7 @@ std::string write(const std::string& path, const RowBatch& batch, ParquetWriterO
   return path;
 }
 
-std::string contents(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using testing_support::file_bytes;
 
 void expect_same_columns(const RowBatch& expected, const RowBatch& actual) {
   ASSERT_EQ(actual.columns.size(), expected.columns.size());
@@ -167,7 +160,7 @@ TEST_F(ParquetReaderTest, RefusesWhatIsNotParquet) {
 
 // Every truncation of a valid file fails cleanly: the tail magic or the footer is gone.
 TEST_F(ParquetReaderTest, TruncatedFilesFailCleanly) {
-  const std::string whole = contents(write(file("t.parquet"), rows(40, 3), {}));
+  const std::string whole = file_bytes(write(file("t.parquet"), rows(40, 3), {}));
   for (std::size_t size = 0; size < whole.size(); ++size) {
     std::ofstream(file("cut.parquet"), std::ios::binary) << whole.substr(0, size);
     EXPECT_THROW(ParquetReader(file("cut.parquet")).read_all(), std::runtime_error) << size;
@@ -183,7 +176,7 @@ TEST_F(ParquetReaderTest, DamagedBytesFailCleanly) {
     ParquetWriterOptions options;
     options.compression = compression;
     options.row_group_rows = 16;
-    const std::string whole = contents(write(file("d.parquet"), rows(24, 5), options));
+    const std::string whole = file_bytes(write(file("d.parquet"), rows(24, 5), options));
     std::size_t refused = 0;
     for (std::size_t i = 0; i < whole.size(); ++i) {
       std::string damaged = whole;

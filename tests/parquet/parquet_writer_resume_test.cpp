@@ -13,22 +13,15 @@
 #include "parquet/parquet_metadata_decoder.hpp"
 #include "parquet/parquet_writer.hpp"
 
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch(const std::string& name) {
-  return (fs::temp_directory_path() / ("gwsweep_resume_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_support::file_bytes;
 
 const TableSchema kSchema = {int64_column("sample", "", "index"),
                                double_column("q", "N", "a value"), string_column("status", "text")};
@@ -50,7 +43,8 @@ ParquetWriterOptions options() {
 }
 
 TEST(ParquetWriterResume, SuspendedAndResumedWriterWritesTheSameBytes) {
-  const std::string whole = scratch("whole.parquet"), resumed = scratch("resumed.parquet");
+  const testing_support::TempDir dir("resume");
+  const std::string whole = dir.file("whole.parquet"), resumed = dir.file("resumed.parquet");
   {
     ParquetWriter w;
     w.open(whole, kSchema, options(), {{"k", "v"}});
@@ -81,13 +75,14 @@ TEST(ParquetWriterResume, SuspendedAndResumedWriterWritesTheSameBytes) {
     w.append(rows(200, 250));
     w.close();
   }
-  EXPECT_EQ(bytes_of(whole), bytes_of(resumed));
+  EXPECT_EQ(file_bytes(whole), file_bytes(resumed));
   fs::remove(whole);
   fs::remove(resumed);
 }
 
 TEST(ParquetWriterResume, RefusesAPartialFileShorterThanItsCheckpoint) {
-  const std::string path = scratch("short.parquet");
+  const testing_support::TempDir dir("resume");
+  const std::string path = dir.file("short.parquet");
   std::ofstream(path + ".partial") << "PAR1";
   ParquetWriter w;
   EXPECT_THROW(w.resume(path, kSchema, options(), {}, {}, 1000), std::runtime_error);

@@ -24,6 +24,9 @@
 
 #include "tests/support/duckdb_reader.hpp"
 
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep {
 namespace {
 
@@ -34,22 +37,8 @@ using test::read_with_duckdb;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A scratch directory per test, removed afterwards.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests: "Suite/Case/0"
-    path_ = fs::temp_directory_path() / ("gwsweep_pq_" + std::to_string(::getpid()) + "_" + name);
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() { fs::remove_all(path_); }
-  fs::path file(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+using ScratchDir = testing_support::TempDir;
+using testing_support::file_bytes;
 
 // One column of every supported type, with units and descriptions to travel as metadata.
 TableSchema all_types_schema() {
@@ -576,10 +565,7 @@ TEST(ParquetWriter, CloseReplacesAnExistingFile) {
   const RowBatch rows = make_rows(5, 3);
   writer.append(rows);
   writer.checkpoint();
-  {
-    std::ifstream in(path);
-    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "previous contents");
-  }
+  EXPECT_EQ(file_bytes(path), "previous contents");
   writer.close();
   expect_rows_equal(rows, read_with_duckdb(path)["rows"]);
 }
@@ -633,9 +619,8 @@ TEST(ParquetWriter, KilledAfterCheckpointLeavesCompleteRowGroups) {
   EXPECT_FALSE(fs::exists(killed));
   const fs::path partial = PartialFile::partial_path_for(killed.string());
   ASSERT_TRUE(fs::exists(partial));
-  std::ifstream a(partial, std::ios::binary), b(clean, std::ios::binary);
-  const std::string left(std::istreambuf_iterator<char>(a), {});
-  const std::string whole(std::istreambuf_iterator<char>(b), {});
+  const std::string left = file_bytes(partial);
+  const std::string whole = file_bytes(clean);
   EXPECT_EQ(left.size(), row_group_end);
   EXPECT_EQ(left, whole.substr(0, left.size()));
   EXPECT_EQ(left.substr(0, 4), "PAR1");

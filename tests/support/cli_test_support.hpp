@@ -1,11 +1,8 @@
 #pragma once
 // Helpers shared by the end-to-end CLI tests: run the built gwsweep program with a shell command
-// line, capture its exit status and output, and read its CSV tables back.
+// line, capture its exit status and output (tests/support/subprocess.hpp), and read its CSV
+// tables back.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +13,10 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/file_bytes.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep::cli_test {
 
 namespace fs = std::filesystem;
@@ -23,24 +24,17 @@ namespace fs = std::filesystem;
 inline constexpr int kExitInputData = 1;
 inline constexpr int kExitUsage = 2;
 
+using testing_support::file_bytes;
+using testing_support::run_gwsweep;
+using Result = testing_support::ProcessResult;
+
 /// `text` single-quoted for the shell.
-inline std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+inline std::string quoted(const std::string& text) { return testing_support::shell_quoted(text); }
 
 /// `text` with regex metacharacters escaped, to match it literally inside a regex.
 inline std::string literal(const std::string& text) {
   static const std::regex metachars(R"([.^$|()\[\]{}*+?\\])");
   return std::regex_replace(text, metachars, R"(\$&)");
-}
-
-inline std::string contents_of(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 inline std::vector<std::string> lines_of(const std::string& text) {
@@ -75,42 +69,10 @@ inline std::vector<std::map<std::string, std::string>> table_of(const std::strin
 
 inline double number(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-/// Runs `gwsweep ARGS` (ARGS already shell-quoted), capturing stdout and stderr through files in
-/// `scratch_dir`, which are removed afterwards.
-inline Result run_gwsweep(const std::string& args, const fs::path& scratch_dir) {
-  const fs::path out = scratch_dir / "stdout.txt";
-  const fs::path err = scratch_dir / "stderr.txt";
-  const std::string command = quoted(GWSWEEP_BINARY) + " " + args + " >" + quoted(out.string()) +
-                              " 2>" + quoted(err.string());
-  const int raw = std::system(command.c_str());
-  Result result;
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  result.out = contents_of(out);
-  result.err = contents_of(err);
-  fs::remove(out);
-  fs::remove(err);
-  return result;
-}
-
-/// A test fixture with a fresh directory per test (named after the test and the process), removed
+/// A test fixture with a fresh directory per test (a testing_support::TempDir), removed
 /// afterwards; `write` puts a file in it.
 class TempDirTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gwsweep_cli_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   /// Runs `gwsweep eval ARGS --out OUT` (ARGS already shell-quoted) and checks the failure
   /// contract: exit status, nothing on stdout, exactly one stderr line "gwsweep: error: " + a match
@@ -131,7 +93,7 @@ class TempDirTest : public ::testing::Test {
       EXPECT_TRUE(std::regex_match(err_lines[0], std::regex("gwsweep: error: " + message_regex)))
           << err_lines[0] << "\n  does not match: " << message_regex;
       if (out_exists)
-        EXPECT_EQ(contents_of(out), previous) << "an existing --out file must be left untouched";
+        EXPECT_EQ(file_bytes(out), previous) << "an existing --out file must be left untouched";
       else
         EXPECT_FALSE(fs::exists(out)) << "--out must not be created on error";
       for (const auto& entry : fs::directory_iterator(dir_))
@@ -142,12 +104,11 @@ class TempDirTest : public ::testing::Test {
 
   /// Writes `text` to `name` in the test's directory and returns the path.
   std::string write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
+    return temp_.write(name, text).string();
   }
 
-  fs::path dir_;
+  testing_support::TempDir temp_{"cli_test"};
+  const fs::path dir_ = temp_.path();
 };
 
 }  // namespace gwsweep::cli_test

@@ -16,6 +16,8 @@
 
 #include "engine/formats/input_error.hpp"
 
+#include "tests/support/temp_dir.hpp"
+
 namespace gwsweep {
 namespace {
 
@@ -138,14 +140,10 @@ TEST(GraspCsv, ReadsSeventeenDigitValuesExactly) {
 }
 
 TEST(GraspCsv, ReadsFromAFile) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("gwsweep_grasp_csv_test_" + std::to_string(::getpid()) + ".csv");
-  {
-    std::ofstream out(path, std::ios::binary);
-    out << "grasp,x,y,z,nx,ny,nz,mu\r\na,1,2,3,0,0,1,0.3\r\n";
-  }
+  const testing_support::TempDir dir("grasp_csv");
+  const std::filesystem::path path =
+      dir.write("grasps.csv", "grasp,x,y,z,nx,ny,nz,mu\r\na,1,2,3,0,0,1,0.3\r\n");
   const auto grasps = read_grasps_csv(path, kDefaultMu);
-  std::filesystem::remove(path);
   ASSERT_EQ(grasps.size(), 1u);
   EXPECT_EQ(grasps[0].contacts.at(0).mu, 0.3);
 }
