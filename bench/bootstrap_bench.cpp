@@ -44,7 +44,9 @@ void run(benchmark::State& state, gwsweep::BootstrapStatistic statistic) {
 }
 
 void BM_BootstrapMean(benchmark::State& state) { run(state, gwsweep::BootstrapStatistic::mean); }
-void BM_BootstrapMedian(benchmark::State& state) { run(state, gwsweep::BootstrapStatistic::median); }
+void BM_BootstrapMedian(benchmark::State& state) {
+  run(state, gwsweep::BootstrapStatistic::median);
+}
 
 // Baseline beside the fast path: the median of each resample by copying it and nth_element
 // (a selection algorithm per resample), 1 thread, 100 resamples only (~280x slower per resample
@@ -57,7 +59,8 @@ void BM_MedianNthElementBaseline(benchmark::State& state) {
   for (auto _ : state) {
     for (int b = 0; b < 100; ++b) {
       for (double& x : resample) x = values[pick(engine)];
-      std::nth_element(resample.begin(), resample.begin() + std::ptrdiff_t(kValues / 2), resample.end());
+      std::nth_element(resample.begin(), resample.begin() + std::ptrdiff_t(kValues / 2),
+                       resample.end());
       benchmark::DoNotOptimize(resample[kValues / 2]);
     }
   }

@@ -93,7 +93,8 @@ void run_ours(benchmark::State& state, const Case& c, const Prepared& p, bool co
   std::size_t g = 0;
   const QualityOptions options{.count_facets = count_facets};
   for (auto _ : state) {
-    const QualityResult r = evaluate_quality(p.wrenches[g], p.disturbances[g], c.space, ws, q_w, options);
+    const QualityResult r =
+        evaluate_quality(p.wrenches[g], p.disturbances[g], c.space, ws, q_w, options);
     benchmark::DoNotOptimize(r);
     benchmark::DoNotOptimize(q_w.data());
     g = (g + 1) % p.wrenches.size();
@@ -108,7 +109,8 @@ void run_qhull(benchmark::State& state, const Prepared& p, const std::string& op
   int failures = 0;
   for (auto _ : state) {
     const int n = static_cast<int>(p.flat_points[g].size()) / p.dim;
-    const BaselineResult r = qhull_metrics(p.flat_points[g].data(), p.dim, n, options, p.flat_directions[g], q_w, scratch);
+    const BaselineResult r = qhull_metrics(p.flat_points[g].data(), p.dim, n, options,
+                                           p.flat_directions[g], q_w, scratch);
     failures += !r.ok;
     benchmark::DoNotOptimize(r);
     g = (g + 1) % p.flat_points.size();
@@ -150,9 +152,11 @@ bool qhull_agrees(const Case& c, const Prepared& p, const std::string& options) 
   for (std::size_t g = 0; g < p.wrenches.size(); ++g) {
     const QualityResult r = evaluate_quality(p.wrenches[g], p.disturbances[g], c.space, ws, ours);
     const int n = static_cast<int>(p.flat_points[g].size()) / p.dim;
-    const BaselineResult b = qhull_metrics(p.flat_points[g].data(), p.dim, n, options, p.flat_directions[g], theirs, scratch);
+    const BaselineResult b = qhull_metrics(p.flat_points[g].data(), p.dim, n, options,
+                                           p.flat_directions[g], theirs, scratch);
     if (!b.ok) return false;
-    if (c.space.kind != SpaceKind::slice && std::abs(b.q_eps_signed - r.q_eps_signed) > 1e-8) return false;
+    if (c.space.kind != SpaceKind::slice && std::abs(b.q_eps_signed - r.q_eps_signed) > 1e-8)
+      return false;
     for (int k = 0; k < kDisturbances; ++k) {
       if (std::isinf(ours[k]) != std::isinf(theirs[k])) return false;
       if (std::isfinite(ours[k]) && std::abs(ours[k] - theirs[k]) > 1e-6 * ours[k]) return false;
@@ -197,13 +201,17 @@ void register_all() {
     storage().push_back(prepare(c));
     const Prepared& p = storage().back();
     const std::string fast = fastest_correct_qhull(c, p);
-    benchmark::RegisterBenchmark(("ours/" + c.name).c_str(), [c, &p](benchmark::State& s) { run_ours(s, c, p, false); });
+    benchmark::RegisterBenchmark(("ours/" + c.name).c_str(),
+                                 [c, &p](benchmark::State& s) { run_ours(s, c, p, false); });
     benchmark::RegisterBenchmark(("ours_with_facet_count/" + c.name).c_str(),
                                  [c, &p](benchmark::State& s) { run_ours(s, c, p, true); });
-    benchmark::RegisterBenchmark(("qhull_fast/" + c.name).c_str(), [fast, &p](benchmark::State& s) { run_qhull(s, p, fast); });
-    benchmark::RegisterBenchmark(("qhull_graspit/" + c.name).c_str(), [&p](benchmark::State& s) { run_qhull(s, p, kQhullGraspit); });
+    benchmark::RegisterBenchmark(("qhull_fast/" + c.name).c_str(),
+                                 [fast, &p](benchmark::State& s) { run_qhull(s, p, fast); });
+    benchmark::RegisterBenchmark(("qhull_graspit/" + c.name).c_str(),
+                                 [&p](benchmark::State& s) { run_qhull(s, p, kQhullGraspit); });
     if (c.space.kind != SpaceKind::slice)
-      benchmark::RegisterBenchmark(("lp_glpk_qw_only/" + c.name).c_str(), [&p](benchmark::State& s) { run_lp(s, p); });
+      benchmark::RegisterBenchmark(("lp_glpk_qw_only/" + c.name).c_str(),
+                                   [&p](benchmark::State& s) { run_lp(s, p); });
   }
 }
 

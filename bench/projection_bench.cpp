@@ -94,8 +94,8 @@ void project_brute_force(benchmark::State& state, const TriangleMesh& mesh,
     double best = std::numeric_limits<double>::infinity();
     Vec3 nearest = Vec3::Zero();
     for (const auto& t : mesh.triangles) {
-      const Vec3 p =
-          closest_point_on_triangle(m, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+      const Vec3 p = closest_point_on_triangle(m, mesh.vertices[t[0]], mesh.vertices[t[1]],
+                                               mesh.vertices[t[2]]);
       const double d = (p - m).squaredNorm();
       if (d < best) best = d, nearest = p;
     }

@@ -20,7 +20,8 @@ BaselineResult qhull_metrics(const double* points, int dim, int n, const std::st
   qhT* qh = &qh_storage;
   qh_zero(qh, devnull);
   std::string command = "qhull " + options;
-  const int exit_code = qh_new_qhull(qh, dim, n, scratch.data(), False, command.data(), nullptr, devnull);
+  const int exit_code =
+      qh_new_qhull(qh, dim, n, scratch.data(), False, command.data(), nullptr, devnull);
   if (exit_code == 0) {
     result.ok = true;
     double min_distance = std::numeric_limits<double>::infinity();
@@ -37,7 +38,10 @@ BaselineResult qhull_metrics(const double* points, int dim, int n, const std::st
       double un = 0.0;
       for (int c = 0; c < dim; ++c) un += u[c] * u[c];
       un = std::sqrt(un);
-      if (un == 0.0) { q_w[j] = 0.0; continue; }
+      if (un == 0.0) {
+        q_w[j] = 0.0;
+        continue;
+      }
       double t_in = 0.0, t_out = std::numeric_limits<double>::infinity();
       bool blocked = false;
       FORALLfacets {
@@ -45,11 +49,16 @@ BaselineResult qhull_metrics(const double* points, int dim, int n, const std::st
         for (int c = 0; c < dim; ++c) s += facet->normal[c] * u[c];
         s /= un;
         const double t = -facet->offset / s;
-        if (s > 1e-12) t_out = std::min(t_out, t);
-        else if (s < -1e-12) t_in = std::max(t_in, t);
-        else blocked |= facet->offset > eps;
+        if (s > 1e-12)
+          t_out = std::min(t_out, t);
+        else if (s < -1e-12)
+          t_in = std::max(t_in, t);
+        else
+          blocked |= facet->offset > eps;
       }
-      q_w[j] = (blocked || t_out < t_in - eps || !(t_out > eps)) ? std::numeric_limits<double>::infinity() : un / t_out;
+      q_w[j] = (blocked || t_out < t_in - eps || !(t_out > eps))
+                   ? std::numeric_limits<double>::infinity()
+                   : un / t_out;
     }
   }
   qh_freeqhull(qh, !qh_ALL);

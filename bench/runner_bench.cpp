@@ -126,7 +126,8 @@ void write(benchmark::State& state, const std::string& space) {
 }
 
 void register_all() {
-  for (const std::string space : {"projection", "6d", "projection/no_facet_count", "6d/no_facet_count"}) {
+  for (const std::string space :
+       {"projection", "6d", "projection/no_facet_count", "6d/no_facet_count"}) {
     benchmark::RegisterBenchmark(("run/" + space).c_str(), run, space)
         ->ArgName("threads")
         ->Arg(1)

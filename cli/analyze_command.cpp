@@ -50,8 +50,10 @@ void run_analyze(const AnalyzeArguments& args) {
   // Command-line problems first (exit status 2), before any file is read.
   std::optional<std::size_t> resamples, permutations;
   std::optional<std::uint64_t> seed;
-  if (!args.resamples.empty()) resamples = static_cast<std::size_t>(parse_integer(args.resamples, "--resamples"));
-  if (!args.permutations.empty()) permutations = static_cast<std::size_t>(parse_integer(args.permutations, "--permutations"));
+  if (!args.resamples.empty())
+    resamples = static_cast<std::size_t>(parse_integer(args.resamples, "--resamples"));
+  if (!args.permutations.empty())
+    permutations = static_cast<std::size_t>(parse_integer(args.permutations, "--permutations"));
   if (!args.seed.empty()) seed = static_cast<std::uint64_t>(parse_integer(args.seed, "--seed"));
   const int threads = parse_integer(args.threads, "--threads");
   std::optional<OutputTarget> out;
@@ -66,7 +68,8 @@ void run_analyze(const AnalyzeArguments& args) {
   } else {
     const std::string text = metadata_value(reader, "gwsweep.study_toml");
     if (text.empty())
-      throw std::runtime_error(args.results_path + ": records no study (not written by gwsweep run?); "
+      throw std::runtime_error(args.results_path +
+                               ": records no study (not written by gwsweep run?); "
                                "give the analyses with --analyses FILE.toml");
     const std::string study = metadata_value(reader, "gwsweep.study_file");
     spec = parse_analysis_spec(text, study.empty() ? args.results_path : study);
@@ -101,8 +104,9 @@ void run_analyze(const AnalyzeArguments& args) {
 void add_analyze_command(CLI::App& app) {
   auto args = std::make_shared<AnalyzeArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "analyze", "Run a study's analyses of trials (contact spread, comparisons of levels with "
-                 "trial-bootstrap intervals and permutation p-values) at every grid point");
+      "analyze",
+      "Run a study's analyses of trials (contact spread, comparisons of levels with "
+      "trial-bootstrap intervals and permutation p-values) at every grid point");
   cmd->add_option("results", args->results_path, "Results file (Parquet) of a study of trials")
       ->required();
   cmd->add_option("--analyses", args->analyses_path,
@@ -116,12 +120,15 @@ void add_analyze_command(CLI::App& app) {
       ->check(integer_at_least(100));
   cmd->add_option("--permutations", args->permutations, "Permutations (overrides the study's)")
       ->check(integer_at_least(100));
-  cmd->add_option("--seed", args->seed, "Seed of the intervals and p-values (overrides the study's)")
+  cmd->add_option("--seed", args->seed,
+                  "Seed of the intervals and p-values (overrides the study's)")
       ->check(integer_at_least(0));
-  cmd->add_option("--threads", args->threads, "Threads (default: all cores); results do not depend on it")
+  cmd->add_option("--threads", args->threads,
+                  "Threads (default: all cores); results do not depend on it")
       ->check(integer_in_range(0, kMaxThreads));
-  cmd->add_flag("--verdicts", args->verdicts,
-                "Print only the verdicts of each compare (its verdict matrices on a two-axis sweep)");
+  cmd->add_flag(
+      "--verdicts", args->verdicts,
+      "Print only the verdicts of each compare (its verdict matrices on a two-axis sweep)");
   cmd->callback([args] { run_analyze(*args); });
 }
 

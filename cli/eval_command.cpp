@@ -110,7 +110,8 @@ MarkerFile trials_as_markers(const TrialsFile& trials) {
   for (const TrialRecord& trial : trials.trials) {
     MarkerGraspRecord grasp;
     grasp.grasp = trial.id;
-    for (const TrialFinger& f : trial.fingers) grasp.markers.push_back({f.finger, f.marker, f.line});
+    for (const TrialFinger& f : trial.fingers)
+      grasp.markers.push_back({f.finger, f.marker, f.line});
     markers.grasps.push_back(std::move(grasp));
   }
   return markers;
@@ -166,8 +167,7 @@ struct DisturbanceRequest {
   std::string name;                    // when not numeric: a set name, or kAllDisturbances
 };
 
-std::vector<DisturbanceRequest> disturbance_requests(const EvalArguments& args,
-                                                     bool with_object) {
+std::vector<DisturbanceRequest> disturbance_requests(const EvalArguments& args, bool with_object) {
   std::vector<DisturbanceRequest> requests;
   for (const std::string& text : args.disturbances) {
     DisturbanceRequest request;
@@ -228,8 +228,8 @@ ResolvedDisturbances resolve_disturbances(const std::vector<DisturbanceRequest>&
     } else {
       // The name came from the command line, so it is a usage error, naming the file looked in.
       if (!has_disturbance(*object, request.name))
-        throw usage_error("--disturbance: unknown disturbance " +
-                          quoted_for_message(request.name) + " in " + object->source.string() +
+        throw usage_error("--disturbance: unknown disturbance " + quoted_for_message(request.name) +
+                          " in " + object->source.string() +
                           " (known: " + known_disturbance_names(*object) + ", or all)");
       add(named_disturbance(*object, request.name), request.name);
     }
@@ -273,8 +273,10 @@ std::vector<std::string> finger_layout(const std::vector<MarkerGrasp>& grasps,
   for (const ContactProvenance& p : first.provenance) fingers.push_back(p.finger);
   std::string listed;
   for (const std::string& f : fingers) listed += (listed.empty() ? "" : ", ") + f;
-  const std::string rule = "every grasp needs the same fingers, one column group each (the first "
-                           "grasp '" + first.name + "' has " + listed + ")";
+  const std::string rule =
+      "every grasp needs the same fingers, one column group each (the first "
+      "grasp '" +
+      first.name + "' has " + listed + ")";
   for (const MarkerGrasp& grasp : grasps) {
     for (const ContactProvenance& p : grasp.provenance)
       if (std::find(fingers.begin(), fingers.end(), p.finger) == fingers.end())
@@ -326,8 +328,7 @@ std::string table_text(const std::vector<EvalRow>& rows, const EvalTableLayout& 
 
 void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_options,
                          const EvalOptions& options, double default_mu,
-                         const std::vector<DisturbanceRequest>& requests,
-                         const OutputTarget& out) {
+                         const std::vector<DisturbanceRequest>& requests, const OutputTarget& out) {
   eval_options.frame = torque_frame(args, options);
   ResolvedDisturbances loads = resolve_disturbances(requests, nullptr);
 
@@ -382,7 +383,8 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
   layout.fingers = trials.fingers;
   const int applied = trials.factor_index(args.applied);
   if (applied < 0 && given(options.applied)) {
-    throw InputError(args.trials_path, "field '" + args.applied + "': no such factor column (--applied)");
+    throw InputError(args.trials_path,
+                     "field '" + args.applied + "': no such factor column (--applied)");
   }
   std::vector<std::size_t> applied_load;  // per trial: index into loads
   if (applied >= 0) {
@@ -437,13 +439,14 @@ void add_eval_command(CLI::App& app) {
   auto args = std::make_shared<EvalArguments>();
   EvalOptions options;
   CLI::App* eval = app.add_subcommand(
-      "eval", "Force closure, Q_eps and Q_w of every grasp in a grasps CSV (one row per contact: "
-              "grasp,x,y,z,nx,ny,nz[,mu]; n is the inward normal), or of the grasps made by "
-              "projecting recorded markers (--markers) onto an object (--object)");
+      "eval",
+      "Force closure, Q_eps and Q_w of every grasp in a grasps CSV (one row per contact: "
+      "grasp,x,y,z,nx,ny,nz[,mu]; n is the inward normal), or of the grasps made by "
+      "projecting recorded markers (--markers) onto an object (--object)");
 
-  options.grasps = eval->add_option(
-      "GRASPS.csv", args->grasps_path,
-      "The grasps CSV file (required unless --object and --markers are given)");
+  options.grasps =
+      eval->add_option("GRASPS.csv", args->grasps_path,
+                       "The grasps CSV file (required unless --object and --markers are given)");
   options.object =
       eval->add_option("--object", args->object_path,
                        "Object TOML file (surface, torque frame, sites, named disturbances); "
@@ -509,13 +512,12 @@ void add_eval_command(CLI::App& app) {
                      ->check(coordinate_triple())
                      ->type_name("C1,C2,C3")
                      ->capture_default_str();
-  options.slice_at =
-      eval->add_option("--slice-at", args->slice_at,
-                       "Values of the three fixed wrench coordinates of a slice, in "
-                       "coordinate order (N; torque coordinates are torque/rho)")
-          ->check(number_list(3, "V1,V2,V3"))
-          ->type_name("V1,V2,V3")
-          ->capture_default_str();
+  options.slice_at = eval->add_option("--slice-at", args->slice_at,
+                                      "Values of the three fixed wrench coordinates of a slice, in "
+                                      "coordinate order (N; torque coordinates are torque/rho)")
+                         ->check(number_list(3, "V1,V2,V3"))
+                         ->type_name("V1,V2,V3")
+                         ->capture_default_str();
   eval->add_option("--disturbance", args->disturbances,
                    "A disturbance acting on the object: a wrench (force in N, torque in N*mm "
                    "about the reference point), column q_w_K (K = its position among all "
@@ -533,8 +535,7 @@ void add_eval_command(CLI::App& app) {
                  "closure is then built only as far as Q_eps and Q_w need");
   eval->add_option("--out", args->out, "Output CSV file, written atomically; - for stdout")
       ->check(CLI::Validator(
-          [](std::string& text) { return text.empty() ? std::string("empty file name") : ""; },
-          ""))
+          [](std::string& text) { return text.empty() ? std::string("empty file name") : ""; }, ""))
       ->type_name("FILE")
       ->capture_default_str();
 

@@ -51,7 +51,8 @@ std::string list_problem(std::string_view text, std::size_t count, const std::st
   out->assign(count, 0.0);
   for (std::size_t i = 0; i < count; ++i) {
     const std::string problem = number_problem(parts[i], &(*out)[i]);
-    if (!problem.empty()) return "number " + std::to_string(i + 1) + " of " + shape + ": " + problem;
+    if (!problem.empty())
+      return "number " + std::to_string(i + 1) + " of " + shape + ": " + problem;
   }
   return {};
 }
@@ -95,7 +96,8 @@ CLI::Validator integer_at_least(int minimum) {
         int value = 0;
         std::string problem = integer_problem(text, &value);
         if (!problem.empty()) return problem;
-        if (value < minimum) return quoted_for_message(text) + " must be >= " + std::to_string(minimum);
+        if (value < minimum)
+          return quoted_for_message(text) + " must be >= " + std::to_string(minimum);
         return {};
       },
       "");

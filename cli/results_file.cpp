@@ -9,18 +9,20 @@ namespace gwsweep::cli {
 
 void require_finished_results(const std::string& path) {
   const std::string suffix = PartialFile::partial_path_for("");
-  const bool named_partial =
-      path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool named_partial = path.size() > suffix.size() &&
+                             path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   if (named_partial) {
     const std::string final_path = path.substr(0, path.size() - suffix.size());
-    throw std::runtime_error(path + ": an unfinished run (no footer yet); finish it with: gwsweep run "
-                             "STUDY.toml --out " + final_path + " --resume, then read " + final_path);
+    throw std::runtime_error(path +
+                             ": an unfinished run (no footer yet); finish it with: gwsweep run "
+                             "STUDY.toml --out " +
+                             final_path + " --resume, then read " + final_path);
   }
-  if (!std::filesystem::exists(path) && std::filesystem::exists(PartialFile::partial_path_for(path))) {
-    throw std::runtime_error(path + ": not there yet: its run is unfinished (" +
-                             PartialFile::partial_path_for(path) +
-                             " exists); finish it with: gwsweep run STUDY.toml --out " + path +
-                             " --resume");
+  if (!std::filesystem::exists(path) &&
+      std::filesystem::exists(PartialFile::partial_path_for(path))) {
+    throw std::runtime_error(
+        path + ": not there yet: its run is unfinished (" + PartialFile::partial_path_for(path) +
+        " exists); finish it with: gwsweep run STUDY.toml --out " + path + " --resume");
   }
 }
 

@@ -62,10 +62,10 @@ void run(const RunArguments& args) {
   if (!outcome.completed) {
     throw std::runtime_error("interrupted after " + std::to_string(outcome.samples_written) +
                              " of " + std::to_string(outcome.total_samples) + " samples; " +
-                             outcome.partial_path +
-                             " is kept; continue with: gwsweep run " + shell_word(args.study) +
-                             " --out " + shell_word(options.out) + " --row-group-rows " +
-                             std::to_string(options.row_group_rows) + " --resume");
+                             outcome.partial_path + " is kept; continue with: gwsweep run " +
+                             shell_word(args.study) + " --out " + shell_word(options.out) +
+                             " --row-group-rows " + std::to_string(options.row_group_rows) +
+                             " --resume");
   }
 }
 

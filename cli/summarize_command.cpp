@@ -43,7 +43,8 @@ std::vector<std::string> comma_list(const std::string& text, const std::string& 
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (item.empty()) throw usage_error(option + ": empty name in '" + text + "'");
     items.push_back(item);
     if (comma == std::string::npos) return items;
@@ -88,7 +89,8 @@ std::uint64_t parse_seed(const std::string& text) {
 }
 
 bool ends_with(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 void write_table(const OutputTarget& target, const SummaryOutputTable& table,
@@ -106,7 +108,8 @@ void run_summarize(const SummarizeArguments& args) {
   request.by = comma_list(args.by, "--by");
   request.metrics = comma_list(args.metrics, "--metrics");
   request.bootstrap.level = parse_finite_number(args.ci, "--ci");
-  request.bootstrap.resamples = static_cast<std::size_t>(parse_integer(args.resamples, "--resamples"));
+  request.bootstrap.resamples =
+      static_cast<std::size_t>(parse_integer(args.resamples, "--resamples"));
   request.bootstrap.seed = parse_seed(args.seed);
   request.bootstrap.threads = parse_integer(args.threads, "--threads");
   try {
@@ -125,8 +128,10 @@ void run_summarize(const SummarizeArguments& args) {
     }
     if (request.compare) {
       if (!out->is_regular()) {
-        throw usage_error("--out: --compare writes two tables (FILE and its .compare table): "
-                          "give a regular file, not '" + args.out + "'");
+        throw usage_error(
+            "--out: --compare writes two tables (FILE and its .compare table): "
+            "give a regular file, not '" +
+            args.out + "'");
       }
       compare_out = resolve_output_target(comparison_output_path(args.out));
     }
@@ -157,11 +162,13 @@ void run_summarize(const SummarizeArguments& args) {
 
 void add_summarize_command(CLI::App& app) {
   auto args = std::make_shared<SummarizeArguments>();
-  CLI::App* cmd = app.add_subcommand(
-      "summarize", "Per-group statistics of a result file's Q metrics (count, force-closure "
-                   "fraction, mean, sd, median, resisted fraction) with bootstrap percentile "
-                   "and BCa confidence intervals");
-  cmd->add_option("RESULTS.parquet", args->results_path, "A result file written by gwsweep")->required();
+  CLI::App* cmd =
+      app.add_subcommand("summarize",
+                         "Per-group statistics of a result file's Q metrics (count, force-closure "
+                         "fraction, mean, sd, median, resisted fraction) with bootstrap percentile "
+                         "and BCa confidence intervals");
+  cmd->add_option("RESULTS.parquet", args->results_path, "A result file written by gwsweep")
+      ->required();
   cmd->add_option("--by", args->by, "Group by these columns (comma-separated); default: all rows")
       ->type_name("COL,...");
   cmd->add_option("--metrics", args->metrics,

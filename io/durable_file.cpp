@@ -122,8 +122,8 @@ void write_output(const OutputTarget& target, std::string_view contents) {
     }
     return;
   }
-  const std::string shown = target.kind == OutputKind::standard_output ? "standard output"
-                                                                       : target.named;
+  const std::string shown =
+      target.kind == OutputKind::standard_output ? "standard output" : target.named;
   const int fd = open_stream(target);
   if (fd < 0) fail_write(shown, std::strerror(errno));
   const bool written = write_all(fd, contents);
@@ -175,8 +175,8 @@ PartialFile::PartialFile(std::string final_path, std::uint64_t keep_bytes)
     if (::fstat(fd_, &info) != 0) fail("cannot stat");
     if (static_cast<std::uint64_t>(info.st_size) < keep_bytes) {
       throw std::runtime_error(partial_path_ + ": shorter (" + std::to_string(info.st_size) +
-                               " bytes) than its last checkpoint (" +
-                               std::to_string(keep_bytes) + " bytes)");
+                               " bytes) than its last checkpoint (" + std::to_string(keep_bytes) +
+                               " bytes)");
     }
     if (::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0) fail("cannot truncate");
     if (::lseek(fd_, static_cast<off_t>(keep_bytes), SEEK_SET) < 0) fail("cannot seek");
@@ -209,8 +209,7 @@ PartialFile& PartialFile::operator=(PartialFile&& other) noexcept {
 }
 
 void PartialFile::fail(std::string_view what) const {
-  throw std::runtime_error(partial_path_ + ": " + std::string(what) + ": " +
-                           std::strerror(errno));
+  throw std::runtime_error(partial_path_ + ": " + std::string(what) + ": " + std::strerror(errno));
 }
 
 void PartialFile::write(std::string_view bytes) {

@@ -13,7 +13,8 @@ int edges_in_range(const TomlFields& f, const toml::node& node) {
   if (!i) f.fail(node, "contact.edges", "must be an integer");
   if (i->get() < 3 || i->get() > kMaxFrictionEdges) {
     f.fail(node, "contact.edges",
-           "must be in [3, " + std::to_string(kMaxFrictionEdges) + "], got " + std::to_string(i->get()));
+           "must be in [3, " + std::to_string(kMaxFrictionEdges) + "], got " +
+               std::to_string(i->get()));
   }
   return static_cast<int>(i->get());
 }

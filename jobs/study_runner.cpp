@@ -220,7 +220,8 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
       }
     }
     if (!differs.empty()) {
-      throw std::runtime_error(outcome.partial_path + ": was written by a different study (it differs in " + differs +
+      throw std::runtime_error(outcome.partial_path +
+                               ": was written by a different study (it differs in " + differs +
                                "); run without --resume to start over");
     }
     writer.resume(target.path, schema, writer_options, metadata, std::move(decoded.row_groups),
@@ -254,15 +255,17 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     batch.clear();
     for (std::uint64_t s = begin; s < end; ++s) append_sample_row(spec, chunk[s - begin], batch);
     writer.append(batch);
-    if (options.test_kill_after_rows != 0 && end >= options.test_kill_after_rows) std::raise(SIGKILL);
+    if (options.test_kill_after_rows != 0 && end >= options.test_kill_after_rows)
+      std::raise(SIGKILL);
     progress.update(end);
     if (end % options.row_group_rows != 0 || end == total) return false;
     if (streamed) return g_stop_requested.load();
     writer.checkpoint();
     ++checkpoints_written;
-    write_checkpoint(checkpoint_path,
-                     {writer.checkpoint_bytes(), options.row_group_rows, writer.checkpoint_footer()},
-                     checkpoints_written == options.test_kill_in_checkpoint);
+    write_checkpoint(
+        checkpoint_path,
+        {writer.checkpoint_bytes(), options.row_group_rows, writer.checkpoint_footer()},
+        checkpoints_written == options.test_kill_in_checkpoint);
     return g_stop_requested.load();
   };
 

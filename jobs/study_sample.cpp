@@ -17,15 +17,18 @@ constexpr int kMaxRejections = 100000;
 
 double draw_mu(const MuDistribution& d, SampleStream& rng) {
   switch (d.kind) {
-    case MuDistribution::Kind::fixed: return d.a;
-    case MuDistribution::Kind::uniform: return d.a + (d.b - d.a) * rng.uniform();
+    case MuDistribution::Kind::fixed:
+      return d.a;
+    case MuDistribution::Kind::uniform:
+      return d.a + (d.b - d.a) * rng.uniform();
     case MuDistribution::Kind::truncated_normal:
       for (int i = 0; i < kMaxRejections; ++i) {
         const double x = d.a + d.b * rng.normal();
         if (x >= d.c && x <= d.d) return x;
       }
       return std::clamp(d.a, d.c, d.d);
-    case MuDistribution::Kind::lognormal: return std::exp(d.a + d.b * rng.normal());
+    case MuDistribution::Kind::lognormal:
+      return std::exp(d.a + d.b * rng.normal());
   }
   return d.a;
 }

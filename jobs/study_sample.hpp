@@ -29,7 +29,7 @@ std::string_view sample_status_name(SampleStatus status);
 struct DrawnSample {
   std::uint64_t index = 0;
   GridPoint grid;
-  TrialSample trial;  ///< which trial and replicate (studies of trials only)
+  TrialSample trial;              ///< which trial and replicate (studies of trials only)
   std::vector<double> mu;         ///< per finger
   std::vector<Contact> contacts;  ///< per finger: projected point, inward normal, mu
   std::vector<double> masses_g;   ///< per disturbance: total drawn mass (g)

@@ -103,7 +103,8 @@ void append_sample_row(const StudySpec& spec, const SampleRecord& r, RowBatch& b
   put(r.quality.q_eps_signed);
   batch.values<std::int32_t>(c++).push_back(r.quality.n_facets);
   for (double q : r.q_w) put(q);
-  if (!spec.trial_applied.empty()) put(r.q_w[static_cast<std::size_t>(spec.trial_applied[d.trial.trial])]);
+  if (!spec.trial_applied.empty())
+    put(r.q_w[static_cast<std::size_t>(spec.trial_applied[d.trial.trial])]);
   batch.values<std::string>(c++).emplace_back(sample_status_name(d.status));
 }
 

@@ -113,7 +113,8 @@ QualityOptions read_output(const TomlFields& f, const toml::table& root) {
   if (!node) return options;
   const toml::table& t = f.as_table(*node, "output");
   f.reject_unknown_keys(t, "output", {"facet_count"});
-  if (const toml::node* n = t.get("facet_count")) options.count_facets = f.as_bool(*n, "output.facet_count");
+  if (const toml::node* n = t.get("facet_count"))
+    options.count_facets = f.as_bool(*n, "output.facet_count");
   return options;
 }
 
@@ -192,7 +193,6 @@ void read_grasp(const TomlFields& f, const toml::table& root, const std::filesys
     spec.fingers.push_back(std::move(finger));
   }
 }
-
 
 void add_disturbance(const TomlFields& f, const toml::node& node, const std::string& path,
                      DisturbanceSpec d, StudySpec& spec) {
@@ -355,9 +355,12 @@ void read_sweep(const TomlFields& f, const toml::table& root, StudySpec& spec) {
 
 const char* sweep_parameter_name(SweepParameter parameter) {
   switch (parameter) {
-    case SweepParameter::mu: return "mu";
-    case SweepParameter::marker_sigma: return "marker_sigma";
-    case SweepParameter::mass_rel_sd: return "mass_rel_sd";
+    case SweepParameter::mu:
+      return "mu";
+    case SweepParameter::marker_sigma:
+      return "marker_sigma";
+    case SweepParameter::mass_rel_sd:
+      return "mass_rel_sd";
   }
   return "?";
 }
@@ -397,8 +400,12 @@ GridPoint grid_point(const StudySpec& spec, std::uint64_t index) {
         point.mu_swept = true;
         point.mu = value;
         break;
-      case SweepParameter::marker_sigma: point.marker_sigma = value; break;
-      case SweepParameter::mass_rel_sd: point.mass_rel_sd = value; break;
+      case SweepParameter::marker_sigma:
+        point.marker_sigma = value;
+        break;
+      case SweepParameter::mass_rel_sd:
+        point.mass_rel_sd = value;
+        break;
     }
   }
   return point;
@@ -449,7 +456,8 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   const std::uint64_t seed = as_integer_at_least(f, f.required(root, "", "seed"), "seed", 0);
   // With trials the samples per grid point are trials x replicates, so the key must be absent.
   const toml::node* grasp_node = root.get("grasp");
-  const bool with_trials = grasp_node && grasp_node->is_table() && grasp_node->as_table()->get("trials");
+  const bool with_trials =
+      grasp_node && grasp_node->is_table() && grasp_node->as_table()->get("trials");
   std::uint64_t samples_per_point = 0;
   if (with_trials) {
     if (const toml::node* n = root.get("samples_per_point")) {

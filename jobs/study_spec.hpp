@@ -114,7 +114,7 @@ struct StudySpec {
   std::vector<std::optional<RandomBins>> random_bins;
   double marker_sigma = 0.0;  ///< mm
   double mass_rel_sd = 0.0;
-  std::vector<SweepAxis> sweep;  ///< empty: one grid point
+  std::vector<SweepAxis> sweep;         ///< empty: one grid point
   std::uint64_t samples_per_point = 1;  ///< with trials: trials x replicates
   std::uint64_t seed = 0;
 

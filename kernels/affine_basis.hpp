@@ -14,7 +14,7 @@ namespace gwsweep {
 template <int D>
 struct AffineBasis {
   using Point = Eigen::Matrix<double, D, 1>;
-  int dim = -1;                     ///< affine dimension; -1 for an empty set
+  int dim = -1;                      ///< affine dimension; -1 for an empty set
   std::array<int, D + 1> simplex{};  ///< simplex[0..dim] index affinely independent points
   std::array<Point, D> direction{};  ///< orthonormal basis of the span's directions [0, dim)
 };
@@ -40,10 +40,16 @@ void compute_affine_basis(std::span<const Eigen::Matrix<double, D, 1>> points, d
     double lo_v = points[0][axis], hi_v = lo_v;
     for (int i = 1; i < n; ++i) {
       const double v = points[i][axis];
-      if (v < lo_v) { lo_v = v; lo = i; }
+      if (v < lo_v) {
+        lo_v = v;
+        lo = i;
+      }
       if (v > hi_v) hi_v = v;
     }
-    if (hi_v - lo_v > best_extent) { best_extent = hi_v - lo_v; first = lo; }
+    if (hi_v - lo_v > best_extent) {
+      best_extent = hi_v - lo_v;
+      first = lo;
+    }
   }
   out.dim = 0;
   out.simplex[0] = first;
@@ -57,7 +63,10 @@ void compute_affine_basis(std::span<const Eigen::Matrix<double, D, 1>> points, d
   double best_norm2 = eps * eps;
   for (int i = 0; i < n; ++i) {
     const double r2 = residual[i].squaredNorm();
-    if (r2 > best_norm2) { best_norm2 = r2; best = i; }
+    if (r2 > best_norm2) {
+      best_norm2 = r2;
+      best = i;
+    }
   }
   for (int k = 0; k < D; ++k) {
     if (best < 0) return;  // every point is within eps of the current span
@@ -74,7 +83,10 @@ void compute_affine_basis(std::span<const Eigen::Matrix<double, D, 1>> points, d
     for (int i = 0; i < n; ++i) {
       residual[i] -= b.dot(residual[i]) * b;
       const double r2 = residual[i].squaredNorm();
-      if (r2 > best_norm2) { best_norm2 = r2; best = i; }
+      if (r2 > best_norm2) {
+        best_norm2 = r2;
+        best = i;
+      }
     }
   }
 }

@@ -33,9 +33,12 @@ constexpr int kSfcWrenches = 20;
 
 int wrenches_per_contact(const ContactModel& model) {
   switch (model.kind) {
-    case ContactModelKind::frictionless: return 1;
-    case ContactModelKind::pcwf: return model.edges;
-    case ContactModelKind::sfc: return kSfcWrenches;
+    case ContactModelKind::frictionless:
+      return 1;
+    case ContactModelKind::pcwf:
+      return model.edges;
+    case ContactModelKind::sfc:
+      return kSfcWrenches;
   }
   return 0;
 }
@@ -83,7 +86,8 @@ void contact_wrenches(const Contact& contact, const ContactModel& model, const T
     if (model.sampling == SfcSampling::graspit) {
       // GraspIt: scale u radially onto the ellipsoid with semi-axes (1, 1, e), then use the
       // point's coordinates as (tangential x, tangential y, torsion) directly.
-      const double denom = std::sqrt(u.x() * u.x() + u.y() * u.y() + (e > 0 ? u.z() * u.z() / (e * e) : 0.0));
+      const double denom =
+          std::sqrt(u.x() * u.x() + u.y() * u.y() + (e > 0 ? u.z() * u.z() / (e * e) : 0.0));
       if (e > 0) {
         u /= denom;
       } else {

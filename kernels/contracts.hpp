@@ -14,9 +14,9 @@
 #ifdef NDEBUG
 #define GWSWEEP_EXPECTS(condition) static_cast<void>(0)
 #else
-#define GWSWEEP_EXPECTS(condition)                                                          \
-  ((condition) ? static_cast<void>(0)                                                       \
+#define GWSWEEP_EXPECTS(condition)                                                             \
+  ((condition) ? static_cast<void>(0)                                                          \
                : (std::fprintf(stderr, "%s:%d: precondition failed: %s\n", __FILE__, __LINE__, \
-                               #condition),                                                \
+                               #condition),                                                    \
                   std::abort()))
 #endif

@@ -45,11 +45,16 @@ struct QualityWorkspace::Impl {
 
   template <int K>
   DimensionScratch<K>& scratch() {
-    if constexpr (K == 2) return d2;
-    else if constexpr (K == 3) return d3;
-    else if constexpr (K == 4) return d4;
-    else if constexpr (K == 5) return d5;
-    else return d6;
+    if constexpr (K == 2)
+      return d2;
+    else if constexpr (K == 3)
+      return d3;
+    else if constexpr (K == 4)
+      return d4;
+    else if constexpr (K == 5)
+      return d5;
+    else
+      return d6;
   }
 };
 
@@ -112,9 +117,15 @@ void q_w_in_subspace(QualityWorkspace::Impl& ws, const AffineBasis<D>& basis, do
     }
     for (std::size_t k = 0; k < directions.size(); ++k) {
       const auto& u = directions[k];
-      if (u.norm() == 0.0) { q_w[k] = 0.0; continue; }
+      if (u.norm() == 0.0) {
+        q_w[k] = 0.0;
+        continue;
+      }
       const PointK<1> y = to_span(u);
-      if (!in_span(u, y)) { q_w[k] = kInf; continue; }
+      if (!in_span(u, y)) {
+        q_w[k] = kInf;
+        continue;
+      }
       q_w[k] = q_w_from_exit(u.norm(), y[0] > 0 ? hi : -lo, eps);
     }
   } else {
@@ -124,7 +135,10 @@ void q_w_in_subspace(QualityWorkspace::Impl& ws, const AffineBasis<D>& basis, do
     const bool ok = s.hull.build(s.points, eps) == HullStatus::ok;
     for (std::size_t k = 0; k < directions.size(); ++k) {
       const auto& u = directions[k];
-      if (u.norm() == 0.0) { q_w[k] = 0.0; continue; }
+      if (u.norm() == 0.0) {
+        q_w[k] = 0.0;
+        continue;
+      }
       const PointK<K> y = to_span(u);
       q_w[k] = (ok && in_span(u, y)) ? q_w_on_hull<K>(s.hull, y, eps) : kInf;
     }
@@ -135,7 +149,8 @@ void q_w_in_subspace(QualityWorkspace::Impl& ws, const AffineBasis<D>& basis, do
 // exit from conv(W + {0}) (docs/semantics.md 4), whose affine span is the linear span of W.
 template <int D>
 void q_w_without_full_dimension(QualityWorkspace::Impl& ws, std::span<const PointK<D>> points,
-                                std::span<const PointK<D>> directions, double eps, std::span<double> q_w) {
+                                std::span<const PointK<D>> directions, double eps,
+                                std::span<double> q_w) {
   auto& s = ws.scratch<D>();
   s.with_origin.assign(points.begin(), points.end());
   s.with_origin.push_back(PointK<D>::Zero());
@@ -145,20 +160,46 @@ void q_w_without_full_dimension(QualityWorkspace::Impl& ws, std::span<const Poin
   if (k == D) {
     const bool ok = s.hull.build(wo, eps) == HullStatus::ok;
     for (std::size_t i = 0; i < directions.size(); ++i)
-      q_w[i] = directions[i].norm() == 0.0 ? 0.0 : ok ? q_w_on_hull<D>(s.hull, directions[i], eps) : kInf;
+      q_w[i] = directions[i].norm() == 0.0 ? 0.0
+               : ok                        ? q_w_on_hull<D>(s.hull, directions[i], eps)
+                                           : kInf;
     return;
   }
   const AffineBasis<D> basis = s.basis;
   switch (k) {
-    case 1: q_w_in_subspace<1, D>(ws, basis, eps, wo, directions, q_w); return;
-    case 2: if constexpr (D > 2) { q_w_in_subspace<2, D>(ws, basis, eps, wo, directions, q_w); return; } break;
-    case 3: if constexpr (D > 3) { q_w_in_subspace<3, D>(ws, basis, eps, wo, directions, q_w); return; } break;
-    case 4: if constexpr (D > 4) { q_w_in_subspace<4, D>(ws, basis, eps, wo, directions, q_w); return; } break;
-    case 5: if constexpr (D > 5) { q_w_in_subspace<5, D>(ws, basis, eps, wo, directions, q_w); return; } break;
-    default: break;
+    case 1:
+      q_w_in_subspace<1, D>(ws, basis, eps, wo, directions, q_w);
+      return;
+    case 2:
+      if constexpr (D > 2) {
+        q_w_in_subspace<2, D>(ws, basis, eps, wo, directions, q_w);
+        return;
+      }
+      break;
+    case 3:
+      if constexpr (D > 3) {
+        q_w_in_subspace<3, D>(ws, basis, eps, wo, directions, q_w);
+        return;
+      }
+      break;
+    case 4:
+      if constexpr (D > 4) {
+        q_w_in_subspace<4, D>(ws, basis, eps, wo, directions, q_w);
+        return;
+      }
+      break;
+    case 5:
+      if constexpr (D > 5) {
+        q_w_in_subspace<5, D>(ws, basis, eps, wo, directions, q_w);
+        return;
+      }
+      break;
+    default:
+      break;
   }
   // k == 0: every wrench is zero; only the zero disturbance is resisted.
-  for (std::size_t i = 0; i < directions.size(); ++i) q_w[i] = directions[i].norm() == 0.0 ? 0.0 : kInf;
+  for (std::size_t i = 0; i < directions.size(); ++i)
+    q_w[i] = directions[i].norm() == 0.0 ? 0.0 : kInf;
 }
 
 // The metrics of a point set in its own space (6d, or projection).
@@ -166,8 +207,8 @@ template <int D>
 // whole_hull: every facet is needed (the facet count, or the slice's metrics); otherwise only the
 // facets that Q_eps and the rays read are built (ConvexHull::build_targeted).
 QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK<D>> points,
-                              std::span<const PointK<D>> directions, std::span<double> q_w, bool count_facets,
-                              bool whole_hull) {
+                              std::span<const PointK<D>> directions, std::span<double> q_w,
+                              bool count_facets, bool whole_hull) {
   auto& s = ws.scratch<D>();
   bool finite = true;
   double eps = hull_eps<D>(points, &finite);
@@ -188,9 +229,9 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
   }
   r.affine_dim = s.hull.affine_dim();
   if (status != HullStatus::ok) {
-    r.status = status == HullStatus::empty                   ? QualityStatus::no_wrenches
+    r.status = status == HullStatus::empty                  ? QualityStatus::no_wrenches
                : status == HullStatus::not_full_dimensional ? QualityStatus::not_full_dimensional
-                                                             : QualityStatus::numerical_failure;
+                                                            : QualityStatus::numerical_failure;
     q_w_without_full_dimension<D>(ws, points, directions, eps, q_w);
     return r;
   }
@@ -201,7 +242,8 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
     r.force_closure = r.q_eps_signed > eps;
     r.q_eps = std::max(0.0, r.q_eps_signed);
     r.n_facets = -1;
-    for (std::size_t k = 0; k < directions.size(); ++k) q_w[k] = s.hull.ray_exit_ratio(static_cast<int>(k));
+    for (std::size_t k = 0; k < directions.size(); ++k)
+      q_w[k] = s.hull.ray_exit_ratio(static_cast<int>(k));
     return r;
   }
   r.q_eps_signed = nearest_depth<D>(s.hull);
@@ -214,14 +256,16 @@ QualityResult evaluate_points(QualityWorkspace::Impl& ws, std::span<const PointK
     fill_inverse_depths<D>(s.hull, ws.inv_depth);
     q_w_inside_batch<D>(s.hull, ws.inv_depth.data(), directions, q_w);
   } else {
-    for (std::size_t k = 0; k < directions.size(); ++k) q_w[k] = q_w_on_hull<D>(s.hull, directions[k], eps);
+    for (std::size_t k = 0; k < directions.size(); ++k)
+      q_w[k] = q_w_on_hull<D>(s.hull, directions[k], eps);
   }
   return r;
 }
 
 // The 6-D hull cut by the 3-D affine subspace {x : x_fixed = values} (docs/semantics.md 3). Each facet
 // a.x + d <= 0 becomes a_free.y + (d + a_fixed.v) <= 0, renormalised by |a_free|.
-void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, bool count_facets, QualityResult& r) {
+void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, bool count_facets,
+                   QualityResult& r) {
   const ConvexHull<6>& hull = ws.d6.hull;
   std::array<int, 3> fixed{};
   for (int c = 0, j = 0; c < 6; ++c)
@@ -271,7 +315,9 @@ void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, b
           rank = 2;
         }
       } else if (rank == 2) {
-        if (std::abs(ws.vertex_normals[2 * v].cross(ws.vertex_normals[2 * v + 1]).dot(a)) > tol::kExtremeNormal) rank = 3;
+        if (std::abs(ws.vertex_normals[2 * v].cross(ws.vertex_normals[2 * v + 1]).dot(a)) >
+            tol::kExtremeNormal)
+          rank = 3;
       }
     }
   }
@@ -280,8 +326,9 @@ void slice_metrics(QualityWorkspace::Impl& ws, const Space& space, double eps, b
 
 }  // namespace
 
-QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const Wrench> disturbances,
-                               const Space& space, QualityWorkspace& workspace, std::span<double> q_w,
+QualityResult evaluate_quality(std::span<const Wrench> wrenches,
+                               std::span<const Wrench> disturbances, const Space& space,
+                               QualityWorkspace& workspace, std::span<double> q_w,
                                const QualityOptions& options) {
   GWSWEEP_EXPECTS(q_w.size() == disturbances.size());
   QualityWorkspace::Impl& ws = workspace.impl();
@@ -292,19 +339,21 @@ QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const
     };
     auto& s = ws.d3;
     s.directions.resize(disturbances.size());
-    for (std::size_t k = 0; k < disturbances.size(); ++k) s.directions[k] = -project(disturbances[k]);
+    for (std::size_t k = 0; k < disturbances.size(); ++k)
+      s.directions[k] = -project(disturbances[k]);
     s.points.resize(wrenches.size());
     for (std::size_t i = 0; i < wrenches.size(); ++i) s.points[i] = project(wrenches[i]);
     return evaluate_points<3>(ws, std::span<const Eigen::Vector3d>(s.points), s.directions, q_w,
-                             options.count_facets, options.count_facets);
+                              options.count_facets, options.count_facets);
   }
 
   auto& s = ws.d6;
   s.directions.resize(disturbances.size());
   for (std::size_t k = 0; k < disturbances.size(); ++k) s.directions[k] = -disturbances[k];
   const bool sliced = space.kind == SpaceKind::slice;  // the slice reads every 6-D facet
-  QualityResult r = evaluate_points<6>(ws, wrenches, s.directions, q_w, options.count_facets && !sliced,
-                                       options.count_facets || sliced);
+  QualityResult r =
+      evaluate_points<6>(ws, wrenches, s.directions, q_w, options.count_facets && !sliced,
+                         options.count_facets || sliced);
   if (space.kind == SpaceKind::slice && r.full_dimensional)
     slice_metrics(ws, space, hull_eps<6>(wrenches), options.count_facets, r);
   return r;

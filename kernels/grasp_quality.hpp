@@ -11,8 +11,8 @@
 namespace gwsweep {
 
 enum class SpaceKind {
-  full6d,      ///< the full 6-D hull
-  slice,       ///< the 6-D hull cut by the 3-D subspace where the fixed coordinates take given values
+  full6d,  ///< the full 6-D hull
+  slice,   ///< the 6-D hull cut by the 3-D subspace where the fixed coordinates take given values
   projection,  ///< the 3-D hull of the wrenches' free coordinates (the shadow)
 };
 
@@ -31,7 +31,13 @@ struct Space {
 /// non_finite_input: a wrench has a NaN or infinite coordinate (or the sum of the wrenches'
 /// squared norms overflows, |w| beyond about 1e150): no hull is built, force_closure is false,
 /// q_eps and q_eps_signed are 0, n_facets 0, and every Q_w is +inf (nothing is certified).
-enum class QualityStatus { ok, not_full_dimensional, no_wrenches, numerical_failure, non_finite_input };
+enum class QualityStatus {
+  ok,
+  not_full_dimensional,
+  no_wrenches,
+  numerical_failure,
+  non_finite_input
+};
 
 /// What the metrics say about one grasp. See docs/semantics.md section 4 and docs/conventions.md.
 struct QualityResult {
@@ -39,9 +45,9 @@ struct QualityResult {
   bool force_closure = false;
   double q_eps = 0.0;         ///< max(0, q_eps_signed); 0 when the hull is not full-dimensional
   double q_eps_signed = 0.0;  ///< min over facets of -offset; 0 when not full-dimensional
-  int n_facets = 0;           ///< facets after merging coplanar simplices; 0 when not full-dimensional,
-                              ///< -1 on a full-dimensional hull when not counted (QualityOptions)
-  int affine_dim = 0;         ///< affine dimension of the wrench set in the chosen space
+  int n_facets = 0;    ///< facets after merging coplanar simplices; 0 when not full-dimensional,
+                       ///< -1 on a full-dimensional hull when not counted (QualityOptions)
+  int affine_dim = 0;  ///< affine dimension of the wrench set in the chosen space
   bool full_dimensional = false;
 };
 
@@ -78,8 +84,9 @@ class QualityWorkspace {
 ///   the grasp cannot resist it, 0 for w = 0. In `projection` space only the free coordinates
 ///   of w are used; in `slice` space Q_w is the 6-D value.
 /// Precondition: q_w.size() == disturbances.size().
-QualityResult evaluate_quality(std::span<const Wrench> wrenches, std::span<const Wrench> disturbances,
-                               const Space& space, QualityWorkspace& workspace, std::span<double> q_w,
+QualityResult evaluate_quality(std::span<const Wrench> wrenches,
+                               std::span<const Wrench> disturbances, const Space& space,
+                               QualityWorkspace& workspace, std::span<double> q_w,
                                const QualityOptions& options = {});
 
 }  // namespace gwsweep

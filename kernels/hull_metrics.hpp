@@ -36,7 +36,8 @@ double nearest_depth(const ConvexHull<D>& hull) {
 /// ray heads towards; facets parallel to the ray (|a.u| < tol::kParallel) only reject it when the
 /// origin is outside them by more than eps.
 template <int D>
-double ray_exit_distance(const ConvexHull<D>& hull, const Eigen::Matrix<double, D, 1>& u, double eps) {
+double ray_exit_distance(const ConvexHull<D>& hull, const Eigen::Matrix<double, D, 1>& u,
+                         double eps) {
   const int nf = hull.facet_count();
   const double* off = hull.offsets();
   const double* normal[D];
@@ -67,7 +68,8 @@ double ray_exit_distance(const ConvexHull<D>& hull, const Eigen::Matrix<double, 
 /// facets (each normal loaded once per four rays). A zero ray gives 0.
 template <int D>
 void q_w_inside_batch(const ConvexHull<D>& hull, const double* inv_depth,
-                      std::span<const Eigen::Matrix<double, D, 1>> directions, std::span<double> q_w) {
+                      std::span<const Eigen::Matrix<double, D, 1>> directions,
+                      std::span<double> q_w) {
   constexpr int kLanes = 4;
   const int nf = hull.facet_count();
   const double* normal[D];

@@ -34,18 +34,21 @@ HullStatus ConvexHull<D>::build(std::span<const Point> points, double eps) {
 }
 
 template <int D>
-HullStatus ConvexHull<D>::build_targeted(std::span<const Point> points, double eps, std::span<const Point> rays) {
+HullStatus ConvexHull<D>::build_targeted(std::span<const Point> points, double eps,
+                                         std::span<const Point> rays) {
   return build_impl(points, eps, rays, true);
 }
 
 // 3-D, 4 to SmallHull3::kMaxPoints points, automatic linking: SmallHull3's build. True when it
 // accepted the input (the hull is then SmallHull3's).
 template <int D>
-[[gnu::always_inline]] inline bool ConvexHull<D>::build_small_hull(std::span<const Point> points, double eps,
-                                                                   std::span<const Point> rays, bool targeted) {
+[[gnu::always_inline]] inline bool ConvexHull<D>::build_small_hull(std::span<const Point> points,
+                                                                   double eps,
+                                                                   std::span<const Point> rays,
+                                                                   bool targeted) {
   if constexpr (D == 3) {
-    if (linking_ == Linking::automatic && static_cast<int>(points.size()) <= SmallHull3::kMaxPoints &&
-        points.size() >= 4) {
+    if (linking_ == Linking::automatic &&
+        static_cast<int>(points.size()) <= SmallHull3::kMaxPoints && points.size() >= 4) {
       if (!small_) small_ = std::make_unique<SmallHull3>();
       if (targeted ? small_->build_targeted(points, eps, rays) : small_->build(points, eps)) {
         small_active_ = true;
@@ -60,7 +63,8 @@ template <int D>
 
 // The build's state for a new input: nothing built, nothing packed.
 template <int D>
-[[gnu::always_inline]] inline void ConvexHull<D>::start_build(std::span<const Point> points, double eps) {
+[[gnu::always_inline]] inline void ConvexHull<D>::start_build(std::span<const Point> points,
+                                                              double eps) {
   points_ = points;
   eps_ = eps;
   scale_ = 0.0;
@@ -82,14 +86,15 @@ template <int D>
 }
 
 template <int D>
-HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps, std::span<const Point> rays,
-                                     bool targeted) {
+HullStatus ConvexHull<D>::build_impl(std::span<const Point> points, double eps,
+                                     std::span<const Point> rays, bool targeted) {
   small_active_ = false;
   stopped_early_ = false;
   targeting_ = false;
   if (build_small_hull(points, eps, rays, targeted)) return status_ = HullStatus::ok;
   start_build(points, eps);
-  if (static_cast<long long>(points.size()) > kMaxPoints) return status_ = HullStatus::too_many_points;
+  if (static_cast<long long>(points.size()) > kMaxPoints)
+    return status_ = HullStatus::too_many_points;
   compute_affine_basis<D>(points, eps, residual_, basis_);
   if (basis_.dim < 0) return status_ = HullStatus::empty;
   if (basis_.dim < D) return status_ = HullStatus::not_full_dimensional;

@@ -104,7 +104,7 @@ class ConvexHull {
   /// ray with a non-finite coordinate, more than kMaxTargetedPoints points, or in 3-D more than
   /// SmallHull3::kMaxRays rays for a SmallHull3 build) the full hull is built, as by build().
   [[nodiscard]] HullStatus build_targeted(std::span<const Point> points, double eps,
-                                             std::span<const Point> rays);
+                                          std::span<const Point> rays);
   /// False when the last build stopped early (build_targeted): merged_facet_count() is then -1.
   bool whole() const { return !stopped_early_; }
   /// After a build_targeted that stopped early (whole() false), the metrics as the target
@@ -125,7 +125,9 @@ class ConvexHull {
   /// outward normal (normal(0)[f], ..., normal(D-1)[f]) and offset offsets()[f]; inside is
   /// a . x + offset <= 0.
   int facet_count() const { return small() ? small_->facet_count() : packed_count_; }
-  const double* normal(int coord) const { return small() ? small_->normal(coord) : packed_normal_[coord].data(); }
+  const double* normal(int coord) const {
+    return small() ? small_->normal(coord) : packed_normal_[coord].data();
+  }
   const double* offsets() const { return small() ? small_->offsets() : packed_offset_.data(); }
   /// Input-point indices of facet f's D vertices.
   const std::array<int, D>& facet_vertices(int f) const {
@@ -139,7 +141,6 @@ class ConvexHull {
   /// reports with its default merging). 0 unless status() == ok.
   int merged_facet_count();
 
-
  private:
   using Linking = HullLinking;
   friend struct HullTestAccess;  // the test hooks: linking, which build made the hull, ray counts
@@ -149,10 +150,10 @@ class ConvexHull {
   // passes read only those); per-step flags are dense byte/word arrays, so the breadth-first
   // search touches one small word per neighbour it classifies.
   struct Facet {
-    std::array<int, D> vertex;    // vertex[i] is opposite the ridge shared with neighbor[i]
+    std::array<int, D> vertex;  // vertex[i] is opposite the ridge shared with neighbor[i]
     std::array<int, D> neighbor;
-    std::uint64_t key = 0;        // sum of the vertices' codes (link_cone_by_keys)
-    int outside_head = -1;        // first point of the outside set (linked through next_point_)
+    std::uint64_t key = 0;  // sum of the vertices' codes (link_cone_by_keys)
+    int outside_head = -1;  // first point of the outside set (linked through next_point_)
     int furthest = -1;
     double furthest_distance = 0.0;
   };
@@ -194,8 +195,10 @@ class ConvexHull {
   void add_outside(int facet, int point, double dist);
   bool add_point(int start_facet, int apex, double apex_dist);
   // The build's steps (quickhull.cpp: build_impl), in order.
-  HullStatus build_impl(std::span<const Point> points, double eps, std::span<const Point> rays, bool targeted);
-  bool build_small_hull(std::span<const Point> points, double eps, std::span<const Point> rays, bool targeted);
+  HullStatus build_impl(std::span<const Point> points, double eps, std::span<const Point> rays,
+                        bool targeted);
+  bool build_small_hull(std::span<const Point> points, double eps, std::span<const Point> rays,
+                        bool targeted);
   void start_build(std::span<const Point> points, double eps);
   void assign_ridge_codes();
   bool make_initial_simplex();
@@ -232,38 +235,39 @@ class ConvexHull {
   std::vector<Facet> facets_;  // facets [0, used_facets_) are in use, alive or on the free list
   int used_facets_ = 0;
   std::vector<Plane> planes_;
-  std::vector<std::uint32_t> mark_;       // step at which the facet's visibility was classified
+  std::vector<std::uint32_t> mark_;  // step at which the facet's visibility was classified
   std::vector<unsigned char> visible_flag_;
   std::vector<unsigned char> alive_;
-  std::vector<unsigned char> final_;      // targeted build: no pending point is above the facet
+  std::vector<unsigned char> final_;          // targeted build: no pending point is above the facet
   std::vector<unsigned char> point_pending_;  // targeted build: above some facet, not added yet
-  std::vector<int> ray_target_;           // targeted build: each ray's exit facet
+  std::vector<int> ray_target_;               // targeted build: each ray's exit facet
   std::vector<int> target_scratch_;
   std::vector<unsigned char> live_ray_;
   std::vector<double> point_scratch_;
-  std::vector<double> depth_;             // -offset of a live facet, +inf once freed
+  std::vector<double> depth_;  // -offset of a live facet, +inf once freed
   bool stopped_early_ = false;
   double nearest_depth_ = 0.0;
   std::vector<double> ray_ratio_;
-  bool targeting_ = false;                // build_targets' steps keep no outside sets
+  bool targeting_ = false;  // build_targets' steps keep no outside sets
   int created_ = 0;
-  std::vector<double> apex_distance_;     // distance of the current apex, valid when mark_ == stamp_
-  std::vector<double> plane_error_;       // bound on the distance of the vertices from the plane
+  std::vector<double> apex_distance_;  // distance of the current apex, valid when mark_ == stamp_
+  std::vector<double> plane_error_;    // bound on the distance of the vertices from the plane
   std::vector<std::array<int, D>> cone_;  // while visible: the new facet built on each slot's ridge
-  std::vector<unsigned char> horizon_mask_;  // while visible: bit s set when slot s is on the horizon
+  std::vector<unsigned char>
+      horizon_mask_;              // while visible: bit s set when slot s is on the horizon
   std::vector<int> free_facets_;  // the first n_free_ entries
   int n_free_ = 0;
   std::vector<int> next_point_;
-  std::vector<std::uint64_t> code_;       // per point: its bit (n <= 64) or a 64-bit hash
-  bool exact_keys_ = true;                // codes are bits, so equal keys are equal vertex sets
+  std::vector<std::uint64_t> code_;  // per point: its bit (n <= 64) or a 64-bit hash
+  bool exact_keys_ = true;           // codes are bits, so equal keys are equal vertex sets
   Linking linking_ = Linking::automatic;
   std::vector<RidgeSlot> ridge_table_;
   std::vector<Lookup> ridge_lookups_;
   std::vector<RidgeSlot> edge_table_;  // 3-D: cone ridges indexed by their horizon vertex
   std::uint16_t ridge_generation_ = 0;
   int ridge_sink_ = 0;  // target of the branch-free linking's stores when a key is first seen
-  std::vector<int> outside_facets_;       // facets that may have outside points
-  std::vector<int> visible_;      // grow-only scratch, counts kept by add_point
+  std::vector<int> outside_facets_;  // facets that may have outside points
+  std::vector<int> visible_;         // grow-only scratch, counts kept by add_point
   std::vector<int> chain_start_;  // 3-D: vertex -> horizon edge starting there (link_cone_in_order)
   std::vector<int> new_facets_;   // new_facets_[i] is built on horizon_[i]
   std::vector<std::array<int, 2>> horizon_;  // (visible facet, slot) pairs, the first n_horizon_
@@ -282,17 +286,25 @@ class ConvexHull {
 struct HullTestAccess {
   /// Forces one cone-linking path (HullLinking) for the next builds; the hull is the same.
   template <int D>
-  static void set_linking(ConvexHull<D>& hull, HullLinking linking) { hull.linking_ = linking; }
+  static void set_linking(ConvexHull<D>& hull, HullLinking linking) {
+    hull.linking_ = linking;
+  }
   /// Whether the last build's hull came from SmallHull3 (tests check that it is exercised).
   template <int D>
-  static bool used_small_hull(const ConvexHull<D>& hull) { return hull.small(); }
+  static bool used_small_hull(const ConvexHull<D>& hull) {
+    return hull.small();
+  }
   /// 3-D with SmallHull3, after a targeted build that stopped early: rays whose exits came from
   /// simplex pivots, and rays that hull steps refined after the pivots gave up (0 and 0
   /// otherwise; the tests require the pivots to carry almost all of them).
   template <int D>
-  static int rays_by_pivots(const ConvexHull<D>& hull) { return hull.small() ? hull.small_->rays_by_pivots_ : 0; }
+  static int rays_by_pivots(const ConvexHull<D>& hull) {
+    return hull.small() ? hull.small_->rays_by_pivots_ : 0;
+  }
   template <int D>
-  static int rays_by_steps(const ConvexHull<D>& hull) { return hull.small() ? hull.small_->rays_by_steps_ : 0; }
+  static int rays_by_steps(const ConvexHull<D>& hull) {
+    return hull.small() ? hull.small_->rays_by_steps_ : 0;
+  }
 };
 
 extern template class ConvexHull<2>;

@@ -16,7 +16,6 @@
 #include <immintrin.h>
 #endif
 
-
 namespace gwsweep {
 namespace {
 
@@ -76,7 +75,9 @@ struct Lanes<2> {
   static V add(V a, V b) { return _mm_add_pd(a, b); }
   static V mul(V a, V b) { return _mm_mul_pd(a, b); }
   static V max(V a, V b) { return _mm_max_pd(a, b); }
-  static double max_lane(V v) { return std::max(_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))); }
+  static double max_lane(V v) {
+    return std::max(_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)));
+  }
 };
 #endif
 template <>
@@ -97,7 +98,8 @@ constexpr int kPointLanes = 2;
 #else
 constexpr int kPointLanes = 1;
 #endif
-static_assert(2 * kPointLanes <= hull_constants::kPointPadding, "the passes read past the last point");
+static_assert(2 * kPointLanes <= hull_constants::kPointPadding,
+              "the passes read past the last point");
 
 }  // namespace
 
@@ -106,12 +108,12 @@ bool SmallHull3::build(std::span<const Eigen::Vector3d> points, double eps) {
 }
 
 bool SmallHull3::build_targeted(std::span<const Eigen::Vector3d> points, double eps,
-                                   std::span<const Eigen::Vector3d> rays) {
+                                std::span<const Eigen::Vector3d> rays) {
   return build_impl(points, eps, rays, true);
 }
 
-bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps, std::span<const Eigen::Vector3d> rays,
-                            bool targeted) {
+bool SmallHull3::build_impl(std::span<const Eigen::Vector3d> points, double eps,
+                            std::span<const Eigen::Vector3d> rays, bool targeted) {
   const int n = static_cast<int>(points.size());
   n_packed_ = 0;
   packed_ = true;
@@ -185,16 +187,17 @@ double SmallHull3::tetrahedron_width(const std::array<int, 4>& t) const {
   const Eigen::Vector3d ab = vec(t[0], t[1]), ac = vec(t[0], t[2]), ad = vec(t[0], t[3]);
   const Eigen::Vector3d bc = vec(t[1], t[2]), bd = vec(t[1], t[3]), cd = vec(t[2], t[3]);
   const double six_volume = std::abs(ab.dot(ac.cross(ad)));
-  const double widest2 = std::max({ab.cross(ac).squaredNorm(), ab.cross(ad).squaredNorm(),
-                                   ac.cross(ad).squaredNorm(), bc.cross(bd).squaredNorm(),
-                                   ab.cross(cd).squaredNorm(), ac.cross(bd).squaredNorm(),
-                                   ad.cross(bc).squaredNorm()});
+  const double widest2 =
+      std::max({ab.cross(ac).squaredNorm(), ab.cross(ad).squaredNorm(), ac.cross(ad).squaredNorm(),
+                bc.cross(bd).squaredNorm(), ab.cross(cd).squaredNorm(), ac.cross(bd).squaredNorm(),
+                ad.cross(bc).squaredNorm()});
   return widest2 > 0.0 ? six_volume / std::sqrt(widest2) : 0.0;
 }
 
 // The general hull's greedy simplex (see initial_simplex). Returns false when it is not clearly
 // full-dimensional either.
-bool SmallHull3::greedy_simplex(int n, double eps, const std::array<int, 3>& lo, const std::array<double, 3>& lo_v,
+bool SmallHull3::greedy_simplex(int n, double eps, const std::array<int, 3>& lo,
+                                const std::array<double, 3>& lo_v,
                                 const std::array<double, 3>& hi_v, std::array<int, 4>& t) const {
   int first = 0;
   double best_extent = -1.0;
@@ -216,7 +219,8 @@ bool SmallHull3::greedy_simplex(int n, double eps, const std::array<int, 3>& lo,
   }
   const double length = std::sqrt(length2);
   if (!(length > kMargin * eps)) return false;
-  const double ux = (px_[second] - ox) / length, uy = (py_[second] - oy) / length, uz = (pz_[second] - oz) / length;
+  const double ux = (px_[second] - ox) / length, uy = (py_[second] - oy) / length,
+               uz = (pz_[second] - oz) / length;
 
   // Distance from the line by a cross product (no cancellation for points near the line).
   int third = first;
@@ -293,15 +297,21 @@ bool SmallHull3::initial_simplex(int n, double eps) {
       _mm_storeu_pd(hv, hiv[a]);
       _mm_storeu_pd(li, loi[a]);
       _mm_storeu_pd(hj, hii[a]);
-      const bool low1 = lv[1] < lv[0], high1 = hv[1] > hv[0];
+      const bool low1 = lv[1]<lv[0], high1 = hv[1]> hv[0];
       lo_v[a] = low1 ? lv[1] : lv[0];
       lo[a] = static_cast<int>(low1 ? li[1] : li[0]);
       hi_v[a] = high1 ? hv[1] : hv[0];
       hi[a] = static_cast<int>(high1 ? hj[1] : hj[0]);
       if (n % 2) {
         const double c = coord[a][n - 1];
-        if (c < lo_v[a]) { lo_v[a] = c; lo[a] = n - 1; }
-        if (c > hi_v[a]) { hi_v[a] = c; hi[a] = n - 1; }
+        if (c < lo_v[a]) {
+          lo_v[a] = c;
+          lo[a] = n - 1;
+        }
+        if (c > hi_v[a]) {
+          hi_v[a] = c;
+          hi[a] = n - 1;
+        }
       }
     }
   }
@@ -375,7 +385,8 @@ bool SmallHull3::initial_simplex(int n, double eps) {
     pending_points_ = rest;
     for (int i = 0; i < n; ++i) pending_bias_[i] = 0.0;
     for (int v : t) pending_bias_[v] = -std::numeric_limits<double>::infinity();
-    for (int i = n; i < n + kPointPadding; ++i) pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
+    for (int i = n; i < n + kPointPadding; ++i)
+      pending_bias_[i] = -std::numeric_limits<double>::infinity();  // past the last point
   } else {
     distribute(rest, 0, 4);
     for (int f = 0; f < 4; ++f) {
@@ -400,7 +411,8 @@ bool SmallHull3::initial_simplex(int n, double eps) {
   const double wx = px_[i2] - x0, wy = py_[i2] - y0, wz = pz_[i2] - z0;
   const double ax = uy * wz - uz * wy, ay = uz * wx - ux * wz, az = ux * wy - uy * wx;
   const double len2 = ax * ax + ay * ay + az * az;
-  const double cx = x0 + px_[i1] + px_[i2], cy = y0 + py_[i1] + py_[i2], cz = z0 + pz_[i1] + pz_[i2];
+  const double cx = x0 + px_[i1] + px_[i2], cy = y0 + py_[i1] + py_[i2],
+               cz = z0 + pz_[i1] + pz_[i2];
   const double offset = -(ax * cx + ay * cy + az * cz) / 3;
   nx_[facet] = ax;
   ny_[facet] = ay;
@@ -445,24 +457,29 @@ template <int kCount>
   const __m128d x0 = _mm_set1_pd(px_[p]), y0 = _mm_set1_pd(py_[p]), z0 = _mm_set1_pd(pz_[p]);
   const __m128d eps2 = _mm_set1_pd(eps2_), third = _mm_set1_pd(3.0), one = _mm_set1_pd(1.0);
   const __m128d zero = _mm_setzero_pd(), largest = _mm_set1_pd(std::numeric_limits<double>::max());
-  const __m128d ix = _mm_set1_pd(interior_[0]), iy = _mm_set1_pd(interior_[1]), iz = _mm_set1_pd(interior_[2]);
+  const __m128d ix = _mm_set1_pd(interior_[0]), iy = _mm_set1_pd(interior_[1]),
+                iz = _mm_set1_pd(interior_[2]);
   int good = 3;
   for (int k = 0; k < count; k += 2) {
     const int f = base + k;
     const int g = k + 1 < count ? f + 1 : f;
     const int a0 = topo_[f].vertex[1], b0 = topo_[f].vertex[2];
     const int a1 = topo_[g].vertex[1], b1 = topo_[g].vertex[2];
-    const __m128d ax = _mm_set_pd(px_[a1], px_[a0]), ay = _mm_set_pd(py_[a1], py_[a0]), az = _mm_set_pd(pz_[a1], pz_[a0]);
-    const __m128d bx = _mm_set_pd(px_[b1], px_[b0]), by = _mm_set_pd(py_[b1], py_[b0]), bz = _mm_set_pd(pz_[b1], pz_[b0]);
+    const __m128d ax = _mm_set_pd(px_[a1], px_[a0]), ay = _mm_set_pd(py_[a1], py_[a0]),
+                  az = _mm_set_pd(pz_[a1], pz_[a0]);
+    const __m128d bx = _mm_set_pd(px_[b1], px_[b0]), by = _mm_set_pd(py_[b1], py_[b0]),
+                  bz = _mm_set_pd(pz_[b1], pz_[b0]);
     const __m128d ux = _mm_sub_pd(ax, x0), uy = _mm_sub_pd(ay, y0), uz = _mm_sub_pd(az, z0);
     const __m128d wx = _mm_sub_pd(bx, x0), wy = _mm_sub_pd(by, y0), wz = _mm_sub_pd(bz, z0);
     const __m128d nx = _mm_sub_pd(_mm_mul_pd(uy, wz), _mm_mul_pd(uz, wy));
     const __m128d ny = _mm_sub_pd(_mm_mul_pd(uz, wx), _mm_mul_pd(ux, wz));
     const __m128d nz = _mm_sub_pd(_mm_mul_pd(ux, wy), _mm_mul_pd(uy, wx));
-    const __m128d len2 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, nx), _mm_mul_pd(ny, ny)), _mm_mul_pd(nz, nz));
+    const __m128d len2 =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, nx), _mm_mul_pd(ny, ny)), _mm_mul_pd(nz, nz));
     const __m128d cx = _mm_add_pd(_mm_add_pd(x0, ax), bx), cy = _mm_add_pd(_mm_add_pd(y0, ay), by),
                   cz = _mm_add_pd(_mm_add_pd(z0, az), bz);
-    const __m128d dot = _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, cx), _mm_mul_pd(ny, cy)), _mm_mul_pd(nz, cz));
+    const __m128d dot =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, cx), _mm_mul_pd(ny, cy)), _mm_mul_pd(nz, cz));
     const __m128d offset = _mm_div_pd(_mm_sub_pd(zero, dot), third);
     _mm_storeu_pd(&nx_[f], nx);
     _mm_storeu_pd(&ny_[f], ny);
@@ -475,8 +492,9 @@ template <int kCount>
     _mm_storeu_pd(&inv_neg_offset_[f], _mm_div_pd(one, _mm_sub_pd(zero, offset)));
     const __m128d inside = _mm_add_pd(
         _mm_add_pd(_mm_add_pd(_mm_mul_pd(nx, ix), _mm_mul_pd(ny, iy)), _mm_mul_pd(nz, iz)), offset);
-    const __m128d fine = _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(len2, zero), _mm_cmple_pd(len2, largest)),
-                                    _mm_cmplt_pd(inside, zero));
+    const __m128d fine =
+        _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(len2, zero), _mm_cmple_pd(len2, largest)),
+                   _mm_cmplt_pd(inside, zero));
     good &= _mm_movemask_pd(fine);
   }
   return good == 3;
@@ -533,7 +551,8 @@ template <int kCount>
     const int a = tv.vertex[kNext[s]], b = tv.vertex[kPrev[s]], across = tv.neighbor[s];
     const int f = base + k;
     Topology& tf = topo_[f];
-    tf.vertex = {static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)};
+    tf.vertex = {static_cast<std::uint8_t>(p), static_cast<std::uint8_t>(a),
+                 static_cast<std::uint8_t>(b)};
     tf.neighbor[0] = across;
     topo_[across >> 2].neighbor[across & 3] = f << 2;  // its edge back is the new facet's edge 0
     chain_start_[a] = static_cast<std::uint8_t>(k);
@@ -620,7 +639,7 @@ bool SmallHull3::add_point(int start_facet, int p) {
     const int v = visible_list_[q];
     points |= outside_[v];
     alive_[v] = 0;
-    furthest_distance_[v] = -1.0;  // never chosen again
+    furthest_distance_[v] = -1.0;                         // never chosen again
     depth_[v] = std::numeric_limits<double>::infinity();  // never the nearest
     inv_neg_offset_[v] = 0.0;                             // never a ray's exit (ray_facet)
   }
@@ -663,7 +682,8 @@ int SmallHull3::nearest_facet() const {
 // the origin is inside: the largest (n . u) / -offset (the plane's scale cancels), which is
 // positive. A dead facet's 1 / -offset is 0, so it scores 0 and the pass needs no test of
 // alive_: two facets per SSE2 instruction, then the first facet with the maximum.
-[[gnu::always_inline]] inline int SmallHull3::ray_facet(int first, int end, const Eigen::Vector3d& u) const {
+[[gnu::always_inline]] inline int SmallHull3::ray_facet(int first, int end,
+                                                        const Eigen::Vector3d& u) const {
   std::array<double, kMaxFacets> q;
   double m = 0.0;
   int f = first;
@@ -671,10 +691,10 @@ int SmallHull3::nearest_facet() const {
   const __m128d ux = _mm_set1_pd(u[0]), uy = _mm_set1_pd(u[1]), uz = _mm_set1_pd(u[2]);
   __m128d best = _mm_setzero_pd();
   for (; f + 2 <= end; f += 2) {
-    const __m128d v = _mm_mul_pd(
-        _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&nx_[f]), ux), _mm_mul_pd(_mm_loadu_pd(&ny_[f]), uy)),
-                   _mm_mul_pd(_mm_loadu_pd(&nz_[f]), uz)),
-        _mm_loadu_pd(&inv_neg_offset_[f]));
+    const __m128d v = _mm_mul_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&nx_[f]), ux),
+                                                       _mm_mul_pd(_mm_loadu_pd(&ny_[f]), uy)),
+                                            _mm_mul_pd(_mm_loadu_pd(&nz_[f]), uz)),
+                                 _mm_loadu_pd(&inv_neg_offset_[f]));
     _mm_storeu_pd(&q[f - first], v);
     best = _mm_max_pd(best, v);
   }
@@ -753,7 +773,8 @@ int SmallHull3::furthest_above(double nx, double ny, double nz, double offset, d
 // kMaxPivots pivots (degenerate pivots can cycle).
 bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double& ratio) {
   constexpr int kMaxPivots = 2 * kMaxPoints;
-  constexpr double kInsideTolerance = tol::kPivotInside;  // relative: how far outside the triangle the ray may pass
+  constexpr double kInsideTolerance =
+      tol::kPivotInside;  // relative: how far outside the triangle the ray may pass
   auto point = [&](int i) { return Eigen::Vector3d(px_[i], py_[i], pz_[i]); };
   std::array<int, 3> v = {topo_[start].vertex[0], topo_[start].vertex[1], topo_[start].vertex[2]};
   Eigen::Vector3d n(nx_[start], ny_[start], nz_[start]);
@@ -763,9 +784,12 @@ bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double&
     // Rays often meet the same triangles: each one's pricing is remembered for this build.
     const int lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
     using namespace hull_constants;
-    const int key = lo | (v[0] + v[1] + v[2] - lo - hi) << kPricedVertexBits | hi << (2 * kPricedVertexBits);
-    const std::uint64_t tag = priced_build_ << (3 * kPricedVertexBits) | static_cast<std::uint64_t>(key);
-    const int slot = static_cast<int>((static_cast<std::uint32_t>(key) * kGoldenRatio32) >> (32 - kPricedBits));
+    const int key =
+        lo | (v[0] + v[1] + v[2] - lo - hi) << kPricedVertexBits | hi << (2 * kPricedVertexBits);
+    const std::uint64_t tag =
+        priced_build_ << (3 * kPricedVertexBits) | static_cast<std::uint64_t>(key);
+    const int slot =
+        static_cast<int>((static_cast<std::uint32_t>(key) * kGoldenRatio32) >> (32 - kPricedBits));
     int p = priced_point_[slot];
     if (priced_tag_[slot] != tag) {
       p = furthest_above<false>(n[0], n[1], n[2], offset, threshold2);
@@ -809,7 +833,8 @@ bool SmallHull3::ray_exit_by_pivots(const Eigen::Vector3d& u, int start, double&
     offset = -n.dot(a2 + b2 + c2) / 3;
     threshold2 = eps2_ * len2;
     // The origin must stay strictly inside the plane (it is below every plane the ray meets).
-    if (!(len2 > 0.0) || !(len2 <= std::numeric_limits<double>::max()) || !(offset < 0.0)) return false;
+    if (!(len2 > 0.0) || !(len2 <= std::numeric_limits<double>::max()) || !(offset < 0.0))
+      return false;
   }
 }
 
@@ -858,8 +883,10 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
       for (int k = 0; k < n_rays; ++k) {
         if (!open_ray[k]) continue;
         const int t = ray_target[k];
-        if (t < 0) ray_target[k] = ray_facet(0, used_, rays[k]);
-        else if (!alive_[t]) ray_target[k] = ray_facet(first_new, used_, rays[k]);
+        if (t < 0)
+          ray_target[k] = ray_facet(0, used_, rays[k]);
+        else if (!alive_[t])
+          ray_target[k] = ray_facet(first_new, used_, rays[k]);
         if (ray_target[k] < 0) return -1;
       }
       if (!final_[nearest]) {
@@ -881,7 +908,8 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
           const int f = ray_target[k];
           double ratio = 0.0;
           if (final_[f]) {
-            ray_ratio_[k] = (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) * inv_neg_offset_[f];
+            ray_ratio_[k] = (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) *
+                            inv_neg_offset_[f];
             open_ray[k] = false;
           } else if (ray_exit_by_pivots(rays[k], f, ratio)) {
             ray_ratio_[k] = ratio;
@@ -907,7 +935,8 @@ int SmallHull3::build_targets(std::span<const Eigen::Vector3d> rays) {
         for (int k = 0; k < n_rays; ++k) {
           if (!open_ray[k]) continue;
           const int f = ray_target[k];
-          ray_ratio_[k] = (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) / -off_[f];
+          ray_ratio_[k] =
+              (nx_[f] * rays[k][0] + ny_[f] * rays[k][1] + nz_[f] * rays[k][2]) / -off_[f];
         }
         return 0;
       }
@@ -981,11 +1010,13 @@ int SmallHull3::merged_facet_count() {
   for (int p = 0; p < n_pairs; ++p) {
     const int f = merge_pairs_[p][0], s = merge_pairs_[p][1];
     const int g = topo_[f].neighbor[s] >> 2, g_slot = topo_[f].neighbor[s] & 3;
-    const bool coplanar = within_eps(g, topo_[f].vertex[s]) & within_eps(f, topo_[g].vertex[g_slot]);
+    const bool coplanar =
+        within_eps(g, topo_[f].vertex[s]) & within_eps(f, topo_[g].vertex[g_slot]);
     merge_pairs_[n_coplanar] = {static_cast<std::uint16_t>(f), static_cast<std::uint16_t>(g)};
     n_coplanar += coplanar;
   }
-  return hull_detail::count_merged_groups(union_parent_.data(), merge_pairs_.data(), n_coplanar, n_packed_);
+  return hull_detail::count_merged_groups(union_parent_.data(), merge_pairs_.data(), n_coplanar,
+                                          n_packed_);
 }
 
 }  // namespace gwsweep

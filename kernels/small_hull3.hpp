@@ -43,7 +43,7 @@ class SmallHull3 {
   /// strictly inside (ConvexHull::build_targeted has the rules); whole() says whether it
   /// stopped early.
   [[nodiscard]] bool build_targeted(std::span<const Eigen::Vector3d> points, double eps,
-                                       std::span<const Eigen::Vector3d> rays);
+                                    std::span<const Eigen::Vector3d> rays);
   bool whole() const { return whole_; }
   /// After a build_targeted that stopped early: min over facets of -offset, and for ray k
   /// |u_k| / (its exit distance) (0 for a zero ray), read off the target facets.
@@ -57,10 +57,22 @@ class SmallHull3 {
   /// (normal(0)[f], normal(1)[f], normal(2)[f]) and offset offsets()[f]; inside is a.x + d <= 0.
   /// (A build that stopped early packs them on first use: evaluate_quality reads its metrics off
   /// the target facets and never needs them.)
-  int facet_count() const { ensure_packed(); return n_packed_; }
-  const double* normal(int coord) const { ensure_packed(); return packed_normal_[coord].data(); }
-  const double* offsets() const { ensure_packed(); return packed_offset_.data(); }
-  const std::array<int, 3>& facet_vertices(int f) const { ensure_packed(); return packed_vertices_[f]; }
+  int facet_count() const {
+    ensure_packed();
+    return n_packed_;
+  }
+  const double* normal(int coord) const {
+    ensure_packed();
+    return packed_normal_[coord].data();
+  }
+  const double* offsets() const {
+    ensure_packed();
+    return packed_offset_.data();
+  }
+  const std::array<int, 3>& facet_vertices(int f) const {
+    ensure_packed();
+    return packed_vertices_[f];
+  }
   /// Facets after merging adjacent coplanar simplices (within eps), as ConvexHull counts them;
   /// -1 after a build_targeted that stopped early (whole() false), as ConvexHull.
   int merged_facet_count();
@@ -77,8 +89,8 @@ class SmallHull3 {
     std::array<std::int32_t, 3> neighbor;  // whole words (16-bit slots measured no faster)
   };
 
-  bool build_impl(std::span<const Eigen::Vector3d> points, double eps, std::span<const Eigen::Vector3d> rays,
-                  bool targeted);
+  bool build_impl(std::span<const Eigen::Vector3d> points, double eps,
+                  std::span<const Eigen::Vector3d> rays, bool targeted);
   int build_targets(std::span<const Eigen::Vector3d> rays);
   int nearest_facet() const;
   int ray_facet(int first, int end, const Eigen::Vector3d& u) const;
@@ -90,8 +102,9 @@ class SmallHull3 {
   bool initial_simplex(int n, double eps);
   double tetrahedron_width(const std::array<int, 4>& t) const;
   double six_volume(const std::array<int, 4>& t) const;
-  bool greedy_simplex(int n, double eps, const std::array<int, 3>& lo, const std::array<double, 3>& lo_v,
-                      const std::array<double, 3>& hi_v, std::array<int, 4>& t) const;
+  bool greedy_simplex(int n, double eps, const std::array<int, 3>& lo,
+                      const std::array<double, 3>& lo_v, const std::array<double, 3>& hi_v,
+                      std::array<int, 4>& t) const;
   bool make_facet_plane(int facet);
   template <int kCount>
   bool cone_planes(int base, int n, int p);
@@ -108,7 +121,8 @@ class SmallHull3 {
   // The plane n.x + offset = 0 with n the cross product of two edges: a point is above it by
   // more than eps when d > 0 and d^2 > eps^2 |n|^2, with d = n.x + offset.
   double raw_distance(int facet, int point) const {
-    return nx_[facet] * px_[point] + ny_[facet] * py_[point] + nz_[facet] * pz_[point] + off_[facet];
+    return nx_[facet] * px_[point] + ny_[facet] * py_[point] + nz_[facet] * pz_[point] +
+           off_[facet];
   }
   bool above_by_eps(int facet, double d) const { return (d > 0.0) & (d * d > threshold2_[facet]); }
   bool within_eps(int facet, int point) const {
@@ -124,19 +138,23 @@ class SmallHull3 {
   int n_points_ = 0;
   // kPointPadding slots past kMaxPoints: the passes over the points take that many at a time.
   alignas(64) std::array<double, kMaxPoints + hull_constants::kPointPadding> px_, py_, pz_;
-  alignas(64) std::array<double, kMaxPoints + hull_constants::kPointPadding> pending_bias_;    // 0 pending, -inf not
-  alignas(64) std::array<double, kMaxPoints + hull_constants::kPointPadding> point_distance_;  // furthest_above's scratch
-  alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;  // unnormalised plane
-  std::array<double, kMaxFacets> threshold2_;   // eps^2 |n|^2
-  std::array<double, kMaxFacets> inv_length_;   // 1 / |n|
-  std::array<double, kMaxFacets> depth_;        // -offset / |n| (+inf once dead)
-  std::array<double, kMaxFacets> inv_neg_offset_;  // 1 / -offset: a ray's exit ratio is (n . u) times it
-  std::array<std::uint64_t, kMaxFacets> outside_;  // points assigned to the facet
-  std::array<double, kMaxFacets> furthest_raw_;    // the largest of their raw distances
+  alignas(64) std::array<
+      double, kMaxPoints + hull_constants::kPointPadding> pending_bias_;  // 0 pending, -inf not
+  alignas(64) std::array<
+      double,
+      kMaxPoints + hull_constants::kPointPadding> point_distance_;  // furthest_above's scratch
+  alignas(64) std::array<double, kMaxFacets> nx_, ny_, nz_, off_;   // unnormalised plane
+  std::array<double, kMaxFacets> threshold2_;                       // eps^2 |n|^2
+  std::array<double, kMaxFacets> inv_length_;                       // 1 / |n|
+  std::array<double, kMaxFacets> depth_;  // -offset / |n| (+inf once dead)
+  std::array<double, kMaxFacets>
+      inv_neg_offset_;  // 1 / -offset: a ray's exit ratio is (n . u) times it
+  std::array<std::uint64_t, kMaxFacets> outside_;     // points assigned to the facet
+  std::array<double, kMaxFacets> furthest_raw_;       // the largest of their raw distances
   std::array<double, kMaxFacets> furthest_distance_;  // the same in length units
-  std::array<std::uint8_t, kMaxFacets> furthest_;  // and its point
+  std::array<std::uint8_t, kMaxFacets> furthest_;     // and its point
   std::array<std::uint8_t, kMaxFacets> alive_;
-  std::array<std::uint8_t, kMaxFacets> final_;     // targeted build: no pending point above it
+  std::array<std::uint8_t, kMaxFacets> final_;  // targeted build: no pending point above it
   std::uint64_t pending_points_ = 0;  // targeted build: points not added yet (none is dropped)
   bool whole_ = true;
   double nearest_depth_ = 0.0;
@@ -152,7 +170,7 @@ class SmallHull3 {
   // After a targeted build that stopped early: rays whose exits the simplex pivots found, and rays
   // whose pivots gave up and that hull steps refined instead (test hooks: HullTestAccess).
   int rays_by_pivots_ = 0, rays_by_steps_ = 0;
-  std::array<std::uint32_t, kMaxFacets> mark_;     // step at which visibility was classified
+  std::array<std::uint32_t, kMaxFacets> mark_;  // step at which visibility was classified
   std::array<Topology, kMaxFacets> topo_;
 
   // Facets that may have outside points: every facet that got some when created; dead or empty

@@ -27,12 +27,18 @@ ThriftList read_list_of(CompactDecoder& d, const ThriftField& f, CompactType ele
 
 PhysicalType physical_type(std::int32_t type) {
   switch (type) {
-    case 0: return PhysicalType::boolean;
-    case 1: return PhysicalType::int32;
-    case 2: return PhysicalType::int64;
-    case 5: return PhysicalType::float64;
-    case 6: return PhysicalType::byte_array;
-    default: unsupported("physical type " + std::to_string(type));
+    case 0:
+      return PhysicalType::boolean;
+    case 1:
+      return PhysicalType::int32;
+    case 2:
+      return PhysicalType::int64;
+    case 5:
+      return PhysicalType::float64;
+    case 6:
+      return PhysicalType::byte_array;
+    default:
+      unsupported("physical type " + std::to_string(type));
   }
 }
 
@@ -55,16 +61,27 @@ SchemaElementInfo decode_schema_element(CompactDecoder& d) {
   d.begin_struct();
   for (ThriftField f; d.next_field(f);) {
     switch (f.id) {
-      case 1: e.type = d.read_i32(f); break;
-      case 3: e.repetition_type = d.read_i32(f); break;
-      case 4: e.name = d.read_binary(f); break;
-      case 5: e.num_children = d.read_i32(f); break;
-      case 6: e.converted_type = d.read_i32(f); break;
+      case 1:
+        e.type = d.read_i32(f);
+        break;
+      case 3:
+        e.repetition_type = d.read_i32(f);
+        break;
+      case 4:
+        e.name = d.read_binary(f);
+        break;
+      case 5:
+        e.num_children = d.read_i32(f);
+        break;
+      case 6:
+        e.converted_type = d.read_i32(f);
+        break;
       case 10:
         d.begin_struct_field(f);
         decode_logical_type(d, e);
         break;
-      default: d.skip(f);
+      default:
+        d.skip(f);
     }
   }
   return e;
@@ -74,11 +91,20 @@ Statistics decode_statistics(CompactDecoder& d) {
   Statistics s;
   for (ThriftField f; d.next_field(f);) {
     switch (f.id) {
-      case 3: s.null_count = d.read_i64(f); break;
-      case 5: s.max_value = d.read_binary(f); break;
-      case 6: s.min_value = d.read_binary(f); break;
-      case 9: s.nan_count = d.read_i64(f); break;
-      default: d.skip(f);  // deprecated min/max, exactness flags, ...
+      case 3:
+        s.null_count = d.read_i64(f);
+        break;
+      case 5:
+        s.max_value = d.read_binary(f);
+        break;
+      case 6:
+        s.min_value = d.read_binary(f);
+        break;
+      case 9:
+        s.nan_count = d.read_i64(f);
+        break;
+      default:
+        d.skip(f);  // deprecated min/max, exactness flags, ...
     }
   }
   return s;
@@ -87,7 +113,9 @@ Statistics decode_statistics(CompactDecoder& d) {
 void decode_column_metadata(CompactDecoder& d, ColumnChunkMetaData& c) {
   for (ThriftField f; d.next_field(f);) {
     switch (f.id) {
-      case 1: c.type = physical_type(d.read_i32(f)); break;
+      case 1:
+        c.type = physical_type(d.read_i32(f));
+        break;
       case 3: {
         const ThriftList path = read_list_of(d, f, CompactType::binary);
         if (path.size != 1) {
@@ -96,16 +124,27 @@ void decode_column_metadata(CompactDecoder& d, ColumnChunkMetaData& c) {
         c.path = d.read_binary_element();
         break;
       }
-      case 4: c.codec = codec(d.read_i32(f)); break;
-      case 5: c.num_values = d.read_i64(f); break;
-      case 6: c.total_uncompressed_size = d.read_i64(f); break;
-      case 7: c.total_compressed_size = d.read_i64(f); break;
-      case 9: c.data_page_offset = d.read_i64(f); break;
+      case 4:
+        c.codec = codec(d.read_i32(f));
+        break;
+      case 5:
+        c.num_values = d.read_i64(f);
+        break;
+      case 6:
+        c.total_uncompressed_size = d.read_i64(f);
+        break;
+      case 7:
+        c.total_compressed_size = d.read_i64(f);
+        break;
+      case 9:
+        c.data_page_offset = d.read_i64(f);
+        break;
       case 12:
         d.begin_struct_field(f);
         c.statistics = decode_statistics(d);
         break;
-      default: d.skip(f);  // encodings are checked page by page
+      default:
+        d.skip(f);  // encodings are checked page by page
     }
   }
 }
@@ -138,12 +177,23 @@ RowGroupMetaData decode_row_group(CompactDecoder& d) {
         for (std::size_t i = 0; i < columns.size; ++i) g.columns.push_back(decode_column_chunk(d));
         break;
       }
-      case 2: g.total_byte_size = d.read_i64(f); break;
-      case 3: g.num_rows = d.read_i64(f); break;
-      case 5: g.file_offset = d.read_i64(f); break;
-      case 6: g.total_compressed_size = d.read_i64(f); break;
-      case 7: g.ordinal = d.read_i16(f); break;
-      default: d.skip(f);
+      case 2:
+        g.total_byte_size = d.read_i64(f);
+        break;
+      case 3:
+        g.num_rows = d.read_i64(f);
+        break;
+      case 5:
+        g.file_offset = d.read_i64(f);
+        break;
+      case 6:
+        g.total_compressed_size = d.read_i64(f);
+        break;
+      case 7:
+        g.ordinal = d.read_i16(f);
+        break;
+      default:
+        d.skip(f);
     }
   }
   return g;
@@ -154,9 +204,14 @@ KeyValue decode_key_value(CompactDecoder& d) {
   d.begin_struct();
   for (ThriftField f; d.next_field(f);) {
     switch (f.id) {
-      case 1: kv.key = d.read_binary(f); break;
-      case 2: kv.value = d.read_binary(f); break;
-      default: d.skip(f);
+      case 1:
+        kv.key = d.read_binary(f);
+        break;
+      case 2:
+        kv.value = d.read_binary(f);
+        break;
+      default:
+        d.skip(f);
     }
   }
   return kv;
@@ -170,13 +225,17 @@ DecodedFileMetaData decode_file_metadata(std::string_view bytes) {
   d.begin_struct();
   for (ThriftField f; d.next_field(f);) {
     switch (f.id) {
-      case 1: m.version = d.read_i32(f); break;
+      case 1:
+        m.version = d.read_i32(f);
+        break;
       case 2: {
         const ThriftList schema = read_list_of(d, f, CompactType::struct_);
         for (std::size_t i = 0; i < schema.size; ++i) m.schema.push_back(decode_schema_element(d));
         break;
       }
-      case 3: m.num_rows = d.read_i64(f); break;
+      case 3:
+        m.num_rows = d.read_i64(f);
+        break;
       case 4: {
         const ThriftList groups = read_list_of(d, f, CompactType::struct_);
         for (std::size_t i = 0; i < groups.size; ++i) m.row_groups.push_back(decode_row_group(d));
@@ -189,9 +248,13 @@ DecodedFileMetaData decode_file_metadata(std::string_view bytes) {
         }
         break;
       }
-      case 6: m.created_by = d.read_binary(f); break;
-      case 8: unsupported("encrypted file");
-      default: d.skip(f);  // column_orders: ours are always TYPE_ORDER
+      case 6:
+        m.created_by = d.read_binary(f);
+        break;
+      case 8:
+        unsupported("encrypted file");
+      default:
+        d.skip(f);  // column_orders: ours are always TYPE_ORDER
     }
   }
   return m;
@@ -203,20 +266,32 @@ DecodedPageHeader decode_page_header(std::string_view bytes) {
   d.begin_struct();
   for (ThriftField f; d.next_field(f);) {
     switch (f.id) {
-      case 1: h.type = d.read_i32(f); break;
-      case 2: h.uncompressed_page_size = d.read_i32(f); break;
-      case 3: h.compressed_page_size = d.read_i32(f); break;
+      case 1:
+        h.type = d.read_i32(f);
+        break;
+      case 2:
+        h.uncompressed_page_size = d.read_i32(f);
+        break;
+      case 3:
+        h.compressed_page_size = d.read_i32(f);
+        break;
       case 5:
         d.begin_struct_field(f);
         for (ThriftField g; d.next_field(g);) {
           switch (g.id) {
-            case 1: h.num_values = d.read_i32(g); break;
-            case 2: h.encoding = d.read_i32(g); break;
-            default: d.skip(g);  // level encodings: REQUIRED flat columns have no levels
+            case 1:
+              h.num_values = d.read_i32(g);
+              break;
+            case 2:
+              h.encoding = d.read_i32(g);
+              break;
+            default:
+              d.skip(g);  // level encodings: REQUIRED flat columns have no levels
           }
         }
         break;
-      default: d.skip(f);
+      default:
+        d.skip(f);
     }
   }
   h.header_size = d.position();

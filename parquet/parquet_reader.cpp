@@ -46,13 +46,23 @@ ColumnSpec leaf_column(const SchemaElementInfo& e) {
   ColumnSpec column;
   column.name = e.name;
   switch (*e.type) {
-    case 0: column.type = PhysicalType::boolean; break;
-    case 1: column.type = PhysicalType::int32; break;
-    case 2: column.type = PhysicalType::int64; break;
-    case 5: column.type = PhysicalType::float64; break;
-    case 6: column.type = PhysicalType::byte_array; break;
-    default: throw std::runtime_error(what + " has unsupported physical type " +
-                                      std::to_string(*e.type));
+    case 0:
+      column.type = PhysicalType::boolean;
+      break;
+    case 1:
+      column.type = PhysicalType::int32;
+      break;
+    case 2:
+      column.type = PhysicalType::int64;
+      break;
+    case 5:
+      column.type = PhysicalType::float64;
+      break;
+    case 6:
+      column.type = PhysicalType::byte_array;
+      break;
+    default:
+      throw std::runtime_error(what + " has unsupported physical type " + std::to_string(*e.type));
   }
   const bool utf8 = e.converted_type == kConvertedTypeUtf8 || e.string_logical_type;
   if (e.other_logical_type || (e.converted_type && *e.converted_type != kConvertedTypeUtf8) ||
@@ -177,8 +187,8 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
     for (std::size_t c = 0; c < schema_.size(); ++c) {
       const ColumnChunkMetaData& chunk = group.columns[c];
       if (chunk.path != schema_[c].name || chunk.type != schema_[c].type) {
-        fail(where + ": chunk " + std::to_string(c) + " does not match column '" +
-             schema_[c].name + "'");
+        fail(where + ": chunk " + std::to_string(c) + " does not match column '" + schema_[c].name +
+             "'");
       }
       if (chunk.num_values != group.num_rows) fail(where + ": value count differs from rows");
       if (chunk.data_page_offset < static_cast<std::int64_t>(parquet_format::kMagicSize) ||
@@ -210,8 +220,8 @@ void ParquetReader::read_row_group(std::size_t index, RowBatch& batch) {
     try {
       read_column_chunk(group.columns[c], group.num_rows, values);
     } catch (const std::exception& e) {
-      fail("row group " + std::to_string(index) + ", column '" + schema_[c].name + "': " +
-           e.what());
+      fail("row group " + std::to_string(index) + ", column '" + schema_[c].name +
+           "': " + e.what());
     }
   }
 }
@@ -286,8 +296,8 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, std::int
     values_read += count;
   }
   if (values_read != rows) {
-    throw std::runtime_error(std::to_string(values_read) + " values for " +
-                             std::to_string(rows) + " rows");
+    throw std::runtime_error(std::to_string(values_read) + " values for " + std::to_string(rows) +
+                             " rows");
   }
 }
 

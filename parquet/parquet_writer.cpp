@@ -21,8 +21,7 @@ void validate_options(const ParquetWriterOptions& options) {
     throw std::invalid_argument("parquet writer: row_group_rows must be positive");
   }
   if (options.page_bytes < kMinPageBytes || options.page_bytes > kMaxPageBytes) {
-    throw std::invalid_argument("parquet writer: page_bytes " +
-                                std::to_string(options.page_bytes) +
+    throw std::invalid_argument("parquet writer: page_bytes " + std::to_string(options.page_bytes) +
                                 " is outside 1 KiB .. 512 MiB");
   }
 }
@@ -45,8 +44,8 @@ void ParquetWriter::require_open(const char* operation) const {
   }
 }
 
-void ParquetWriter::open(const std::string& path, TableSchema schema,
-                         ParquetWriterOptions options, std::vector<KeyValue> key_value_metadata) {
+void ParquetWriter::open(const std::string& path, TableSchema schema, ParquetWriterOptions options,
+                         std::vector<KeyValue> key_value_metadata) {
   open(OutputTarget{OutputKind::regular_file, path, path}, std::move(schema), options,
        std::move(key_value_metadata));
 }
@@ -98,10 +97,10 @@ void ParquetWriter::start(const OutputTarget& target, TableSchema schema,
   if (!checkpoint_bytes) {
     file.write(std::string_view(parquet_format::kMagic, parquet_format::kMagicSize));
   }
-  auto compressor = std::make_unique<PageCompressor>(
-      options.compression == ParquetCompression::zstd ? parquet_format::Codec::zstd
-                                                      : parquet_format::Codec::uncompressed,
-      options.zstd_level);
+  auto compressor = std::make_unique<PageCompressor>(options.compression == ParquetCompression::zstd
+                                                         ? parquet_format::Codec::zstd
+                                                         : parquet_format::Codec::uncompressed,
+                                                     options.zstd_level);
   std::vector<std::unique_ptr<ColumnChunkWriter>> columns;
   for (const ColumnSpec& column : schema) {
     columns.push_back(make_column_chunk_writer(column, *compressor, options.page_bytes));

@@ -73,8 +73,7 @@ void CompactEncoder::begin_struct_field(std::int16_t id) {
   begin_struct();
 }
 
-void CompactEncoder::begin_list_field(std::int16_t id, CompactType element_type,
-                                      std::size_t size) {
+void CompactEncoder::begin_list_field(std::int16_t id, CompactType element_type, std::size_t size) {
   field_header(id, CompactType::list);
   const auto type_bits = static_cast<std::uint8_t>(element_type);
   if (size < 15) {

@@ -74,8 +74,8 @@ bool CompactDecoder::next_field(ThriftField& field) {
 }
 
 void CompactDecoder::expect_type(const ThriftField& field, CompactType type) const {
-  const bool is_bool = field.type == CompactType::boolean_true ||
-                       field.type == CompactType::boolean_false;
+  const bool is_bool =
+      field.type == CompactType::boolean_true || field.type == CompactType::boolean_false;
   const bool ok = type == CompactType::boolean_true ? is_bool : field.type == type;
   if (!ok) {
     fail("field " + std::to_string(field.id) + " has type " +
@@ -143,9 +143,7 @@ std::int32_t CompactDecoder::read_i32_element() {
   return static_cast<std::int32_t>(value);
 }
 
-std::string CompactDecoder::read_binary_element() {
-  return std::string(read_bytes(read_varint()));
-}
+std::string CompactDecoder::read_binary_element() { return std::string(read_bytes(read_varint())); }
 
 void CompactDecoder::skip(const ThriftField& field) { skip_value(field.type); }
 
@@ -162,14 +160,25 @@ void CompactDecoder::skip_value(CompactType type, int depth) {
   if (depth > kMaxDepth) fail("values nested too deeply");
   switch (type) {
     case CompactType::boolean_true:
-    case CompactType::boolean_false: return;  // a bool field: nothing after the header
-    case CompactType::i8: read_byte(); return;
+    case CompactType::boolean_false:
+      return;  // a bool field: nothing after the header
+    case CompactType::i8:
+      read_byte();
+      return;
     case CompactType::i16:
     case CompactType::i32:
-    case CompactType::i64: read_varint(); return;
-    case CompactType::double_: read_bytes(8); return;
-    case CompactType::binary: read_bytes(read_varint()); return;
-    case CompactType::uuid: read_bytes(16); return;
+    case CompactType::i64:
+      read_varint();
+      return;
+    case CompactType::double_:
+      read_bytes(8);
+      return;
+    case CompactType::binary:
+      read_bytes(read_varint());
+      return;
+    case CompactType::uuid:
+      read_bytes(16);
+      return;
     case CompactType::list:
     case CompactType::set: {
       const std::uint8_t header = read_byte();

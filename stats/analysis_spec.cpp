@@ -63,7 +63,8 @@ RowFilter read_filter(const TomlFields& f, const toml::node& node, const std::st
   return filter;
 }
 
-std::vector<std::string> read_by(const TomlFields& f, const toml::table& t, const std::string& path) {
+std::vector<std::string> read_by(const TomlFields& f, const toml::table& t,
+                                 const std::string& path) {
   std::vector<std::string> by;
   const toml::node* node = t.get("by");
   if (!node) return by;
@@ -78,7 +79,8 @@ std::vector<std::string> read_by(const TomlFields& f, const toml::table& t, cons
   return by;
 }
 
-TrialStatistic read_statistic(const TomlFields& f, const toml::node& node, const std::string& path) {
+TrialStatistic read_statistic(const TomlFields& f, const toml::node& node,
+                              const std::string& path) {
   const std::string name = f.as_string(node, path);
   if (name == "mean") return TrialStatistic::mean;
   if (name == "median") return TrialStatistic::median;
@@ -99,11 +101,13 @@ std::string read_name(const TomlFields& f, const toml::table& t, const std::stri
 
 void read_compare(const TomlFields& f, const toml::table& t, const std::string& path,
                   std::set<std::string>& names, AnalysisSpec& spec) {
-  f.reject_unknown_keys(t, path, {"name", "metric", "statistic", "by", "where", "factor", "a", "b"});
+  f.reject_unknown_keys(t, path,
+                        {"name", "metric", "statistic", "by", "where", "factor", "a", "b"});
   CompareAnalysis c;
   c.name = read_name(f, t, path, names);
   c.metric = f.as_string(f.required(t, path, "metric"), join_key(path, "metric"));
-  if (const toml::node* n = t.get("statistic")) c.statistic = read_statistic(f, *n, join_key(path, "statistic"));
+  if (const toml::node* n = t.get("statistic"))
+    c.statistic = read_statistic(f, *n, join_key(path, "statistic"));
   c.by = read_by(f, t, path);
   if (const toml::node* n = t.get("where")) c.where = read_filter(f, *n, join_key(path, "where"));
   const toml::node& a = f.required(t, path, "a");
@@ -116,8 +120,12 @@ void read_compare(const TomlFields& f, const toml::table& t, const std::string& 
     c.a.conditions.push_back({column, {c.a_label}, false});
     c.b.conditions.push_back({column, {c.b_label}, false});
   } else {
-    if (!a.is_table()) f.fail(a, join_key(path, "a"), "without 'factor', a and b are filters: {column = value, ...}");
-    if (!b.is_table()) f.fail(b, join_key(path, "b"), "without 'factor', a and b are filters: {column = value, ...}");
+    if (!a.is_table())
+      f.fail(a, join_key(path, "a"),
+             "without 'factor', a and b are filters: {column = value, ...}");
+    if (!b.is_table())
+      f.fail(b, join_key(path, "b"),
+             "without 'factor', a and b are filters: {column = value, ...}");
     c.a = read_filter(f, a, join_key(path, "a"));
     c.b = read_filter(f, b, join_key(path, "b"));
     c.a_label = c.a.describe();
@@ -148,7 +156,8 @@ std::string RowFilter::describe() const {
   return text.empty() ? std::string("all") : text;
 }
 
-AnalysisSpec parse_analysis_spec(const std::string& study_text, const std::filesystem::path& source) {
+AnalysisSpec parse_analysis_spec(const std::string& study_text,
+                                 const std::filesystem::path& source) {
   const TomlFields f(source);
   toml::table root;
   try {
@@ -161,12 +170,16 @@ AnalysisSpec parse_analysis_spec(const std::string& study_text, const std::files
   const toml::node* node = root.get("analysis");
   if (!node) return spec;
   const toml::table& t = f.as_table(*node, "analysis");
-  f.reject_unknown_keys(t, "analysis", {"resamples", "permutations", "level", "seed", "spread", "compare"});
-  if (const toml::node* n = t.get("resamples")) spec.resamples = count_in_range(f, *n, "analysis.resamples", kMinResamples);
-  if (const toml::node* n = t.get("permutations")) spec.permutations = count_in_range(f, *n, "analysis.permutations", kMinResamples);
+  f.reject_unknown_keys(t, "analysis",
+                        {"resamples", "permutations", "level", "seed", "spread", "compare"});
+  if (const toml::node* n = t.get("resamples"))
+    spec.resamples = count_in_range(f, *n, "analysis.resamples", kMinResamples);
+  if (const toml::node* n = t.get("permutations"))
+    spec.permutations = count_in_range(f, *n, "analysis.permutations", kMinResamples);
   if (const toml::node* n = t.get("level")) {
     spec.level = f.as_finite(*n, "analysis.level");
-    if (!(spec.level > 0.0 && spec.level < 1.0)) f.fail(*n, "analysis.level", "must be in (0, 1), e.g. 0.95");
+    if (!(spec.level > 0.0 && spec.level < 1.0))
+      f.fail(*n, "analysis.level", "must be in (0, 1), e.g. 0.95");
   }
   if (const toml::node* n = t.get("seed")) {
     const auto* i = n->as_integer();

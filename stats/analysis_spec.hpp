@@ -80,6 +80,7 @@ struct AnalysisSpec {
 /// InputError `SOURCE:LINE: field 'analysis.compare[0].metric': problem` for malformed TOML,
 /// unknown keys, wrong types, a missing name or metric, duplicate names, a statistic that is not
 /// one of the three, out-of-range resamples, permutations or level, and levels given both ways.
-AnalysisSpec parse_analysis_spec(const std::string& study_text, const std::filesystem::path& source);
+AnalysisSpec parse_analysis_spec(const std::string& study_text,
+                                 const std::filesystem::path& source);
 
 }  // namespace gwsweep

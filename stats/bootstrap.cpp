@@ -23,11 +23,11 @@ constexpr std::uint64_t kMeanIndexKey = 0;
 // Indices are drawn in chunks of this many (a multiple of 4, see mean_replicate).
 constexpr std::size_t kChunk = 1024;
 
-
 void check_resamples(const BootstrapOptions& options) {
   if (options.resamples == 0 || options.resamples > kMaxValues) {
-    throw std::invalid_argument("bootstrap: the number of resamples must be in [1, 2^32 - 1], not " +
-                                std::to_string(options.resamples));
+    throw std::invalid_argument(
+        "bootstrap: the number of resamples must be in [1, 2^32 - 1], not " +
+        std::to_string(options.resamples));
   }
 }
 
@@ -41,7 +41,8 @@ void check_options(const BootstrapOptions& options) {
 
 void check_sample(std::span<const double> values, BootstrapStatistic statistic) {
   if (values.empty()) throw std::invalid_argument("bootstrap: empty sample");
-  if (values.size() > kMaxValues) throw std::invalid_argument("bootstrap: more than 2^32 - 1 values");
+  if (values.size() > kMaxValues)
+    throw std::invalid_argument("bootstrap: more than 2^32 - 1 values");
   bool minus_inf = false, plus_inf = false;
   for (double v : values) {
     if (std::isnan(v)) throw std::invalid_argument("bootstrap: NaN in the sample");
@@ -124,8 +125,7 @@ class MedianResampler {
       const std::uint64_t middle = low + (high - low) / 2;
       const r123::Philox4x64::ctr_type counter = {{node, b, stream.group, stream.metric}};
       const double u = double(generator(counter, key)[0] >> 11) * 0x1p-53;
-      const std::uint64_t left =
-          binomial(count, double(middle - low) / double(high - low), u);
+      const std::uint64_t left = binomial(count, double(middle - low) / double(high - low), u);
       if (before + left > j) {
         high = middle;
         count = left;
@@ -230,7 +230,6 @@ bool median_acceleration(std::span<const double> sorted, double& a) {
   return acceleration_from(d, a);
 }
 
-
 // Percentile and BCa intervals from the replicates, the estimate and the acceleration.
 BootstrapInterval intervals(std::vector<double> replicates, double estimate, double a,
                             bool acceleration_ok, double level) {
@@ -273,22 +272,25 @@ std::vector<double> sorted_copy(std::span<const double> values) {
   return sorted;
 }
 
-std::vector<double> median_replicates(std::span<const double> sorted, const BootstrapOptions& options,
-                                      BootstrapStream stream) {
+std::vector<double> median_replicates(std::span<const double> sorted,
+                                      const BootstrapOptions& options, BootstrapStream stream) {
   const MedianResampler resampler(sorted);
-  return parallel_replicates(
-      options.resamples, options.threads,
-      [&](std::uint32_t b) { return resampler(options.seed, stream, b); });
+  return parallel_replicates(options.resamples, options.threads,
+                             [&](std::uint32_t b) { return resampler(options.seed, stream, b); });
 }
 
 }  // namespace
 
 std::string_view bca_status_name(BcaStatus status) {
   switch (status) {
-    case BcaStatus::ok: return "ok";
-    case BcaStatus::no_acceleration: return "no_acceleration";
-    case BcaStatus::percentile_fallback: return "percentile_fallback";
-    case BcaStatus::degenerate: return "degenerate";
+    case BcaStatus::ok:
+      return "ok";
+    case BcaStatus::no_acceleration:
+      return "no_acceleration";
+    case BcaStatus::percentile_fallback:
+      return "percentile_fallback";
+    case BcaStatus::degenerate:
+      return "degenerate";
   }
   return "unknown";
 }
@@ -319,9 +321,9 @@ std::vector<double> bootstrap_replicates(std::span<const double> values,
     const std::vector<double> sorted = sorted_copy(values);
     return median_replicates(sorted, options, stream);
   }
-  return parallel_replicates(
-      options.resamples, options.threads,
-      [&](std::uint32_t b) { return mean_replicate(values, options.seed, stream, b); });
+  return parallel_replicates(options.resamples, options.threads, [&](std::uint32_t b) {
+    return mean_replicate(values, options.seed, stream, b);
+  });
 }
 
 BootstrapInterval bootstrap_interval(std::span<const double> values, BootstrapStatistic statistic,
@@ -347,8 +349,8 @@ BootstrapInterval bootstrap_mean_difference(std::span<const double> a, std::span
   check_options(options);
   check_sample(a, BootstrapStatistic::mean);
   check_sample(b, BootstrapStatistic::mean);
-  const std::vector<double> reps = parallel_replicates(
-      options.resamples, options.threads, [&](std::uint32_t r) {
+  const std::vector<double> reps =
+      parallel_replicates(options.resamples, options.threads, [&](std::uint32_t r) {
         return mean_replicate(b, options.seed, stream_b, r) -
                mean_replicate(a, options.seed, stream_a, r);
       });

@@ -54,9 +54,15 @@ class IndexStream {
       i += std::size_t(per_word_);
     }
     switch (per_word_) {
-      case 3: i = fill_blocks<3>(out, i, count); break;
-      case 2: i = fill_blocks<2>(out, i, count); break;
-      default: i = fill_blocks<1>(out, i, count); break;
+      case 3:
+        i = fill_blocks<3>(out, i, count);
+        break;
+      case 2:
+        i = fill_blocks<2>(out, i, count);
+        break;
+      default:
+        i = fill_blocks<1>(out, i, count);
+        break;
     }
     while (count - i >= std::size_t(per_word_)) {
       draw_group(out + i);

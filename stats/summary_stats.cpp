@@ -39,8 +39,8 @@ class ColumnIndex {
   std::size_t find(const std::string& name, const std::string& option) const {
     const auto it = index_.find(name);
     if (it == index_.end()) {
-      throw SummaryRequestError(option + ": no column '" + name + "' in the file; columns: " +
-                                join(column_names(schema_, false)));
+      throw SummaryRequestError(option + ": no column '" + name +
+                                "' in the file; columns: " + join(column_names(schema_, false)));
     }
     return it->second;
   }
@@ -120,7 +120,8 @@ GroupRows group_rows(const std::vector<const ColumnCodes*>& columns, std::size_t
   return groups;
 }
 
-std::vector<double> gather(const std::vector<double>& column, const std::vector<std::size_t>& rows) {
+std::vector<double> gather(const std::vector<double>& column,
+                           const std::vector<std::size_t>& rows) {
   std::vector<double> out;
   out.reserve(rows.size());
   for (std::size_t r : rows) out.push_back(column[r]);
@@ -142,7 +143,8 @@ bool cell_matches(const ColumnValues& column, PhysicalType type, std::size_t row
       const bool v = std::get<std::vector<bool>>(column)[row];
       return (v && (text == "true" || text == "1")) || (!v && (text == "false" || text == "0"));
     }
-    case PhysicalType::byte_array: return std::get<std::vector<std::string>>(column)[row] == text;
+    case PhysicalType::byte_array:
+      return std::get<std::vector<std::string>>(column)[row] == text;
     default: {
       double number = 0.0;
       if (!parse_number(text, number)) return false;
@@ -172,8 +174,8 @@ std::uint32_t matching_code(const RowBatch& rows, const ColumnSpec& spec, std::s
     present.resize(20);
     present.push_back("...");
   }
-  throw SummaryRequestError("--compare: no row has " + spec.name + " = " + text + "; values: " +
-                            join(present));
+  throw SummaryRequestError("--compare: no row has " + spec.name + " = " + text +
+                            "; values: " + join(present));
 }
 
 // Label of a --by group for messages: "mu=0.5, marker_sigma=1".
@@ -208,7 +210,8 @@ CompareSpec parse_compare_spec(const std::string& text) {
   }
   CompareSpec spec{text.substr(0, eq), values.substr(0, comma), values.substr(comma + 1)};
   if (spec.a.empty() || spec.b.empty()) throw SummaryRequestError(usage);
-  if (spec.a == spec.b) throw SummaryRequestError("--compare: A and B are the same value '" + spec.a + "'");
+  if (spec.a == spec.b)
+    throw SummaryRequestError("--compare: A and B are the same value '" + spec.a + "'");
   return spec;
 }
 
@@ -257,8 +260,10 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
   // Metrics: numeric columns, named or the default q_* ones.
   summary.metrics = request.metrics.empty() ? default_metrics(schema) : request.metrics;
   if (summary.metrics.empty()) {
-    throw SummaryRequestError("the file has no q_* columns: name the metrics with --metrics; "
-                              "numeric columns: " + join(column_names(schema, true)));
+    throw SummaryRequestError(
+        "the file has no q_* columns: name the metrics with --metrics; "
+        "numeric columns: " +
+        join(column_names(schema, true)));
   }
   std::vector<std::vector<double>> metric_values;
   for (const std::string& name : summary.metrics) {
@@ -366,14 +371,15 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
       }
       for (const auto* side : {&rows_a, &rows_b}) {
         if (side->empty()) {
-          throw SummaryRequestError(
-              "--compare: no row has " + spec.name + " = " +
-              (side == &rows_a ? request.compare->a : request.compare->b) + " in the group " +
-              group_label(rows, schema, by_columns, members.front()));
+          throw SummaryRequestError("--compare: no row has " + spec.name + " = " +
+                                    (side == &rows_a ? request.compare->a : request.compare->b) +
+                                    " in the group " +
+                                    group_label(rows, schema, by_columns, members.front()));
         }
       }
       for (std::size_t k = 0; k < by_columns.size(); ++k)
-        append_cell(summary.comparison_keys.columns[k], rows.columns[by_columns[k]], members.front());
+        append_cell(summary.comparison_keys.columns[k], rows.columns[by_columns[k]],
+                    members.front());
       for (std::uint32_t m = 0; m < summary.metrics.size(); ++m) {
         ComparisonRow row;
         row.group = cg;
@@ -384,9 +390,9 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
         row.b = describe_values(b);
         if (row.a.mean && row.b.mean) {
           row.difference = *row.b.mean - *row.a.mean;
-          row.difference_ci = bootstrap_mean_difference(finite_values(a), finite_values(b),
-                                                        request.bootstrap, {cg, 4 * m + 2},
-                                                        {cg, 4 * m + 3});
+          row.difference_ci =
+              bootstrap_mean_difference(finite_values(a), finite_values(b), request.bootstrap,
+                                        {cg, 4 * m + 2}, {cg, 4 * m + 3});
         }
         summary.comparisons.push_back(std::move(row));
       }

@@ -51,10 +51,10 @@ struct SummaryRequest {
 
 /// The statistics of one column's values in one group.
 struct MetricDescription {
-  std::size_t count = 0;   ///< all values
-  std::size_t finite = 0;  ///< finite values (resisted, for Q_w)
-  std::optional<double> mean;  ///< over finite values; nullopt when finite == 0
-  std::optional<double> sd;    ///< sample sd (n - 1) over finite values; nullopt when finite < 2
+  std::size_t count = 0;         ///< all values
+  std::size_t finite = 0;        ///< finite values (resisted, for Q_w)
+  std::optional<double> mean;    ///< over finite values; nullopt when finite == 0
+  std::optional<double> sd;      ///< sample sd (n - 1) over finite values; nullopt when finite < 2
   std::optional<double> median;  ///< over all values (may be +inf); nullopt when count == 0
 };
 
@@ -78,7 +78,7 @@ struct MetricSummary {
 };
 
 struct GroupSummary {
-  std::size_t count = 0;  ///< rows in the group
+  std::size_t count = 0;                         ///< rows in the group
   std::optional<double> force_closure_fraction;  ///< when the table has a force_closure column
   std::vector<MetricSummary> metrics;            ///< in request order
 };
@@ -88,7 +88,7 @@ struct ComparisonRow {
   std::string metric;
   MetricDescription a;  ///< the metric where COLUMN == A (within the group)
   MetricDescription b;
-  std::optional<double> difference;             ///< mean(b) - mean(a); needs finite values in both
+  std::optional<double> difference;  ///< mean(b) - mean(a); needs finite values in both
   std::optional<BootstrapInterval> difference_ci;
 };
 
@@ -104,7 +104,7 @@ struct Summary {
 
   std::optional<CompareSpec> compare;
   TableSchema comparison_key_columns;  ///< the --by columns
-  RowBatch comparison_keys;              ///< one row per --by group
+  RowBatch comparison_keys;            ///< one row per --by group
   std::vector<ComparisonRow> comparisons;
   BootstrapOptions bootstrap;
 };

@@ -52,11 +52,14 @@ void append_interval(std::vector<SummaryCell>& row, const std::optional<Bootstra
 
 void add_interval_columns(TableSchema& columns, const std::string& name, const std::string& what) {
   columns.push_back(double_column(name, "", what));
-  columns.push_back(double_column(name + "_pct_lo", "", "percentile interval, lower end, of the " + what));
-  columns.push_back(double_column(name + "_pct_hi", "", "percentile interval, upper end, of the " + what));
+  columns.push_back(
+      double_column(name + "_pct_lo", "", "percentile interval, lower end, of the " + what));
+  columns.push_back(
+      double_column(name + "_pct_hi", "", "percentile interval, upper end, of the " + what));
   columns.push_back(double_column(name + "_bca_lo", "", "BCa interval, lower end, of the " + what));
   columns.push_back(double_column(name + "_bca_hi", "", "BCa interval, upper end, of the " + what));
-  columns.push_back(string_column(name + "_bca_status", "how the BCa interval was obtained (ok, "
+  columns.push_back(string_column(name + "_bca_status",
+                                  "how the BCa interval was obtained (ok, "
                                   "no_acceleration, percentile_fallback, degenerate)"));
 }
 
@@ -82,7 +85,8 @@ std::string short_interval(const std::optional<BootstrapInterval>& ci, bool bca)
 
 // Aligned columns: text columns (left[c]) to the left, numbers to the right.
 std::string aligned(const std::vector<std::string>& header,
-                    const std::vector<std::vector<std::string>>& rows, const std::vector<bool>& left) {
+                    const std::vector<std::vector<std::string>>& rows,
+                    const std::vector<bool>& left) {
   std::vector<std::size_t> width(header.size());
   for (std::size_t c = 0; c < header.size(); ++c) width[c] = header[c].size();
   for (const auto& row : rows)
@@ -175,22 +179,28 @@ SummaryOutputTable summary_output_table(const Summary& summary) {
   table.columns = summary.key_columns;
   table.columns.push_back(int64_column("n", "", "rows in the group"));
   if (summary.has_force_closure) {
-    table.columns.push_back(double_column("force_closure_fraction", "", "fraction of the group's rows in force closure"));
+    table.columns.push_back(double_column("force_closure_fraction", "",
+                                          "fraction of the group's rows in force closure"));
   }
   table.columns.push_back(string_column("metric", "the summarised column"));
-  table.columns.push_back(int64_column("n_finite", "", "finite values (for Q_w: resisted samples)"));
-  table.columns.push_back(double_column("finite_fraction", "", "n_finite / n (for Q_w: the resisted fraction)"));
-  table.columns.push_back(bool_column("has_mean", "whether mean columns hold a value (n_finite >= 1)"));
+  table.columns.push_back(
+      int64_column("n_finite", "", "finite values (for Q_w: resisted samples)"));
+  table.columns.push_back(
+      double_column("finite_fraction", "", "n_finite / n (for Q_w: the resisted fraction)"));
+  table.columns.push_back(
+      bool_column("has_mean", "whether mean columns hold a value (n_finite >= 1)"));
   add_interval_columns(table.columns, "mean", "mean over finite values");
   table.columns.push_back(bool_column("has_sd", "whether sd holds a value (n_finite >= 2)"));
-  table.columns.push_back(double_column("sd", "", "sample standard deviation (n - 1) over finite values"));
+  table.columns.push_back(
+      double_column("sd", "", "sample standard deviation (n - 1) over finite values"));
   add_interval_columns(table.columns, "median", "median over all values (may be inf)");
 
   for (std::size_t g = 0; g < summary.groups.size(); ++g) {
     const GroupSummary& group = summary.groups[g];
     for (const MetricSummary& metric : group.metrics) {
       std::vector<SummaryCell> row;
-      for (std::size_t k = 0; k < summary.key_columns.size(); ++k) row.push_back(key_cell(summary.keys, k, g));
+      for (std::size_t k = 0; k < summary.key_columns.size(); ++k)
+        row.push_back(key_cell(summary.keys, k, g));
       row.emplace_back(static_cast<std::int64_t>(group.count));
       if (summary.has_force_closure) row.push_back(optional_cell(group.force_closure_fraction));
       row.emplace_back(metric.metric);
@@ -219,7 +229,8 @@ SummaryOutputTable comparison_output_table(const Summary& summary) {
   table.columns.push_back(int64_column("n_finite_a", "", "finite values among them"));
   table.columns.push_back(int64_column("n_b", "", "rows with the compare column = B"));
   table.columns.push_back(int64_column("n_finite_b", "", "finite values among them"));
-  table.columns.push_back(bool_column("has_difference", "whether the mean columns hold values (n_finite_a, n_finite_b >= 1)"));
+  table.columns.push_back(bool_column(
+      "has_difference", "whether the mean columns hold values (n_finite_a, n_finite_b >= 1)"));
   table.columns.push_back(double_column("mean_a", "", "mean over finite values, A"));
   table.columns.push_back(double_column("mean_b", "", "mean over finite values, B"));
   add_interval_columns(table.columns, "difference", "difference of means, B - A");
@@ -259,8 +270,9 @@ std::vector<KeyValue> summary_provenance(const Summary& summary, const std::stri
        "counted in n - n_finite, never averaged"},
   };
   if (summary.compare) {
-    records.push_back({"gwsweep.summarize.compare",
-                       summary.compare->column + "=" + summary.compare->a + "," + summary.compare->b});
+    records.push_back(
+        {"gwsweep.summarize.compare",
+         summary.compare->column + "=" + summary.compare->a + "," + summary.compare->b});
   }
   return records;
 }
@@ -282,8 +294,8 @@ std::string format_summary_text(const Summary& summary, const std::string& sourc
   header.push_back("n");
   if (summary.has_force_closure) header.push_back("fc");
   header.insert(header.end(), {"metric", "n_fin", "resisted", "mean", "mean " + level + " pct",
-                               "mean " + level + " BCa", "sd", "median",
-                               "median " + level + " pct", "median " + level + " BCa"});
+                               "mean " + level + " BCa", "sd", "median", "median " + level + " pct",
+                               "median " + level + " BCa"});
   std::vector<std::vector<std::string>> rows;
   for (std::size_t g = 0; g < summary.groups.size(); ++g) {
     const GroupSummary& group = summary.groups[g];
@@ -323,7 +335,8 @@ std::string format_summary_text(const Summary& summary, const std::string& sourc
     std::vector<std::vector<std::string>> crows;
     for (const ComparisonRow& r : summary.comparisons) {
       std::vector<std::string> row;
-      for (std::size_t k = 0; k < ckeys; ++k) row.push_back(format_cell(summary.comparison_keys, k, r.group));
+      for (std::size_t k = 0; k < ckeys; ++k)
+        row.push_back(format_cell(summary.comparison_keys, k, r.group));
       row.push_back(r.metric);
       row.push_back(std::to_string(r.a.finite));
       row.push_back(std::to_string(r.b.finite));

@@ -45,8 +45,9 @@ class ColumnTexts {
     } else if (const auto* i64 = std::get_if<std::vector<std::int64_t>>(&values)) {
       for (std::int64_t v : *i64) texts.push_back(std::to_string(v));
     } else {
-      fail(analysis, "column '" + column + "' is not a string or integer column (filters and groups "
-                     "compare text)");
+      fail(analysis, "column '" + column +
+                         "' is not a string or integer column (filters and groups "
+                         "compare text)");
     }
     return cache_.emplace(column, std::move(texts)).first->second;
   }
@@ -132,9 +133,11 @@ Groups group_rows(const std::vector<std::size_t>& rows,
 }
 
 // The level's trials: the metric values of its rows, gathered by trial (first appearance order).
-std::vector<TrialValues> level_trials(const std::vector<std::size_t>& rows, const BoundFilter& level,
+std::vector<TrialValues> level_trials(const std::vector<std::size_t>& rows,
+                                      const BoundFilter& level,
                                       const std::vector<std::string>& trial,
-                                      const std::vector<double>& metric, std::size_t& observations) {
+                                      const std::vector<double>& metric,
+                                      std::size_t& observations) {
   std::vector<TrialValues> trials;
   std::unordered_map<std::string, std::size_t> index;
   for (std::size_t row : rows) {
@@ -219,11 +222,15 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
 
   const int trial_column = find_column(schema, "trial");
   if (trial_column < 0)
-    fail(first, "the results have no 'trial' column: analyses need a study of trials ([grasp] trials)");
-  const auto* trial = std::get_if<std::vector<std::string>>(&rows.columns[static_cast<std::size_t>(trial_column)]);
+    fail(first,
+         "the results have no 'trial' column: analyses need a study of trials ([grasp] trials)");
+  const auto* trial =
+      std::get_if<std::vector<std::string>>(&rows.columns[static_cast<std::size_t>(trial_column)]);
   const int grid_column = find_column(schema, "grid_point");
-  if (!trial || grid_column < 0) fail(first, "the results have no string 'trial' and 'grid_point' columns");
-  const auto* grid = std::get_if<std::vector<std::int32_t>>(&rows.columns[static_cast<std::size_t>(grid_column)]);
+  if (!trial || grid_column < 0)
+    fail(first, "the results have no string 'trial' and 'grid_point' columns");
+  const auto* grid =
+      std::get_if<std::vector<std::int32_t>>(&rows.columns[static_cast<std::size_t>(grid_column)]);
   if (!grid) fail(first, "column 'grid_point' is not an int32 column");
 
   // The grid points in file order, with their swept values (read off their first row).
@@ -242,7 +249,8 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
     if (inserted) {
       AnalysisGridPoint g;
       g.grid_point = (*grid)[r];
-      for (int c : grid_value_columns) g.values.push_back(rows.values<double>(static_cast<std::size_t>(c))[r]);
+      for (int c : grid_value_columns)
+        g.values.push_back(rows.values<double>(static_cast<std::size_t>(c))[r]);
       report.grid_points.push_back(std::move(g));
       grid_rows.emplace_back();
     }
@@ -259,14 +267,16 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
   // Spreads: every matching row is one observation of its trial's fingers.
   if (!spec.spreads.empty()) {
     report.fingers = contact_fingers(schema);
-    if (report.fingers.empty()) fail(spec.spreads.front().name, "the results have no contact columns (F_x .. F_nz)");
+    if (report.fingers.empty())
+      fail(spec.spreads.front().name, "the results have no contact columns (F_x .. F_nz)");
   }
   std::vector<std::array<const std::vector<double>*, 3>> finger_columns;
   for (const std::string& finger : report.fingers) {
     std::array<const std::vector<double>*, 3> xyz{};
     for (int k = 0; k < 3; ++k) {
       const char* suffix[] = {"_x", "_y", "_z"};
-      xyz[static_cast<std::size_t>(k)] = &rows.values<double>(static_cast<std::size_t>(find_column(schema, finger + suffix[k])));
+      xyz[static_cast<std::size_t>(k)] =
+          &rows.values<double>(static_cast<std::size_t>(find_column(schema, finger + suffix[k])));
     }
     finger_columns.push_back(xyz);
   }
@@ -276,7 +286,8 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
     const auto by = by_texts(a.name, a.by);
     for (std::size_t g = 0; g < report.grid_points.size(); ++g) {
       std::vector<std::size_t> kept;
-      for (std::size_t r : grid_rows[g]) if (where.matches(r)) kept.push_back(r);
+      for (std::size_t r : grid_rows[g])
+        if (where.matches(r)) kept.push_back(r);
       const Groups groups = group_rows(kept, by);
       for (std::size_t k = 0; k < groups.keys.size(); ++k) {
         AnalysisRow row;
@@ -288,7 +299,8 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
         for (std::size_t r : groups.rows[k]) {
           seen[(*trial)[r]] = true;
           std::vector<ContactPoint>& per_finger = contacts.emplace_back();
-          for (const auto& xyz : finger_columns) per_finger.push_back({(*xyz[0])[r], (*xyz[1])[r], (*xyz[2])[r]});
+          for (const auto& xyz : finger_columns)
+            per_finger.push_back({(*xyz[0])[r], (*xyz[1])[r], (*xyz[2])[r]});
         }
         row.trials = seen.size();
         row.observations = groups.rows[k].size();
@@ -315,7 +327,8 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
     options.statistic = a.statistic;
     for (std::size_t g = 0; g < report.grid_points.size(); ++g) {
       std::vector<std::size_t> kept;
-      for (std::size_t r : grid_rows[g]) if (where.matches(r)) kept.push_back(r);
+      for (std::size_t r : grid_rows[g])
+        if (where.matches(r)) kept.push_back(r);
       const Groups groups = group_rows(kept, by);
       for (std::size_t k = 0; k < groups.keys.size(); ++k) {
         AnalysisRow row;
@@ -323,8 +336,10 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
         row.is_compare = true;
         row.grid_index = g;
         row.group = groups.keys[k];
-        const std::vector<TrialValues> ta = level_trials(groups.rows[k], level_a, *trial, metric, row.observations);
-        const std::vector<TrialValues> tb = level_trials(groups.rows[k], level_b, *trial, metric, row.observations);
+        const std::vector<TrialValues> ta =
+            level_trials(groups.rows[k], level_a, *trial, metric, row.observations);
+        const std::vector<TrialValues> tb =
+            level_trials(groups.rows[k], level_b, *trial, metric, row.observations);
         row.trials = ta.size() + tb.size();
         if (ta.empty() || tb.empty()) {
           row.compare.trials_a = ta.size();
@@ -352,9 +367,9 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
   std::ostringstream out;
   const AnalysisSpec& spec = report.spec;
   out << source << ": " << report.names.size() << " analyses at " << report.grid_points.size()
-      << " grid points; trial bootstrap " << spec.resamples << " resamples, "
-      << spec.permutations << " permutations, seed " << spec.seed << ", "
-      << number(100.0 * spec.level, 4) << "% intervals\n";
+      << " grid points; trial bootstrap " << spec.resamples << " resamples, " << spec.permutations
+      << " permutations, seed " << spec.seed << ", " << number(100.0 * spec.level, 4)
+      << "% intervals\n";
   for (std::size_t a = 0; a < report.names.size(); ++a) {
     const bool is_compare = a >= spec.spreads.size();
     if (verdicts_only && !is_compare) continue;
@@ -366,13 +381,16 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
       out << "\n== " << report.names[a] << ": " << trial_statistic_name(c.statistic) << " of "
           << c.metric << ", B - A with A = " << c.a_label << ", B = " << c.b_label
           << (c.where.conditions.empty() ? "" : ", where " + c.where.describe()) << "\n";
-      for (const char* h : {"trials_a", "trials_b", "A", "B", "B-A", "CI", "p", "verdict"}) header.push_back(h);
+      for (const char* h : {"trials_a", "trials_b", "A", "B", "B-A", "CI", "p", "verdict"})
+        header.push_back(h);
     } else {
       const SpreadAnalysis& s = spec.spreads[a];
-      out << "\n== " << report.names[a] << ": contact spread (mm; RMS 3-D distance to each finger's "
+      out << "\n== " << report.names[a]
+          << ": contact spread (mm; RMS 3-D distance to each finger's "
           << "mean contact, mean over fingers; per axis: sd)"
           << (s.where.conditions.empty() ? "" : ", where " + s.where.describe()) << "\n";
-      for (const char* h : {"trials", "rows", "rms_3d", "sd_x", "sd_y", "sd_z"}) header.push_back(h);
+      for (const char* h : {"trials", "rows", "rms_3d", "sd_x", "sd_y", "sd_z"})
+        header.push_back(h);
     }
     table.push_back(header);
     for (const AnalysisRow& row : report.rows) {
@@ -387,7 +405,8 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
         line.push_back(c.estimate_a ? number(*c.estimate_a, 4) : "-");
         line.push_back(c.estimate_b ? number(*c.estimate_b, 4) : "-");
         line.push_back(c.difference ? number(*c.difference, 4) : "-");
-        line.push_back(c.defined ? "[" + number(c.ci_low, 4) + ", " + number(c.ci_high, 4) + "]" : "-");
+        line.push_back(c.defined ? "[" + number(c.ci_low, 4) + ", " + number(c.ci_high, 4) + "]"
+                                 : "-");
         line.push_back(c.defined ? number(c.p_value, 3) : "-");
         line.push_back(c.defined ? c.verdict() : "undefined");
       } else {
@@ -396,12 +415,14 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
         line.push_back(number(row.spread.rms_3d, 4));
         for (double v : row.spread.rms_axis) line.push_back(number(v, 4));
       }
-      if (verdicts_only && is_compare) line.erase(line.begin() + static_cast<long>(header.size()) - 8, line.end() - 1);
+      if (verdicts_only && is_compare)
+        line.erase(line.begin() + static_cast<long>(header.size()) - 8, line.end() - 1);
       table.push_back(std::move(line));
     }
     const bool matrix = is_compare && report.grid_columns.size() == 2;
     if (verdicts_only && is_compare) {
-      table.front().erase(table.front().begin() + static_cast<long>(header.size()) - 8, table.front().end() - 1);
+      table.front().erase(table.front().begin() + static_cast<long>(header.size()) - 8,
+                          table.front().end() - 1);
     }
     if (!(verdicts_only && matrix)) out << aligned(table);
 
@@ -409,8 +430,10 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
     if (!matrix) continue;
     std::vector<double> axis0, axis1;
     for (const AnalysisGridPoint& g : report.grid_points) {
-      if (std::find(axis0.begin(), axis0.end(), g.values[0]) == axis0.end()) axis0.push_back(g.values[0]);
-      if (std::find(axis1.begin(), axis1.end(), g.values[1]) == axis1.end()) axis1.push_back(g.values[1]);
+      if (std::find(axis0.begin(), axis0.end(), g.values[0]) == axis0.end())
+        axis0.push_back(g.values[0]);
+      if (std::find(axis1.begin(), axis1.end(), g.values[1]) == axis1.end())
+        axis1.push_back(g.values[1]);
     }
     std::map<std::vector<std::string>, std::map<std::pair<double, double>, char>> marks;
     std::vector<std::vector<std::string>> group_order;
@@ -424,7 +447,8 @@ std::string format_analysis_text(const AnalysisReport& report, const std::string
         << ", columns " << report.grid_columns[1] << "\n";
     for (const auto& group : group_order) {
       std::vector<std::vector<std::string>> matrix;
-      std::vector<std::string> head = {group_text(spec.compares[a - spec.spreads.size()].by, group)};
+      std::vector<std::string> head = {
+          group_text(spec.compares[a - spec.spreads.size()].by, group)};
       for (double v : axis1) head.push_back(number(v, 4));
       matrix.push_back(head);
       for (double v0 : axis0) {
@@ -449,9 +473,10 @@ std::string format_analysis_csv(const AnalysisReport& report, const std::string&
       << number(spec.level, 17) << "; resampling unit: the trial\n";
   std::vector<std::string> header = {"analysis", "kind", "grid_point"};
   header.insert(header.end(), report.grid_columns.begin(), report.grid_columns.end());
-  for (const char* h : {"group", "metric", "statistic", "level_a", "level_b", "trials_a", "trials_b",
-                        "estimate_a", "estimate_b", "difference", "ci_low", "ci_high", "p_value",
-                        "p_exact", "verdict", "trials", "rows", "rms_3d", "sd_x", "sd_y", "sd_z"})
+  for (const char* h :
+       {"group",      "metric",     "statistic",  "level_a", "level_b", "trials_a", "trials_b",
+        "estimate_a", "estimate_b", "difference", "ci_low",  "ci_high", "p_value",  "p_exact",
+        "verdict",    "trials",     "rows",       "rms_3d",  "sd_x",    "sd_y",     "sd_z"})
     header.push_back(h);
   for (std::size_t i = 0; i < header.size(); ++i) out << (i ? "," : "") << header[i];
   out << "\n";
@@ -463,13 +488,14 @@ std::string format_analysis_csv(const AnalysisReport& report, const std::string&
     if (row.is_compare) {
       const CompareAnalysis& c = spec.compares[row.analysis - spec.spreads.size()];
       const CompareResult& r = row.compare;
-      for (const std::string& s : {c.metric, std::string(trial_statistic_name(c.statistic)), c.a_label, c.b_label,
-                                   std::to_string(r.trials_a), std::to_string(r.trials_b),
-                                   optional_number(r.estimate_a, 17), optional_number(r.estimate_b, 17),
-                                   optional_number(r.difference, 17),
-                                   r.defined ? number(r.ci_low, 17) : "", r.defined ? number(r.ci_high, 17) : "",
-                                   r.defined ? number(r.p_value, 17) : "", std::string(r.defined ? (r.permutation_exact ? "1" : "0") : ""),
-                                   r.defined ? r.verdict() : "undefined"})
+      for (const std::string& s :
+           {c.metric, std::string(trial_statistic_name(c.statistic)), c.a_label, c.b_label,
+            std::to_string(r.trials_a), std::to_string(r.trials_b),
+            optional_number(r.estimate_a, 17), optional_number(r.estimate_b, 17),
+            optional_number(r.difference, 17), r.defined ? number(r.ci_low, 17) : "",
+            r.defined ? number(r.ci_high, 17) : "", r.defined ? number(r.p_value, 17) : "",
+            std::string(r.defined ? (r.permutation_exact ? "1" : "0") : ""),
+            r.defined ? r.verdict() : "undefined"})
         f.push_back(s);
       for (int k = 0; k < 6; ++k) f.push_back("");
     } else {

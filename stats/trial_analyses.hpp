@@ -23,13 +23,13 @@ namespace gwsweep {
 
 /// One analysis at one grid point within one group.
 struct AnalysisRow {
-  std::size_t analysis = 0;     ///< index into AnalysisReport::names
-  bool is_compare = false;      ///< a compare, else a spread
-  std::size_t grid_index = 0;   ///< index into AnalysisReport::grid_points
+  std::size_t analysis = 0;        ///< index into AnalysisReport::names
+  bool is_compare = false;         ///< a compare, else a spread
+  std::size_t grid_index = 0;      ///< index into AnalysisReport::grid_points
   std::vector<std::string> group;  ///< the `by` columns' values
   // spread
-  std::size_t trials = 0;       ///< distinct trials (spread: of the group; compare: a + b)
-  std::size_t observations = 0; ///< rows (replicates) that entered
+  std::size_t trials = 0;        ///< distinct trials (spread: of the group; compare: a + b)
+  std::size_t observations = 0;  ///< rows (replicates) that entered
   SpreadResult spread;
   // compare
   CompareResult compare;
@@ -42,11 +42,11 @@ struct AnalysisGridPoint {
 
 struct AnalysisReport {
   AnalysisSpec spec;
-  std::vector<std::string> names;             ///< spreads first, then compares (spec order)
-  std::vector<std::string> grid_columns;      ///< "grid_mu", "grid_marker_sigma", ...
+  std::vector<std::string> names;         ///< spreads first, then compares (spec order)
+  std::vector<std::string> grid_columns;  ///< "grid_mu", "grid_marker_sigma", ...
   std::vector<AnalysisGridPoint> grid_points;
-  std::vector<std::string> fingers;           ///< those the spreads measured
-  std::vector<AnalysisRow> rows;              ///< by analysis, then grid point, then group
+  std::vector<std::string> fingers;  ///< those the spreads measured
+  std::vector<AnalysisRow> rows;     ///< by analysis, then grid point, then group
 };
 
 /// Runs `spec` on a results table of a study of trials. Throws std::invalid_argument, one line

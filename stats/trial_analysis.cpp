@@ -62,8 +62,6 @@ class BoundedDraws {
   int position_ = 4;
 };
 
-
-
 // A set of trials reduced to what a statistic needs, for any weighting of its trials (a
 // multiplicity per trial: bootstrap counts, or 0/1 for a permutation's level).
 // mean / mean_resistance: per trial the sum (of finite values / of 1/value) and the count (of
@@ -113,8 +111,10 @@ class TrialSet {
 
  private:
   void add(const TrialValues& trial) {
-    if (trial.replicates.empty()) throw std::invalid_argument("trial analysis: a trial has no replicates");
-    if (count_.size() >= kMaxCount) throw std::invalid_argument("trial analysis: more than 2^32 - 1 trials");
+    if (trial.replicates.empty())
+      throw std::invalid_argument("trial analysis: a trial has no replicates");
+    if (count_.size() >= kMaxCount)
+      throw std::invalid_argument("trial analysis: more than 2^32 - 1 trials");
     const auto index = static_cast<std::uint32_t>(count_.size());
     double sum = 0.0;
     std::uint64_t count = 0;
@@ -253,7 +253,8 @@ struct PermutationCounts {
 
 // One assignment: in_a[t] = 1 for the pooled trials labelled A. Adds it to the counts.
 void count_assignment(const TrialSet& pooled, const std::vector<std::uint32_t>& in_a,
-                      std::vector<std::uint32_t>& in_b, double threshold, PermutationCounts& counts) {
+                      std::vector<std::uint32_t>& in_b, double threshold,
+                      PermutationCounts& counts) {
   for (std::size_t t = 0; t < in_a.size(); ++t) in_b[t] = 1 - in_a[t];
   const std::optional<double> d = difference_of(pooled(in_a.data()), pooled(in_b.data()));
   ++counts.evaluated;
@@ -359,9 +360,12 @@ PermutationCounts random_permutations(const TrialSet& pooled, std::size_t trials
 
 std::string_view trial_statistic_name(TrialStatistic statistic) {
   switch (statistic) {
-    case TrialStatistic::mean: return "mean";
-    case TrialStatistic::median: return "median";
-    case TrialStatistic::mean_resistance: return "mean_resistance";
+    case TrialStatistic::mean:
+      return "mean";
+    case TrialStatistic::median:
+      return "median";
+    case TrialStatistic::mean_resistance:
+      return "mean_resistance";
   }
   return "unknown";
 }
@@ -405,7 +409,7 @@ CompareResult compare_levels(std::span<const TrialValues> a, std::span<const Tri
   }
   result.difference = difference_of(result.estimate_a, result.estimate_b);
   if (!result.difference) {
-    result.reason = !result.estimate_a ? "level A has no defined statistic (no finite value)"
+    result.reason = !result.estimate_a   ? "level A has no defined statistic (no finite value)"
                     : !result.estimate_b ? "level B has no defined statistic (no finite value)"
                                          : "both levels' statistics are +inf";
     return result;

@@ -81,10 +81,10 @@ struct TrialValues {
 
 struct CompareOptions {
   TrialStatistic statistic = TrialStatistic::mean;
-  double level = 0.95;              ///< two-sided confidence level, in (0, 1)
-  std::size_t resamples = 10000;    ///< bootstrap resamples, in [1, 2^32 - 1]
-  std::size_t permutations = 10000; ///< Monte Carlo permutations, in [1, 2^32 - 1]; also the
-                                    ///< largest number of assignments that is enumerated exactly
+  double level = 0.95;               ///< two-sided confidence level, in (0, 1)
+  std::size_t resamples = 10000;     ///< bootstrap resamples, in [1, 2^32 - 1]
+  std::size_t permutations = 10000;  ///< Monte Carlo permutations, in [1, 2^32 - 1]; also the
+                                     ///< largest number of assignments that is enumerated exactly
   std::uint64_t seed = 0;
   int threads = 0;  ///< OpenMP threads; 0 = OpenMP's default. Does not change any number.
 };
@@ -106,10 +106,10 @@ struct CompareResult {
   double p_value = 1.0;  ///< two-sided permutation p-value (when defined)
   std::string reason;    ///< why the result is not defined; empty when defined
 
-  std::size_t resamples = 0;            ///< bootstrap resamples drawn
-  std::size_t resamples_undefined = 0;  ///< of which dropped (undefined difference)
-  bool permutation_exact = false;       ///< all assignments enumerated
-  std::size_t permutations = 0;         ///< assignments evaluated (all of them when exact)
+  std::size_t resamples = 0;               ///< bootstrap resamples drawn
+  std::size_t resamples_undefined = 0;     ///< of which dropped (undefined difference)
+  bool permutation_exact = false;          ///< all assignments enumerated
+  std::size_t permutations = 0;            ///< assignments evaluated (all of them when exact)
   std::size_t permutations_undefined = 0;  ///< of which left out (undefined difference)
   std::uint64_t seed = 0;
 
@@ -148,10 +148,9 @@ SpreadResult contact_spread(const std::vector<std::vector<ContactPoint>>& contac
 /// The same for any 3-vector type with p[0..2] (Eigen::Vector3d, i.e. kernels' Vec3): stats does
 /// not link Eigen, so the points are copied into ContactPoint. A type with size() must have size 3.
 template <typename Point>
-  requires(!std::same_as<Point, ContactPoint> && requires(const Point& p) {
-    { p[0] } -> std::convertible_to<double>;
-  })
-SpreadResult contact_spread(const std::vector<std::vector<Point>>& contacts) {
+requires(!std::same_as<Point, ContactPoint> && requires(const Point& p) {
+  { p[0] } -> std::convertible_to<double>;
+}) SpreadResult contact_spread(const std::vector<std::vector<Point>>& contacts) {
   std::vector<std::vector<ContactPoint>> copy(contacts.size());
   for (std::size_t t = 0; t < contacts.size(); ++t) {
     copy[t].reserve(contacts[t].size());

@@ -9,22 +9,32 @@ namespace gwsweep {
 
 std::size_t column_values_index(PhysicalType type) {
   switch (type) {
-    case PhysicalType::boolean: return 0;
-    case PhysicalType::int32: return 1;
-    case PhysicalType::int64: return 2;
-    case PhysicalType::float64: return 3;
-    case PhysicalType::byte_array: return 4;
+    case PhysicalType::boolean:
+      return 0;
+    case PhysicalType::int32:
+      return 1;
+    case PhysicalType::int64:
+      return 2;
+    case PhysicalType::float64:
+      return 3;
+    case PhysicalType::byte_array:
+      return 4;
   }
   throw std::invalid_argument("unknown physical type");
 }
 
 ColumnValues empty_column_values(PhysicalType type) {
   switch (type) {
-    case PhysicalType::boolean: return std::vector<bool>{};
-    case PhysicalType::int32: return std::vector<std::int32_t>{};
-    case PhysicalType::int64: return std::vector<std::int64_t>{};
-    case PhysicalType::float64: return std::vector<double>{};
-    case PhysicalType::byte_array: return std::vector<std::string>{};
+    case PhysicalType::boolean:
+      return std::vector<bool>{};
+    case PhysicalType::int32:
+      return std::vector<std::int32_t>{};
+    case PhysicalType::int64:
+      return std::vector<std::int64_t>{};
+    case PhysicalType::float64:
+      return std::vector<double>{};
+    case PhysicalType::byte_array:
+      return std::vector<std::string>{};
   }
   throw std::invalid_argument("unknown physical type");
 }
@@ -82,8 +92,7 @@ void validate_batch(const TableSchema& schema, const RowBatch& batch, std::uint6
     if (const auto* doubles = std::get_if<std::vector<double>>(&values)) {
       for (std::size_t r = 0; r < rows; ++r) {
         if (std::isnan((*doubles)[r])) {
-          throw std::invalid_argument(where(column, first_row + r) +
-                                      ": NaN is not allowed");
+          throw std::invalid_argument(where(column, first_row + r) + ": NaN is not allowed");
         }
       }
     }
@@ -97,8 +106,8 @@ void validate_batch(const TableSchema& schema, const RowBatch& batch, std::uint6
         if (column.logical == LogicalType::string) {
           const std::size_t bad = find_invalid_utf8(s);
           if (bad != s.size()) {
-            throw std::invalid_argument(where(column, first_row + r) +
-                                        ": invalid UTF-8 at byte " + std::to_string(bad));
+            throw std::invalid_argument(where(column, first_row + r) + ": invalid UTF-8 at byte " +
+                                        std::to_string(bad));
           }
         }
       }

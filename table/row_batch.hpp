@@ -14,9 +14,9 @@ namespace gwsweep {
 /// One column's values. The alternative must match the column's PhysicalType:
 /// boolean -> vector<bool>, int32 -> vector<int32_t>, int64 -> vector<int64_t>,
 /// float64 -> vector<double>, byte_array -> vector<string>.
-using ColumnValues = std::variant<std::vector<bool>, std::vector<std::int32_t>,
-                                  std::vector<std::int64_t>, std::vector<double>,
-                                  std::vector<std::string>>;
+using ColumnValues =
+    std::variant<std::vector<bool>, std::vector<std::int32_t>, std::vector<std::int64_t>,
+                 std::vector<double>, std::vector<std::string>>;
 
 /// The ColumnValues alternative (its index) that holds values of `type`.
 std::size_t column_values_index(PhysicalType type);

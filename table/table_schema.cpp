@@ -51,11 +51,16 @@ void validate_schema(const TableSchema& schema) {
 
 std::string_view physical_type_name(PhysicalType type) {
   switch (type) {
-    case PhysicalType::boolean: return "BOOLEAN";
-    case PhysicalType::int32: return "INT32";
-    case PhysicalType::int64: return "INT64";
-    case PhysicalType::float64: return "DOUBLE";
-    case PhysicalType::byte_array: return "BYTE_ARRAY";
+    case PhysicalType::boolean:
+      return "BOOLEAN";
+    case PhysicalType::int32:
+      return "INT32";
+    case PhysicalType::int64:
+      return "INT64";
+    case PhysicalType::float64:
+      return "DOUBLE";
+    case PhysicalType::byte_array:
+      return "BYTE_ARRAY";
   }
   return "UNKNOWN";
 }

@@ -30,8 +30,10 @@
 namespace {
 
 int usage() {
-  std::fprintf(stderr, "usage: kernel_profile (6d|projection|slice) [iterations] [edges] [0|1] | kernel_profile clock"
-                       " | kernel_profile facets [edges]\n");
+  std::fprintf(stderr,
+               "usage: kernel_profile (6d|projection|slice) [iterations] [edges] [0|1] | "
+               "kernel_profile clock"
+               " | kernel_profile facets [edges]\n");
   return 2;
 }
 
@@ -52,7 +54,8 @@ int clock_rate() {
 
 // Facets created and kept, per grasp on average, by the whole build and by build_targeted.
 template <int D>
-void facets_of(const char* label, const std::vector<std::vector<Eigen::Matrix<double, D, 1>>>& points,
+void facets_of(const char* label,
+               const std::vector<std::vector<Eigen::Matrix<double, D, 1>>>& points,
                const std::vector<std::vector<Eigen::Matrix<double, D, 1>>>& rays) {
   gwsweep::ConvexHull<D> whole, targeted;
   double created[2] = {0, 0}, kept[2] = {0, 0};
@@ -74,13 +77,15 @@ void facets_of(const char* label, const std::vector<std::vector<Eigen::Matrix<do
     early += !targeted.whole();
   }
   const double n = static_cast<double>(points.size());
-  std::printf("%s: whole build %.1f facets created, %.1f kept; build_targeted %.1f created, %.1f kept "
-              "(stopped early on %d of %zu)\n",
-              label, created[0] / n, kept[0] / n, created[1] / n, kept[1] / n, early, points.size());
+  std::printf(
+      "%s: whole build %.1f facets created, %.1f kept; build_targeted %.1f created, %.1f kept "
+      "(stopped early on %d of %zu)\n",
+      label, created[0] / n, kept[0] / n, created[1] / n, kept[1] / n, early, points.size());
 }
 
 int count_facets_built(const std::vector<std::vector<gwsweep::Wrench>>& wrenches,
-                       const std::vector<std::vector<gwsweep::Wrench>>& disturbances, const std::array<int, 3>& free) {
+                       const std::vector<std::vector<gwsweep::Wrench>>& disturbances,
+                       const std::array<int, 3>& free) {
   using P6 = Eigen::Matrix<double, 6, 1>;
   using P3 = Eigen::Vector3d;
   std::vector<std::vector<P6>> p6, r6;
@@ -109,11 +114,16 @@ int main(int argc, char** argv) {
   if (std::strcmp(argv[1], "clock") == 0) return clock_rate();
   const bool facets_mode = std::strcmp(argv[1], "facets") == 0;
   Space space;
-  if (std::strcmp(argv[1], "projection") == 0) space.kind = SpaceKind::projection;
-  else if (std::strcmp(argv[1], "slice") == 0) space.kind = SpaceKind::slice;
-  else if (std::strcmp(argv[1], "6d") != 0 && !facets_mode) return usage();
+  if (std::strcmp(argv[1], "projection") == 0)
+    space.kind = SpaceKind::projection;
+  else if (std::strcmp(argv[1], "slice") == 0)
+    space.kind = SpaceKind::slice;
+  else if (std::strcmp(argv[1], "6d") != 0 && !facets_mode)
+    return usage();
   const long iterations = facets_mode ? 1 : argc > 2 ? std::atol(argv[2]) : 20000;
-  const int edges = facets_mode ? (argc > 2 ? std::atoi(argv[2]) : 8) : argc > 3 ? std::atoi(argv[3]) : 8;
+  const int edges = facets_mode ? (argc > 2 ? std::atoi(argv[2]) : 8)
+                    : argc > 3  ? std::atoi(argv[3])
+                                : 8;
   const bool count_facets = argc > 4 && std::strcmp(argv[4], "1") == 0;
   if (iterations <= 0 || edges < 3 || edges > 64) return usage();
 
@@ -125,7 +135,8 @@ int main(int argc, char** argv) {
   const ContactModel model{ContactModelKind::pcwf, edges, 0.0, SfcSampling::parametric};
   std::vector<std::vector<Wrench>> wrenches, disturbances;
   for (int g = 0; g < 64; ++g) {
-    wrenches.push_back(oracle::grasp_wrenches(oracle::random_tripod(rng, kRadius, 0.5), model, frame));
+    wrenches.push_back(
+        oracle::grasp_wrenches(oracle::random_tripod(rng, kRadius, 0.5), model, frame));
     disturbances.push_back(bench::ring_disturbances(frame, kRadius, 4));
   }
 
@@ -137,10 +148,12 @@ int main(int argc, char** argv) {
   double checksum = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   for (long i = 0; i < iterations; ++i) {
-    const QualityResult r = evaluate_quality(wrenches[i % 64], disturbances[i % 64], space, workspace, q_w, options);
+    const QualityResult r =
+        evaluate_quality(wrenches[i % 64], disturbances[i % 64], space, workspace, q_w, options);
     checksum += r.q_eps + q_w[0] + q_w[3] + r.n_facets;
   }
-  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%.3f us/grasp  checksum %.17g\n", us / iterations, checksum);
   return 0;
 }

@@ -35,8 +35,9 @@ PointMass read_mass(const TomlFields& f, const toml::node& node, const std::stri
 
 }  // namespace
 
-DisturbanceSpec read_disturbance_table(const TomlFields& f, const toml::node& node, const std::string& path,
-                                       std::string name, const std::vector<NamedSite>& sites) {
+DisturbanceSpec read_disturbance_table(const TomlFields& f, const toml::node& node,
+                                       const std::string& path, std::string name,
+                                       const std::vector<NamedSite>& sites) {
   const toml::table& t = f.as_table(node, path);
   f.reject_unknown_keys(t, path, {"masses", "include_object_weight", "description"});
   DisturbanceSpec spec;
@@ -48,7 +49,8 @@ DisturbanceSpec read_disturbance_table(const TomlFields& f, const toml::node& no
   const std::string masses_path = join_key(path, "masses");
   const toml::array& masses = f.as_array(f.required(t, path, "masses"), masses_path);
   for (std::size_t i = 0; i < masses.size(); ++i)
-    spec.masses.push_back(read_mass(f, masses[i], masses_path + "[" + std::to_string(i) + "]", sites));
+    spec.masses.push_back(
+        read_mass(f, masses[i], masses_path + "[" + std::to_string(i) + "]", sites));
   // An empty set would silently be the zero disturbance: almost surely a mistake.
   if (spec.masses.empty() && !spec.include_object_weight)
     f.fail(masses, masses_path, "is empty and include_object_weight is false");

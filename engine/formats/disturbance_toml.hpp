@@ -17,7 +17,8 @@ namespace gwsweep {
 /// include_object_weight, description) as the disturbance set `name`; `path` is its key path for
 /// messages, `sites` the object's named sites. Throws InputError (file, line, key) on any
 /// problem, including an unknown site (listing the known ones) and an empty set.
-DisturbanceSpec read_disturbance_table(const TomlFields& f, const toml::node& node, const std::string& path,
-                                       std::string name, const std::vector<NamedSite>& sites);
+DisturbanceSpec read_disturbance_table(const TomlFields& f, const toml::node& node,
+                                       const std::string& path, std::string name,
+                                       const std::vector<NamedSite>& sites);
 
 }  // namespace gwsweep

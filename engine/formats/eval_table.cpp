@@ -101,10 +101,9 @@ void write_eval_table(std::ostream& out, std::span<const EvalRow> rows,
                                   std::to_string(row.factors.size()) + " factors, expected " +
                                   std::to_string(layout.factor_names.size()));
     if (row.contacts.size() != layout.fingers.size())
-      throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
-                                  std::to_string(row.contacts.size()) +
-                                  " contact column groups, expected " +
-                                  std::to_string(layout.fingers.size()));
+      throw std::invalid_argument(
+          "write_eval_table: grasp '" + row.grasp + "' has " + std::to_string(row.contacts.size()) +
+          " contact column groups, expected " + std::to_string(layout.fingers.size()));
   }
 
   const std::vector<std::string> columns = eval_table_columns(layout);
@@ -114,9 +113,9 @@ void write_eval_table(std::ostream& out, std::span<const EvalRow> rows,
   for (const EvalRow& row : rows) {
     out << csv_field(row.grasp);
     for (const std::string& value : row.factors) out << ',' << csv_field(value);
-    out << ',' << (row.quality.force_closure ? 1 : 0) << ','
-        << format_metric(row.quality.q_eps) << ',' << format_metric(row.quality.q_eps_signed)
-        << ',' << std::to_string(row.quality.n_facets);
+    out << ',' << (row.quality.force_closure ? 1 : 0) << ',' << format_metric(row.quality.q_eps)
+        << ',' << format_metric(row.quality.q_eps_signed) << ','
+        << std::to_string(row.quality.n_facets);
     for (double q : row.q_w) out << ',' << format_metric(q);
     if (layout.applied) out << ',' << format_metric(row.q_w_applied);
     for (const EvalContact& contact : row.contacts)

@@ -138,8 +138,8 @@ class RowParser {
     if (!(length >= kMinNormalLength)) {
       char description[128];
       std::snprintf(description, sizeof description,
-                    "the normal (%g, %g, %g) has zero length; it must point into the object",
-                    n.x(), n.y(), n.z());
+                    "the normal (%g, %g, %g) has zero length; it must point into the object", n.x(),
+                    n.y(), n.z());
       fail(std::string(kNormalField), description);
     }
     return n / length;
@@ -149,7 +149,8 @@ class RowParser {
     if (!has(kMu)) return default_mu;
     const double mu = finite_number(kMu);
     if (mu < 0.0)
-      fail(kMu, quoted_for_message(text(kMu)) + " is negative; a friction coefficient must be >= 0");
+      fail(kMu,
+           quoted_for_message(text(kMu)) + " is negative; a friction coefficient must be >= 0");
     return mu;
   }
 
@@ -202,15 +203,17 @@ std::vector<GraspRecord> parse_grasps_csv(std::istream& in, const std::string& s
   std::string line;
 
   // Header: line 1. A file with nothing but blank lines counts as empty.
-  if (!reader.next(line)) throw InputError(file, "empty file: expected a header line with columns " +
-                                                     std::string(kExpectedColumns));
+  if (!reader.next(line))
+    throw InputError(
+        file, "empty file: expected a header line with columns " + std::string(kExpectedColumns));
   if (is_blank(line)) {
     while (reader.next(line))
       if (!is_blank(line))
-        throw InputError(file, 1, "the header line is blank (expected columns " +
-                                      std::string(kExpectedColumns) + ")");
-    throw InputError(file, "empty file: expected a header line with columns " +
-                               std::string(kExpectedColumns));
+        throw InputError(
+            file, 1,
+            "the header line is blank (expected columns " + std::string(kExpectedColumns) + ")");
+    throw InputError(
+        file, "empty file: expected a header line with columns " + std::string(kExpectedColumns));
   }
   const ColumnLayout layout = parse_header(line, file);
 
@@ -236,8 +239,10 @@ std::vector<GraspRecord> parse_grasps_csv(std::istream& in, const std::string& s
       grasps.push_back(GraspRecord{std::move(id), {}, reader.line_number()});
     grasps.back().contacts.push_back(contact);
   }
-  if (in.bad()) throw InputError(file, "read error after line " + std::to_string(reader.line_number()));
-  if (grasps.empty()) throw InputError(file, "no grasps: the file has a header but no contact rows");
+  if (in.bad())
+    throw InputError(file, "read error after line " + std::to_string(reader.line_number()));
+  if (grasps.empty())
+    throw InputError(file, "no grasps: the file has a header but no contact rows");
   return grasps;
 }
 

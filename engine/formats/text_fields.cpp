@@ -29,7 +29,8 @@ ParsedNumber parse_number(std::string_view text) {
   if (text.empty()) return parsed;
   // from_chars is locale-independent and, in general format, rejects hexadecimal.
   const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, parsed.value, std::chars_format::general);
+  const auto [ptr, ec] =
+      std::from_chars(text.data(), end, parsed.value, std::chars_format::general);
   parsed.status = status_of(ec, ptr, end);
   return parsed;
 }

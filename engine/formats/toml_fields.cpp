@@ -77,7 +77,8 @@ std::vector<std::pair<const toml::key*, const toml::node*>> TomlFields::in_file_
 
 void TomlFields::reject_unknown_keys(const toml::table& table, std::string_view path,
                                      std::initializer_list<std::string_view> allowed) const {
-  reject_unknown_keys(table, path, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  reject_unknown_keys(table, path,
+                      std::span<const std::string_view>(allowed.begin(), allowed.size()));
 }
 
 void TomlFields::reject_unknown_keys(const toml::table& table, std::string_view path,

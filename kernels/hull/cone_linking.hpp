@@ -91,7 +91,10 @@ bool ConvexHull<D>::link_cone_by_keys() {
   using namespace hull_constants;
   int bits = kRidgeTableMinBits;
   std::size_t cap = std::size_t{1} << bits;
-  while (cap < kRidgeTableSlotsPerRidge * occurrences) { cap *= 2; ++bits; }
+  while (cap < kRidgeTableSlotsPerRidge * occurrences) {
+    cap *= 2;
+    ++bits;
+  }
   if (ridge_table_.size() < cap) ridge_table_.resize(cap);
   if (++ridge_generation_ == 0) {  // wrapped: forget every old entry
     for (RidgeSlot& e : ridge_table_) e.generation = 0;
@@ -191,7 +194,8 @@ bool ConvexHull<D>::link_cone_in_order() {
     int* const starting = chain_start_.data();  // vertex -> horizon edge starting there
     for (int k = 0; k < h; ++k) starting[facets[created[k]].vertex[kNext[horizon[k][1]]]] = k;
     bool ok = true;
-    for (int k = 0; k < h; ++k) ok &= starting[facets[created[k]].vertex[kNext[horizon[k][1]]]] == k;
+    for (int k = 0; k < h; ++k)
+      ok &= starting[facets[created[k]].vertex[kNext[horizon[k][1]]]] == k;
     if (!ok) return false;
     for (int k = 0; k < h; ++k) {
       const int i = horizon[k][1];

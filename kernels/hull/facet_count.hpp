@@ -29,7 +29,8 @@ int ConvexHull<D>::merged_facet_count() {
   // Two adjacent simplices are one facet when each one's vertex off the shared ridge lies on the
   // other's plane (within eps). First the adjacent pairs are listed once each (f < g, appended
   // without a branch: which side is smaller is a coin flip); then both tests run on every pair.
-  std::array<int, 2>* const pairs = hull_detail::at_least(merge_pairs_, static_cast<std::size_t>(D) * packed_count_);
+  std::array<int, 2>* const pairs =
+      hull_detail::at_least(merge_pairs_, static_cast<std::size_t>(D) * packed_count_);
   int n_pairs = 0;
   for (int k = 0; k < packed_count_; ++k) {
     const int id = packed_facet_[k];

@@ -93,9 +93,10 @@ bool ConvexHull<D>::add_point(int start_facet, int apex, double apex_dist) {
     if (!rotate_plane(nf, v, outside)) return false;
     created[i] = nf;
   }
-  const bool linked = linking_ == Linking::walks ? link_cone_by_walks()
-                     : (linking_ == Linking::automatic && link_cone_in_order()) || link_cone_by_keys() ||
-                           link_cone_by_walks();
+  const bool linked = linking_ == Linking::walks
+                          ? link_cone_by_walks()
+                          : (linking_ == Linking::automatic && link_cone_in_order()) ||
+                                link_cone_by_keys() || link_cone_by_walks();
   if (!linked) return false;
 
   // Reassign the visible facets' outside points: a point above a removed facet and outside the
@@ -111,13 +112,17 @@ bool ConvexHull<D>::add_point(int start_facet, int apex, double apex_dist) {
       if (p != apex) {
         for (int i = 0; i < n_horizon; ++i) {
           const double dist = distance(created[i], p);
-          if (dist > eps) { add_outside(created[i], p, dist); break; }
+          if (dist > eps) {
+            add_outside(created[i], p, dist);
+            break;
+          }
         }
       }
       p = next;
     }
   }
-  int* const free_list = hull_detail::at_least(free_facets_, static_cast<std::size_t>(used_facets_));
+  int* const free_list =
+      hull_detail::at_least(free_facets_, static_cast<std::size_t>(used_facets_));
   for (int q = 0; q < n_visible; ++q) {
     const int v = visible[q];
     alive_[v] = 0;

@@ -59,7 +59,8 @@ template <int D>
       // which the depth-first horizon search relies on.
       const Point e1 = points[f.vertex[1]] - points[f.vertex[0]];
       const Point e2 = points[f.vertex[2]] - points[f.vertex[0]];
-      const Point c(e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]);
+      const Point c(e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                    e1[0] * e2[1] - e1[1] * e2[0]);
       if (c.dot(planes_[id].normal) < 0.0) {
         std::swap(f.vertex[1], f.vertex[2]);
         std::swap(f.neighbor[1], f.neighbor[2]);

@@ -29,13 +29,15 @@ template <int D>
     const Point& p0 = points_[f.vertex[0]];
     const Point& p1 = points_[f.vertex[1]];
     const Point& p2 = points_[f.vertex[2]];
-    const double l0 = (p2 - p1).squaredNorm(), l1 = (p2 - p0).squaredNorm(), l2 = (p1 - p0).squaredNorm();
+    const double l0 = (p2 - p1).squaredNorm(), l1 = (p2 - p0).squaredNorm(),
+                 l2 = (p1 - p0).squaredNorm();
     const Point& o = (l0 >= l1 && l0 >= l2) ? p0 : (l1 >= l2 ? p1 : p2);
     const Point& u = (&o == &p0) ? p1 : p0;
     const Point& w = (&o == &p2) ? p1 : p2;
     const Point e1 = u - o, e2 = w - o;
     Point a;
-    a << e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0];
+    a << e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0];
     return finish_plane(facet, a);
   }
   constexpr int R = D - 1;
@@ -52,7 +54,11 @@ template <int D>
     for (int r = k; r < R; ++r)
       for (int c = k; c < D; ++c) {
         const double v = std::abs(m[r][col[c]]);
-        if (v > best) { best = v; pr = r; pc = c; }
+        if (v > best) {
+          best = v;
+          pr = r;
+          pc = c;
+        }
       }
     if (!(best > 0.0)) return false;
     if (pr != k)
@@ -119,7 +125,8 @@ double ConvexHull<D>::vertex_residual(int facet) const {
 // combination itself; only when that bound exceeds tol::kPlaneCheck * eps are the vertices measured,
 // and the plane is recomputed from them when they are off by more.
 template <int D>
-[[gnu::always_inline]] inline bool ConvexHull<D>::rotate_plane(int facet, int visible, int outside) {
+[[gnu::always_inline]] inline bool ConvexHull<D>::rotate_plane(int facet, int visible,
+                                                               int outside) {
   constexpr double kRounding = tol::kPlaneRoundingUlps * std::numeric_limits<double>::epsilon();
   const double ha = apex_distance_[visible], hb = apex_distance_[outside];
   const Plane& pv = planes_[visible];

@@ -28,7 +28,8 @@ template <class T>
 }
 template <class T>
 inline T* at_least(std::vector<T>& v, std::size_t n) {
-  if (v.size() < n) [[unlikely]] grow_to(v, n);
+  if (v.size() < n) [[unlikely]]
+    grow_to(v, n);
   return v.data();
 }
 }  // namespace hull_detail

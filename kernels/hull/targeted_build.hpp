@@ -78,7 +78,8 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
   ray_target_.assign(n_rays, -1);
   int* const ray_target = ray_target_.data();
   live_ray_.resize(n_rays);
-  for (int k = 0; k < n_rays; ++k) live_ray_[k] = rays[k].squaredNorm() > 0.0;  // zero rays have no exit
+  for (int k = 0; k < n_rays; ++k)
+    live_ray_[k] = rays[k].squaredNorm() > 0.0;  // zero rays have no exit
   const unsigned char* const live_ray = live_ray_.data();
   int nearest = nearest_facet();
   int last_created = 0;  // facets created by the last step: new_facets_[0, last_created)
@@ -117,8 +118,12 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
           // First time inside: the exit facet among all live facets.
           if (n_live < 0) {
             n_live = 0;
-            int* const ids = hull_detail::at_least(target_scratch_, static_cast<std::size_t>(used_facets_));
-            for (int id = 0; id < used_facets_; ++id) { ids[n_live] = id; n_live += alive_[id]; }
+            int* const ids =
+                hull_detail::at_least(target_scratch_, static_cast<std::size_t>(used_facets_));
+            for (int id = 0; id < used_facets_; ++id) {
+              ids[n_live] = id;
+              n_live += alive_[id];
+            }
           }
           ray_target[k] = ray_facet(target_scratch_.data(), n_live, rays[k]);
         } else if (!alive_[t]) {
@@ -140,7 +145,9 @@ int ConvexHull<D>::build_targets(std::span<const Point> rays) {
         nearest_depth_ = depth_[nearest];
         ray_ratio_.resize(n_rays);
         for (int k = 0; k < n_rays; ++k)
-          ray_ratio_[k] = live_ray[k] ? planes_[ray_target[k]].normal.dot(rays[k]) / depth_[ray_target[k]] : 0.0;
+          ray_ratio_[k] = live_ray[k]
+                              ? planes_[ray_target[k]].normal.dot(rays[k]) / depth_[ray_target[k]]
+                              : 0.0;
         return 0;
       }
     }

@@ -10,7 +10,8 @@ namespace gwsweep::hull_detail {
 /// coplanar adjacent pairs (facet ids, any integer type). Returns the number of groups: n_facets
 /// less one per pair that joins two groups. Path halving; the parent array is left joined.
 template <class Index, class PairIndex>
-int count_merged_groups(Index* parent, const std::array<PairIndex, 2>* pairs, int n_pairs, int n_facets) {
+int count_merged_groups(Index* parent, const std::array<PairIndex, 2>* pairs, int n_pairs,
+                        int n_facets) {
   auto root = [&](int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;

@@ -12,7 +12,8 @@ constexpr double kRowSlack = 1e-12;
 constexpr double kRankTol = 1e-10;  // relative singular value below which a direction is absent
 }  // namespace
 
-LpResult lp_q_w(const std::vector<Eigen::VectorXd>& wrenches_in, const Eigen::VectorXd& disturbance_in, bool exact) {
+LpResult lp_q_w(const std::vector<Eigen::VectorXd>& wrenches_in,
+                const Eigen::VectorXd& disturbance_in, bool exact) {
   LpResult result;
   const int cols = static_cast<int>(wrenches_in.size());
   if (disturbance_in.norm() == 0.0) {
@@ -33,10 +34,12 @@ LpResult lp_q_w(const std::vector<Eigen::VectorXd>& wrenches_in, const Eigen::Ve
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullU);
   const double sigma_max = svd.singularValues()[0];
   int rank = 0;
-  while (rank < svd.singularValues().size() && svd.singularValues()[rank] > kRankTol * sigma_max) ++rank;
+  while (rank < svd.singularValues().size() && svd.singularValues()[rank] > kRankTol * sigma_max)
+    ++rank;
   const Eigen::MatrixXd basis = svd.matrixU().leftCols(rank);
   const Eigen::VectorXd disturbance = basis.transpose() * disturbance_in;
-  if ((disturbance_in - basis * disturbance).norm() > kRankTol * std::max(sigma_max, disturbance_in.norm())) {
+  if ((disturbance_in - basis * disturbance).norm() >
+      kRankTol * std::max(sigma_max, disturbance_in.norm())) {
     result.value = std::numeric_limits<double>::infinity();
     result.glpk_status = GLP_NOFEAS;
     return result;

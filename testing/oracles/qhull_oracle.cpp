@@ -63,8 +63,8 @@ int qhull_halfspace_facets(const std::vector<Eigen::VectorXd>& halfspaces) {
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, devnull);
-  const int exit_code = qh_new_qhull(qh, cols, static_cast<int>(halfspaces.size()), flat.data(), False,
-                                     command.data(), nullptr, devnull);
+  const int exit_code = qh_new_qhull(qh, cols, static_cast<int>(halfspaces.size()), flat.data(),
+                                     False, command.data(), nullptr, devnull);
   const int count = exit_code == 0 ? qh->num_vertices : -1;
   qh_freeqhull(qh, !qh_ALL);
   int curlong = 0, totlong = 0;
@@ -88,11 +88,15 @@ double qhull_q_w(const QhullResult& hull, const Eigen::VectorXd& disturbance, do
   for (std::size_t f = 0; f < hull.offsets.size(); ++f) {
     const double s = hull.normals[f].dot(u) / un;
     const double t = -hull.offsets[f] / s;
-    if (s > 1e-12) t_out = std::min(t_out, t);
-    else if (s < -1e-12) t_in = std::max(t_in, t);
-    else blocked |= hull.offsets[f] > eps;
+    if (s > 1e-12)
+      t_out = std::min(t_out, t);
+    else if (s < -1e-12)
+      t_in = std::max(t_in, t);
+    else
+      blocked |= hull.offsets[f] > eps;
   }
-  if (blocked || t_out < t_in - eps || !(t_out > eps)) return std::numeric_limits<double>::infinity();
+  if (blocked || t_out < t_in - eps || !(t_out > eps))
+    return std::numeric_limits<double>::infinity();
   return un / t_out;
 }
 

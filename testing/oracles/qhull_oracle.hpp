@@ -10,9 +10,9 @@
 namespace gwsweep::oracle {
 
 struct QhullResult {
-  bool ok = false;           ///< false when Qhull reported an error (e.g. a flat initial simplex)
+  bool ok = false;  ///< false when Qhull reported an error (e.g. a flat initial simplex)
   int exit_code = 0;
-  std::string error;         ///< Qhull's message when !ok
+  std::string error;  ///< Qhull's message when !ok
   int n_facets = 0;
   std::vector<Eigen::VectorXd> normals;  ///< unit outward normals
   std::vector<double> offsets;           ///< inside is normal . x + offset <= 0

@@ -16,7 +16,8 @@ Vec3 random_unit_vector(std::mt19937_64& rng) {
   }
 }
 
-std::vector<Contact> random_sphere_grasp(std::mt19937_64& rng, int count, double radius, double mu) {
+std::vector<Contact> random_sphere_grasp(std::mt19937_64& rng, int count, double radius,
+                                         double mu) {
   std::vector<Contact> contacts;
   for (int i = 0; i < count; ++i) {
     const Vec3 u = random_unit_vector(rng);
@@ -55,7 +56,8 @@ std::vector<Eigen::VectorXd> to_dynamic(std::span<const Wrench> wrenches) {
   return out;
 }
 
-std::vector<Eigen::VectorXd> to_dynamic(std::span<const Wrench> wrenches, std::span<const int> coords) {
+std::vector<Eigen::VectorXd> to_dynamic(std::span<const Wrench> wrenches,
+                                        std::span<const int> coords) {
   std::vector<Eigen::VectorXd> out;
   for (const Wrench& w : wrenches) {
     Eigen::VectorXd v(coords.size());

@@ -29,6 +29,7 @@ std::vector<Wrench> grasp_wrenches(std::span<const Contact> contacts, const Cont
 
 /// Copies to dynamic vectors (the oracles' input), optionally keeping only coordinates `coords`.
 std::vector<Eigen::VectorXd> to_dynamic(std::span<const Wrench> wrenches);
-std::vector<Eigen::VectorXd> to_dynamic(std::span<const Wrench> wrenches, std::span<const int> coords);
+std::vector<Eigen::VectorXd> to_dynamic(std::span<const Wrench> wrenches,
+                                        std::span<const int> coords);
 
 }  // namespace gwsweep::oracle

@@ -82,9 +82,9 @@ TEST_F(AnalyzeCli, ADeterministicStudyOfTrialsIsEvalOfEveryTrial) {
 }
 
 TEST_F(AnalyzeCli, FilesAndAnalysesAreTheSameOnOneAndTwoThreads) {
-  const std::string s = study("replicates = 3\n",
-                              "[sweep]\nmu = [0.4, 0.6]\nmarker_sigma = [0, 2]\n" +
-                                  std::string(kAnalyses));
+  const std::string s =
+      study("replicates = 3\n",
+            "[sweep]\nmu = [0.4, 0.6]\nmarker_sigma = [0, 2]\n" + std::string(kAnalyses));
   const std::string one = (dir_ / "one.parquet").string();
   const std::string two = (dir_ / "two.parquet").string();
   ASSERT_EQ(run("run " + quoted(s) + " --quiet --threads 1 --out " + quoted(one)).status, 0);
@@ -98,7 +98,8 @@ TEST_F(AnalyzeCli, FilesAndAnalysesAreTheSameOnOneAndTwoThreads) {
   // One spread row per grid point and subject, one compare row per grid point.
   EXPECT_EQ(lines_of(a1.out).size(), 2u + 1u + 4u * 2u + 4u);
   const Result text = run("analyze " + quoted(one));
-  EXPECT_NE(text.out.find("== random_vs_blocked: mean_resistance of q_w_applied"), std::string::npos)
+  EXPECT_NE(text.out.find("== random_vs_blocked: mean_resistance of q_w_applied"),
+            std::string::npos)
       << text.out;
   EXPECT_NE(text.out.find("verdicts ('+' B > A"), std::string::npos);
 }
@@ -111,20 +112,22 @@ TEST_F(AnalyzeCli, AnalysesCanComeFromAnotherFile) {
   EXPECT_NE(r.err.find("no analyses"), std::string::npos) << r.err;
   const std::string analyses = write("a.toml", kAnalyses);
   const std::string csv = (dir_ / "a.csv").string();
-  r = run("analyze " + quoted(results) + " --analyses " + quoted(analyses) + " --out " + quoted(csv));
+  r = run("analyze " + quoted(results) + " --analyses " + quoted(analyses) + " --out " +
+          quoted(csv));
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(file_bytes(csv).find("random_vs_blocked,compare,0,all,q_w_applied"), std::string::npos)
       << file_bytes(csv);
 }
 
 TEST_F(AnalyzeCli, AnalysesNeedAStudyOfTrials) {
-  const std::string plain = write(
-      "plain.toml", "seed = 1\nobject = " + quoted(kApparatus) +
-                        "\nsamples_per_point = 4\n[grasp]\nmarkers = [{finger = \"thumb\", "
-                        "position = [-44, 0, -5]}]\n");
+  const std::string plain =
+      write("plain.toml", "seed = 1\nobject = " + quoted(kApparatus) +
+                              "\nsamples_per_point = 4\n[grasp]\nmarkers = [{finger = \"thumb\", "
+                              "position = [-44, 0, -5]}]\n");
   const std::string results = (dir_ / "plain.parquet").string();
   ASSERT_EQ(run("run " + quoted(plain) + " --quiet --out " + quoted(results)).status, 0);
-  const Result r = run("analyze " + quoted(results) + " --analyses " + quoted(write("a.toml", kAnalyses)));
+  const Result r =
+      run("analyze " + quoted(results) + " --analyses " + quoted(write("a.toml", kAnalyses)));
   EXPECT_EQ(r.status, kExitUsage);
   EXPECT_NE(r.err.find("no 'trial' column"), std::string::npos) << r.err;
   // A study that defines analyses without trials fails at once.
@@ -147,8 +150,9 @@ TEST_F(AnalyzeCli, BadStudiesOfTrialsAreErrorsBeforeAnyWork) {
   EXPECT_NE(error_of(write("s1.toml", "samples_per_point = 5\n" + file_bytes(study("", ""))))
                 .find("field 'samples_per_point': not with [grasp] trials"),
             std::string::npos);
-  EXPECT_NE(error_of(study("applied = \"hand\"\n", "")).find("field 'grasp.applied': the trials file"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(study("applied = \"hand\"\n", "")).find("field 'grasp.applied': the trials file"),
+      std::string::npos);
   EXPECT_NE(error_of(study("replicates = 0\n", "")).find("field 'grasp.replicates': must be >= 1"),
             std::string::npos);
   // A factor named like another output column (a finger's contact coordinate).

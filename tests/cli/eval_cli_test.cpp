@@ -40,7 +40,9 @@ constexpr double kQwRelativeTolerance = 1e-8;
 
 class EvalCli : public TempDirTest {
  protected:
-  std::string write_grasps(const std::string& name, const std::string& text) { return write(name, text); }
+  std::string write_grasps(const std::string& name, const std::string& text) {
+    return write(name, text);
+  }
 
   // Runs `gwsweep ARGS` (ARGS already shell-quoted) and captures its exit status and output.
   Result run(const std::string& args) { return run_gwsweep(args, dir_); }
@@ -63,7 +65,6 @@ class EvalCli : public TempDirTest {
   void expect_usage_error(const std::string& options, const std::string& message_regex) {
     expect_failure(kExample, options, kExitUsage, message_regex);
   }
-
 };
 
 // ---- The bundled example --------------------------------------------------------------------
@@ -81,19 +82,21 @@ TEST_F(EvalCli, ExamplePrintsOneRowPerGraspWithTheHeader) {
 }
 
 TEST_F(EvalCli, OneQwColumnPerDisturbanceInOrder) {
-  const Result r = run("eval " + quoted(kExample) +
-                       " --torque-scale 40 --disturbance 0,0,-1.962,0,0,0 --disturbance=0,0,0,0,0,0 "
-                       "--disturbance -1,0,0,0,0,0");
+  const Result r =
+      run("eval " + quoted(kExample) +
+          " --torque-scale 40 --disturbance 0,0,-1.962,0,0,0 --disturbance=0,0,0,0,0,0 "
+          "--disturbance -1,0,0,0,0,0");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(lines_of(r.out).at(0), "grasp,force_closure,q_eps,q_eps_signed,n_facets,q_w_0,q_w_1,q_w_2");
+  EXPECT_EQ(lines_of(r.out).at(0),
+            "grasp,force_closure,q_eps,q_eps_signed,n_facets,q_w_0,q_w_1,q_w_2");
   for (const auto& row : table_of(r.out)) EXPECT_EQ(row.at("q_w_1"), "0") << "Q_w = 0 for w = 0";
 }
 
 TEST_F(EvalCli, OutFileHoldsExactlyWhatStdoutGets) {
   const Result to_stdout = run("eval " + quoted(kExample) + " " + kExampleOptions);
   const fs::path out = dir_ / "result.csv";
-  const Result to_file = run("eval " + quoted(kExample) + " " + kExampleOptions + " --out " +
-                             quoted(out.string()));
+  const Result to_file =
+      run("eval " + quoted(kExample) + " " + kExampleOptions + " --out " + quoted(out.string()));
   ASSERT_EQ(to_file.status, 0) << to_file.err;
   EXPECT_EQ(to_file.out, "");
   EXPECT_EQ(to_file.err, "");
@@ -171,7 +174,8 @@ TEST_F(EvalCli, ExampleValuesMatchThePhysics) {
 // same up to rounding (only the facets the metrics read are built; within 1e-9 relative).
 TEST_F(EvalCli, NoFacetCountChangesOnlyTheFacetColumn) {
   const Result counted = run("eval " + quoted(kExample) + " " + kExampleOptions);
-  const Result uncounted = run("eval " + quoted(kExample) + " " + kExampleOptions + " --no-facet-count");
+  const Result uncounted =
+      run("eval " + quoted(kExample) + " " + kExampleOptions + " --no-facet-count");
   ASSERT_EQ(counted.status, 0) << counted.err;
   ASSERT_EQ(uncounted.status, 0) << uncounted.err;
   const auto a = table_of(counted.out), b = table_of(uncounted.out);
@@ -243,12 +247,14 @@ TEST_F(EvalCli, HeaderOnly) { expect_data_error(kHeader, ": no grasps"); }
 
 TEST_F(EvalCli, MissingGraspsFile) {
   const std::string missing = (dir_ / "missing.csv").string();
-  expect_failure(missing, "--torque-scale 40", kExitInputData, literal(missing) + ": cannot open: .*");
+  expect_failure(missing, "--torque-scale 40", kExitInputData,
+                 literal(missing) + ": cannot open: .*");
 }
 
 TEST_F(EvalCli, UnwritableOutIsAnError) {
   const std::string out = (dir_ / "no_such_dir" / "out.csv").string();
-  const Result r = run("eval " + quoted(kExample) + " " + kExampleOptions + " --out " + quoted(out));
+  const Result r =
+      run("eval " + quoted(kExample) + " " + kExampleOptions + " --out " + quoted(out));
   EXPECT_EQ(r.status, kExitInputData);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
@@ -257,20 +263,21 @@ TEST_F(EvalCli, UnwritableOutIsAnError) {
 
 // ---- Bad command lines: exit status 2, the option named --------------------------------------
 
-TEST_F(EvalCli, UnknownOption) {
-  expect_usage_error("--torque-scale 40 --bogus 3", ".*--bogus.*");
-}
+TEST_F(EvalCli, UnknownOption) { expect_usage_error("--torque-scale 40 --bogus 3", ".*--bogus.*"); }
 
 TEST_F(EvalCli, MissingTorqueScaleIsExplained) {
   expect_usage_error("--mu 0.5", "--torque-scale is required: .*rho.*mm.*max radius.*");
 }
 
 TEST_F(EvalCli, MalformedDisturbance) {
-  expect_usage_error("--torque-scale 40 --disturbance 0,0,-1.962,0,0", "--disturbance: expected 6 .*");
-  expect_usage_error("--torque-scale 40 --disturbance 0,0,-1.962,0,0,0,0", "--disturbance: expected 6 .*");
+  expect_usage_error("--torque-scale 40 --disturbance 0,0,-1.962,0,0",
+                     "--disturbance: expected 6 .*");
+  expect_usage_error("--torque-scale 40 --disturbance 0,0,-1.962,0,0,0,0",
+                     "--disturbance: expected 6 .*");
   expect_usage_error("--torque-scale 40 --disturbance 0,0,heavy,0,0,0",
                      "--disturbance: .*'heavy' is not a number.*");
-  expect_usage_error("--torque-scale 40 --disturbance 0,0,inf,0,0,0", "--disturbance: .*not finite.*");
+  expect_usage_error("--torque-scale 40 --disturbance 0,0,inf,0,0,0",
+                     "--disturbance: .*not finite.*");
   expect_usage_error("--torque-scale 40 --disturbance 0,,0,0,0,0", "--disturbance: .*");
 }
 
@@ -331,9 +338,9 @@ TEST_F(EvalCli, HelpListsTheSubcommandAndItsOptions) {
   EXPECT_NE(top.out.find("eval"), std::string::npos);
   const Result eval = run("eval --help");
   EXPECT_EQ(eval.status, 0);
-  for (const char* option : {"--model", "--mu", "--edges", "--torsion-length", "--sampling", "--ref",
-                             "--torque-scale", "--space", "--free", "--slice-at", "--disturbance",
-                             "--out"})
+  for (const char* option :
+       {"--model", "--mu", "--edges", "--torsion-length", "--sampling", "--ref", "--torque-scale",
+        "--space", "--free", "--slice-at", "--disturbance", "--out"})
     EXPECT_NE(eval.out.find(option), std::string::npos) << option;
 }
 

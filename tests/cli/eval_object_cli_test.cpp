@@ -40,8 +40,8 @@ const std::string kTwoWeightsAtReference = "0,0,-1.962,0,0,0";
 // The box's mass (examples/objects/rounded_box.toml), g.
 const double kBoxMass = 70.0;
 const std::vector<std::string> kFingers = {"thumb", "index", "middle"};
-const std::vector<std::string> kContactSuffixes = {"x",  "y",  "z",              "nx",
-                                                   "ny", "nz", "marker_distance"};
+const std::vector<std::string> kContactSuffixes = {
+    "x", "y", "z", "nx", "ny", "nz", "marker_distance"};
 
 // Q_w agreement between two routes to the same wrench: the kernel's tolerances are 1e-9
 // relative (kernels/tolerances.hpp); the routes differ by rounding only, so 1e-9 is ample.
@@ -91,8 +91,8 @@ class EvalObjectCli : public TempDirTest {
   // `gwsweep eval --object OBJECT --markers MARKERS OPTIONS`, which must succeed quietly.
   std::string eval_ok(const std::string& object, const std::string& markers,
                       const std::string& options) {
-    const Result r = run("eval --object " + quoted(object) + " --markers " + quoted(markers) + " " +
-                         options);
+    const Result r =
+        run("eval --object " + quoted(object) + " --markers " + quoted(markers) + " " + options);
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
     return r.out;
@@ -109,15 +109,14 @@ class EvalObjectCli : public TempDirTest {
                                  const std::string& options = "") {
     return "--object " + quoted(object) + " --markers " + quoted(markers) + " " + options;
   }
-
 };
 
 // ---- Named disturbances and their columns -----------------------------------------------------
 
 TEST_F(EvalObjectCli, ColumnsAreMetricsThenQwThenContactsPerFinger) {
-  const std::string out = eval_ok(kApparatus, kSphereMarkers,
-                                  "--disturbance D1 --disturbance " + kTwoWeightsAtReference +
-                                      " --disturbance D3");
+  const std::string out =
+      eval_ok(kApparatus, kSphereMarkers,
+              "--disturbance D1 --disturbance " + kTwoWeightsAtReference + " --disturbance D3");
   const std::vector<std::string> lines = lines_of(out);
   ASSERT_EQ(lines.size(), 5u) << out;
   std::string expected = "grasp,force_closure,q_eps,q_eps_signed,n_facets,q_w_D1,q_w_1,q_w_D3";
@@ -137,8 +136,9 @@ TEST_F(EvalObjectCli, AllIsEverySetInFileOrderWithTheSameValuesAsByName) {
                                       "--disturbance D4 --disturbance D2 --disturbance D1 "
                                       "--disturbance D3"));
   ASSERT_EQ(all.size(), 4u);
-  EXPECT_EQ(lines_of(eval_ok(kApparatus, kSphereMarkers, "--disturbance all")).at(0).find(
-                "n_facets,q_w_D1,q_w_D2,q_w_D3,q_w_D4,thumb_x"),
+  EXPECT_EQ(lines_of(eval_ok(kApparatus, kSphereMarkers, "--disturbance all"))
+                .at(0)
+                .find("n_facets,q_w_D1,q_w_D2,q_w_D3,q_w_D4,thumb_x"),
             std::string("grasp,force_closure,q_eps,q_eps_signed,").size());
   for (std::size_t i = 0; i < all.size(); ++i)
     for (const char* d : {"q_w_D1", "q_w_D2", "q_w_D3", "q_w_D4"})
@@ -146,8 +146,9 @@ TEST_F(EvalObjectCli, AllIsEverySetInFileOrderWithTheSameValuesAsByName) {
 }
 
 TEST_F(EvalObjectCli, NumericDisturbancesAloneKeepIndexColumns) {
-  const std::string out = eval_ok(kApparatus, kSphereMarkers,
-                                  "--disturbance " + kTwoWeightsAtReference + " --disturbance 0,0,0,0,0,0");
+  const std::string out =
+      eval_ok(kApparatus, kSphereMarkers,
+              "--disturbance " + kTwoWeightsAtReference + " --disturbance 0,0,0,0,0,0");
   EXPECT_EQ(lines_of(out).at(0).find("n_facets,q_w_0,q_w_1,thumb_x"),
             std::string("grasp,force_closure,q_eps,q_eps_signed,").size());
   for (const auto& row : table_of(out)) EXPECT_EQ(row.at("q_w_1"), "0") << "Q_w = 0 for w = 0";
@@ -162,8 +163,8 @@ TEST_F(EvalObjectCli, NamedDisturbanceIsTheHandComputedWrenchAboutTheBaseCentre)
   const double tx = -f * bin0[1] - f * bin1[1];
   const double ty = f * bin0[0] + f * bin1[0];
   const std::string numeric = "0,0," + g17(-2 * f) + "," + g17(tx) + "," + g17(ty) + ",0";
-  const auto rows = table_of(eval_ok(kApparatus, kSphereMarkers,
-                                     "--disturbance D1 --disturbance " + numeric));
+  const auto rows =
+      table_of(eval_ok(kApparatus, kSphereMarkers, "--disturbance D1 --disturbance " + numeric));
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) expect_qw_equal(row.at("q_w_D1"), row.at("q_w_1"), row.at("grasp"));
   EXPECT_TRUE(std::isfinite(number(rows[0].at("q_w_D1"))));
@@ -172,9 +173,9 @@ TEST_F(EvalObjectCli, NamedDisturbanceIsTheHandComputedWrenchAboutTheBaseCentre)
 // D4 puts the two weights in opposite bins: zero net torque about the base centre, so it must be
 // the same disturbance as the same 200 g placed at the base centre itself.
 TEST_F(EvalObjectCli, TorqueFreeConfigurationEqualsTheWeightAtTheBaseCentre) {
-  const auto rows = table_of(eval_ok(kApparatus, kSphereMarkers,
-                                     "--disturbance D4 --disturbance " + kTwoWeightsAtReference +
-                                         " --disturbance D1"));
+  const auto rows = table_of(
+      eval_ok(kApparatus, kSphereMarkers,
+              "--disturbance D4 --disturbance " + kTwoWeightsAtReference + " --disturbance D1"));
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) expect_qw_equal(row.at("q_w_D4"), row.at("q_w_1"), row.at("grasp"));
   // The three lower grasps hold it; g04 (30-35 degrees above the equator) cannot lift it.
@@ -199,7 +200,8 @@ TEST_F(EvalObjectCli, TorqueFrameOverridesThatRepeatTheFileChangeNothing) {
 // rho only rescales the torque coordinates: Q_eps changes, Q_w (a force in N) does not.
 TEST_F(EvalObjectCli, TorqueScaleOverrideChangesQepsButNotQw) {
   const auto base = table_of(eval_ok(kApparatus, kSphereMarkers, "--disturbance all"));
-  const auto half = table_of(eval_ok(kApparatus, kSphereMarkers, "--disturbance all --torque-scale 50"));
+  const auto half =
+      table_of(eval_ok(kApparatus, kSphereMarkers, "--disturbance all --torque-scale 50"));
   ASSERT_EQ(base.size(), half.size());
   EXPECT_NE(base[0].at("q_eps"), half[0].at("q_eps"));
   for (std::size_t i = 0; i < base.size(); ++i)
@@ -224,8 +226,10 @@ TEST_F(EvalObjectCli, SphereContactsAreTheClosedFormProjection) {
     const char* axes[3] = {"x", "y", "z"};
     for (int k = 0; k < 3; ++k) {
       const double p = kSphereRadius * m.m[k] / norm;
-      EXPECT_NEAR(number(row.at(m.finger + "_" + axes[k])), p, kClosedFormTolerance * kSphereRadius);
-      EXPECT_NEAR(number(row.at(m.finger + "_n" + axes[k])), -p / kSphereRadius, kClosedFormTolerance);
+      EXPECT_NEAR(number(row.at(m.finger + "_" + axes[k])), p,
+                  kClosedFormTolerance * kSphereRadius);
+      EXPECT_NEAR(number(row.at(m.finger + "_n" + axes[k])), -p / kSphereRadius,
+                  kClosedFormTolerance);
     }
     EXPECT_NEAR(number(row.at(m.finger + "_marker_distance")), std::abs(norm - kSphereRadius),
                 kClosedFormTolerance * kSphereRadius);
@@ -242,10 +246,10 @@ TEST_F(EvalObjectCli, BoxContactsOnFlatFacesAreExact) {
     double p[3], n[3], distance;
   };
   const Expected cases[] = {
-      {0, "thumb", {0, -20, 3}, {0, 1, 0}, 4},   // marker (0, -24, 3) over the -y face
+      {0, "thumb", {0, -20, 3}, {0, 1, 0}, 4},    // marker (0, -24, 3) over the -y face
       {0, "index", {-12, 20, 4}, {0, -1, 0}, 4},  // marker (-12, 24, 4) over the +y face
-      {2, "thumb", {-30, 0, 2}, {1, 0, 0}, 4},   // marker (-34, 0, 2) over the -x face
-      {2, "middle", {30, 9, 3}, {-1, 0, 0}, 4},  // marker (34, 9, 3) over the +x face
+      {2, "thumb", {-30, 0, 2}, {1, 0, 0}, 4},    // marker (-34, 0, 2) over the -x face
+      {2, "middle", {30, 9, 3}, {-1, 0, 0}, 4},   // marker (34, 9, 3) over the +x face
   };
   const char* axes[3] = {"x", "y", "z"};
   for (const Expected& e : cases) {
@@ -271,10 +275,10 @@ TEST_F(EvalObjectCli, BoxContactsOnFlatFacesAreExact) {
 
 // The box's torque reference defaults to its centre of mass, so its own weight has no torque.
 TEST_F(EvalObjectCli, BoxOwnWeightIsAPureForceAboutItsCentreOfMass) {
-  const auto rows = table_of(eval_ok(kBox, kBoxMarkers,
-                                     "--disturbance own_weight --disturbance 0,0," +
-                                         g17(-kBoxMass / 1000 * 9.81) +
-                                         ",0,0,0 --disturbance hanging_100g"));
+  const auto rows =
+      table_of(eval_ok(kBox, kBoxMarkers,
+                       "--disturbance own_weight --disturbance 0,0," +
+                           g17(-kBoxMass / 1000 * 9.81) + ",0,0,0 --disturbance hanging_100g"));
   ASSERT_EQ(rows.size(), 4u);
   for (const auto& row : rows) {
     EXPECT_EQ(row.at("force_closure"), "1") << row.at("grasp");
@@ -380,8 +384,9 @@ TEST_F(EvalObjectCli, MarkerAtTheSphereCentre) {
                                     "grasp,finger,mx,my,mz\n"
                                     "g,thumb,-44,0,0\ng,index,0,0,0\n");
   expect_failure(object_args(kApparatus, markers), kExitInputData,
-                 literal(markers) + ":3: field 'mx': marker of finger 'index' in grasp 'g' is at "
-                                    "the sphere centre.*");
+                 literal(markers) +
+                     ":3: field 'mx': marker of finger 'index' in grasp 'g' is at "
+                     "the sphere centre.*");
 }
 
 TEST_F(EvalObjectCli, DifferentFingerSetsNameTheGraspAndLine) {
@@ -390,8 +395,9 @@ TEST_F(EvalObjectCli, DifferentFingerSetsNameTheGraspAndLine) {
                                   "a,thumb,-44,0,0\na,index,44,0,1\n"
                                   "b,thumb,-44,0,0\nb,ring,44,0,1\n");
   expect_failure(object_args(kApparatus, extra), kExitInputData,
-                 literal(extra) + ":5: field 'finger': grasp 'b' has finger 'ring': every grasp "
-                                  "needs the same fingers.*'a' has thumb, index\\)");
+                 literal(extra) +
+                     ":5: field 'finger': grasp 'b' has finger 'ring': every grasp "
+                     "needs the same fingers.*'a' has thumb, index\\)");
   const std::string missing = write("missing.csv",
                                     "grasp,finger,mx,my,mz\n"
                                     "a,thumb,-44,0,0\na,index,44,0,1\n"
@@ -419,16 +425,17 @@ TEST_F(EvalObjectCli, MissingObjectFile) {
 }
 
 TEST_F(EvalObjectCli, UnreadableMesh) {
-  const std::string object = write("nomesh.toml",
-                                   "mass_g = 10\n[surface]\ntype = \"mesh\"\npath = \"missing.obj\"\n");
-  expect_failure(object_args(object, kBoxMarkers), kExitInputData,
-                 literal(object) + ":4: field 'surface.path': .*missing\\.obj.*cannot open mesh file");
+  const std::string object =
+      write("nomesh.toml", "mass_g = 10\n[surface]\ntype = \"mesh\"\npath = \"missing.obj\"\n");
+  expect_failure(
+      object_args(object, kBoxMarkers), kExitInputData,
+      literal(object) + ":4: field 'surface.path': .*missing\\.obj.*cannot open mesh file");
 }
 
 TEST_F(EvalObjectCli, OpenMeshWithoutCentreOfMass) {
   write("open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  const std::string object = write("open.toml",
-                                   "mass_g = 10\n[surface]\ntype = \"mesh\"\npath = \"open.obj\"\n");
+  const std::string object =
+      write("open.toml", "mass_g = 10\n[surface]\ntype = \"mesh\"\npath = \"open.obj\"\n");
   expect_failure(object_args(object, kBoxMarkers), kExitInputData,
                  literal(object) + ":4: field 'surface.path': .*not closed.*center_of_mass");
 }
@@ -449,8 +456,9 @@ TEST_F(EvalObjectCli, MalformedObjectKeys) {
                                  "center = [0, 0, 0]\nradius = 40\n[sites]\nbin0 = [1, 0, 0]\n"
                                  "[disturbances.D1]\nmasses = [{site = \"bin9\", mass_g = 100}]\n");
   expect_failure(object_args(site, kSphereMarkers, "--disturbance D1"), kExitInputData,
-                 literal(site) + ":9: field 'disturbances.D1.masses\\[0\\].site': unknown site "
-                                 "'bin9' \\(known: bin0\\)");
+                 literal(site) +
+                     ":9: field 'disturbances.D1.masses\\[0\\].site': unknown site "
+                     "'bin9' \\(known: bin0\\)");
   const std::string syntax = write("syntax.toml", "mass_g = = 10\n");
   expect_failure(object_args(syntax, kSphereMarkers), kExitInputData,
                  literal(syntax) + ":1: invalid TOML: .*");

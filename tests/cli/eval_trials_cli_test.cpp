@@ -70,7 +70,8 @@ TEST_F(EvalTrialsCli, FactorsAndTheAppliedDisturbanceComeWithEachTrial) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> header = fields_of(lines_of(r.out)[0]);
   const std::vector<std::string> expected_start = {
-      "trial", "subject", "condition", "block", "position_in_block", "disturbance", "force_closure"};
+      "trial",       "subject",      "condition", "block", "position_in_block",
+      "disturbance", "force_closure"};
   ASSERT_GE(header.size(), expected_start.size());
   EXPECT_EQ(std::vector<std::string>(header.begin(), header.begin() + 7), expected_start);
   const auto rows = table_of(r.out);
@@ -115,8 +116,9 @@ TEST_F(EvalTrialsCli, AnotherFactorCanNameTheAppliedDisturbance) {
 }
 
 TEST_F(EvalTrialsCli, BadInputNamesTheFileLineAndColumn) {
-  const std::string unknown = write(
-      "unknown.csv", "trial,finger,mx,my,mz,disturbance\nt1,thumb,-44,0,-5,D9\nt1,index,22,38,-5,D9\n");
+  const std::string unknown =
+      write("unknown.csv",
+            "trial,finger,mx,my,mz,disturbance\nt1,thumb,-44,0,-5,D9\nt1,index,22,38,-5,D9\n");
   Result r = run("eval --object " + quoted(kApparatus) + " --trials " + quoted(unknown));
   EXPECT_EQ(r.status, kExitInputData);
   EXPECT_NE(r.err.find(unknown + ":2: field 'disturbance': 'D9'"), std::string::npos) << r.err;
@@ -131,7 +133,8 @@ TEST_F(EvalTrialsCli, BadInputNamesTheFileLineAndColumn) {
   r = run("eval --object " + quoted(kApparatus) + " --trials " + quoted(kTrials) +
           " --applied nope");
   EXPECT_EQ(r.status, kExitInputData);
-  EXPECT_EQ(r.err, "gwsweep: error: " + kTrials + ": field 'nope': no such factor column (--applied)\n");
+  EXPECT_EQ(r.err,
+            "gwsweep: error: " + kTrials + ": field 'nope': no such factor column (--applied)\n");
 }
 
 TEST_F(EvalTrialsCli, SourcesAreExclusive) {
@@ -141,7 +144,8 @@ TEST_F(EvalTrialsCli, SourcesAreExclusive) {
   EXPECT_EQ(r.err, "gwsweep: error: give --markers or --trials, not both\n");
   r = run("eval --trials " + quoted(kTrials));
   EXPECT_EQ(r.status, kExitUsage);
-  EXPECT_EQ(r.err, "gwsweep: error: --trials needs --object OBJECT.toml (the surface to project on)\n");
+  EXPECT_EQ(r.err,
+            "gwsweep: error: --trials needs --object OBJECT.toml (the surface to project on)\n");
   r = run("eval --object " + quoted(kApparatus) + " --markers " + quoted(kTrials) + " --applied x");
   EXPECT_EQ(r.status, kExitUsage);
   EXPECT_EQ(r.err, "gwsweep: error: --applied needs --trials\n");

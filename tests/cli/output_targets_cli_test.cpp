@@ -29,16 +29,17 @@ class OutputTargetsCli : public TempDirTest {
 
   // A small study (2 grid points x 20 samples) of the bundled apparatus.
   std::string small_study() {
-    return write("small.toml", "seed = 7\nobject = " + quoted(kObject) +
-                                   "\nsamples_per_point = 20\n"
-                                   "[contact]\nmodel = \"pcwf\"\nedges = 8\n"
-                                   "[space]\nkind = \"projection\"\n"
-                                   "[grasp]\nmarkers = [\n"
-                                   "  {finger = \"thumb\",  position = [-41.35, 0.0, -15.05]},\n"
-                                   "  {finger = \"index\",  position = [20.67, 35.81, -15.05]},\n"
-                                   "  {finger = \"middle\", position = [20.67, -35.81, -15.05]},\n]\n"
-                                   "[disturbances]\nnames = [\"D1\"]\n"
-                                   "[sweep]\nmu = [0.5, 1.0]\n");
+    return write("small.toml",
+                 "seed = 7\nobject = " + quoted(kObject) +
+                     "\nsamples_per_point = 20\n"
+                     "[contact]\nmodel = \"pcwf\"\nedges = 8\n"
+                     "[space]\nkind = \"projection\"\n"
+                     "[grasp]\nmarkers = [\n"
+                     "  {finger = \"thumb\",  position = [-41.35, 0.0, -15.05]},\n"
+                     "  {finger = \"index\",  position = [20.67, 35.81, -15.05]},\n"
+                     "  {finger = \"middle\", position = [20.67, -35.81, -15.05]},\n]\n"
+                     "[disturbances]\nnames = [\"D1\"]\n"
+                     "[sweep]\nmu = [0.5, 1.0]\n");
   }
 
   static bool is_character_device(const std::string& path) {
@@ -104,8 +105,9 @@ TEST_F(OutputTargetsCli, RunToDevNullLeavesTheDeviceAndNoCheckpoint) {
 TEST_F(OutputTargetsCli, ResumeOfAStreamIsRefused) {
   const Result r = run("run " + quoted(small_study()) + " --quiet --out /dev/null --resume");
   EXPECT_EQ(r.status, kExitInputData);
-  EXPECT_EQ(r.err, "gwsweep: error: /dev/null: --resume needs a regular output file (a stream "
-                   "cannot be resumed)\n");
+  EXPECT_EQ(r.err,
+            "gwsweep: error: /dev/null: --resume needs a regular output file (a stream "
+            "cannot be resumed)\n");
 }
 
 TEST_F(OutputTargetsCli, RunIntoADirectoryFailsBeforeAnyWork) {
@@ -129,7 +131,8 @@ TEST_F(OutputTargetsCli, RunIntoAMissingDirectoryFailsBeforeAnyWork) {
 TEST_F(OutputTargetsCli, SummarizeToDevNullAndThroughASymlink) {
   const std::string results = (dir_ / "r.parquet").string();
   ASSERT_EQ(run("run " + quoted(small_study()) + " --quiet --out " + quoted(results)).status, 0);
-  const std::string summarize = "summarize " + quoted(results) + " --by grid_mu --metrics q_eps "
+  const std::string summarize = "summarize " + quoted(results) +
+                                " --by grid_mu --metrics q_eps "
                                 "--resamples 200";
   Result r = run(summarize + " --out /dev/null");
   EXPECT_EQ(r.status, 0) << r.err;
@@ -146,8 +149,8 @@ TEST_F(OutputTargetsCli, SummarizeIntoADirectoryFailsBeforeReadingTheInput) {
   fs::create_directory(dir_ / "s.csv");
   const std::string out = (dir_ / "s.csv").string();
   // The input does not even exist: the output is checked first.
-  const Result r = run("summarize " + quoted((dir_ / "none.parquet").string()) + " --out " +
-                       quoted(out));
+  const Result r =
+      run("summarize " + quoted((dir_ / "none.parquet").string()) + " --out " + quoted(out));
   EXPECT_EQ(r.status, kExitInputData);
   EXPECT_EQ(r.err, "gwsweep: error: " + out + ": cannot write: it is a directory\n");
 }
@@ -157,10 +160,13 @@ TEST_F(OutputTargetsCli, SummarizeWritesNoTableWhenTheComparisonCannotBeWritten)
   const std::string results = (dir_ / "r.parquet").string();
   ASSERT_EQ(run("run " + quoted(small_study()) + " --quiet --out " + quoted(results)).status, 0);
   fs::create_directory(dir_ / "cmp.compare.csv");
-  const Result r = run("summarize " + quoted(results) + " --metrics q_eps --resamples 200 "
-                       "--compare grid_mu=0.5,1 --out " + quoted((dir_ / "cmp.csv").string()));
+  const Result r = run("summarize " + quoted(results) +
+                       " --metrics q_eps --resamples 200 "
+                       "--compare grid_mu=0.5,1 --out " +
+                       quoted((dir_ / "cmp.csv").string()));
   EXPECT_EQ(r.status, kExitInputData);
-  EXPECT_NE(r.err.find("cmp.compare.csv: cannot write: it is a directory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cmp.compare.csv: cannot write: it is a directory"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "cmp.csv"));
 }
 
@@ -171,9 +177,11 @@ TEST_F(OutputTargetsCli, AnUnfinishedRunIsNamedAsSuch) {
   for (const std::string& command : {std::string("summarize"), std::string("analyze")}) {
     Result r = run(command + " " + quoted(results + ".partial"));
     EXPECT_EQ(r.status, kExitInputData);
-    EXPECT_NE(r.err.find("an unfinished run (no footer yet); finish it with: gwsweep run STUDY.toml "
-                         "--out " + results + " --resume"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("an unfinished run (no footer yet); finish it with: gwsweep run STUDY.toml "
+                   "--out " +
+                   results + " --resume"),
+        std::string::npos)
         << r.err;
     r = run(command + " " + quoted(results));
     EXPECT_EQ(r.status, kExitInputData);

@@ -63,7 +63,8 @@ std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text
       continue;
     }
     std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < columns.size() && k < fields.size(); ++k) row[columns[k]] = fields[k];
+    for (std::size_t k = 0; k < columns.size() && k < fields.size(); ++k)
+      row[columns[k]] = fields[k];
     rows.push_back(row);
   }
   return rows;
@@ -82,7 +83,8 @@ struct Study {
   std::vector<double> q_eps, q_w_d1, q_w_d2;
   std::vector<std::string> status;
 
-  void add(std::int64_t s, double m, double sg, std::int32_t gp, double qe, double qw1, double qw2) {
+  void add(std::int64_t s, double m, double sg, std::int32_t gp, double qe, double qw1,
+           double qw2) {
     sample.push_back(s);
     mu.push_back(m);
     sigma.push_back(sg);
@@ -192,7 +194,8 @@ TEST_F(SummarizeCli, TableOnStdoutAndSameNumbersInCsv) {
   const fs::path csv = dir_ / "summary.csv";
   const RunResult r = run(quoted(results_.string()) +
                           " --by mu,marker_sigma --metrics q_eps,q_w_D1 --resamples 500 --seed 9"
-                          " --out " + quoted(csv.string()));
+                          " --out " +
+                          quoted(csv.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_NE(r.out.find("500 resamples, seed 9, 95% intervals"), std::string::npos) << r.out;
@@ -231,8 +234,9 @@ TEST_F(SummarizeCli, TableOnStdoutAndSameNumbersInCsv) {
 
 TEST_F(SummarizeCli, AllInfiniteGroupHasNoMeanAndAnInfiniteMedian) {
   const fs::path csv = dir_ / "summary.csv";
-  const RunResult r = run(quoted(results_.string()) + " --by mu --metrics q_w_D2 --resamples 200 --out " +
-                          quoted(csv.string()));
+  const RunResult r =
+      run(quoted(results_.string()) + " --by mu --metrics q_w_D2 --resamples 200 --out " +
+          quoted(csv.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = csv_rows(file_bytes(csv));
   ASSERT_EQ(rows.size(), 3u);
@@ -250,14 +254,16 @@ TEST_F(SummarizeCli, AllInfiniteGroupHasNoMeanAndAnInfiniteMedian) {
   EXPECT_EQ(rows[1].at("finite_fraction"), "1");
   // Terminal: '-' for the undefined mean, inf for the median, never nan.
   EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(0\.3 +100 +[0-9.]+ +q_w_D2 +0 +0 +- +- +- +- +inf)")))
+  EXPECT_TRUE(
+      std::regex_search(r.out, std::regex(R"(0\.3 +100 +[0-9.]+ +q_w_D2 +0 +0 +- +- +- +- +inf)")))
       << r.out;
 }
 
 TEST_F(SummarizeCli, SingleSampleGroupHasADegenerateInterval) {
   const fs::path csv = dir_ / "summary.csv";
-  const RunResult r = run(quoted(results_.string()) + " --by grid_point --metrics q_eps --resamples 100 --out " +
-                          quoted(csv.string()));
+  const RunResult r =
+      run(quoted(results_.string()) + " --by grid_point --metrics q_eps --resamples 100 --out " +
+          quoted(csv.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = csv_rows(file_bytes(csv));
   ASSERT_EQ(rows.size(), 5u);
@@ -308,7 +314,8 @@ TEST_F(SummarizeCli, CompareGivesTheDifferenceOfMeans) {
   const fs::path csv = dir_ / "summary.csv";
   const RunResult r = run(quoted(results_.string()) +
                           " --by marker_sigma --metrics q_eps,q_w_D2 --compare mu=0.5,0.3 "
-                          "--resamples 400 --out " + quoted(csv.string()));
+                          "--resamples 400 --out " +
+                          quoted(csv.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("difference of means mu=0.3 minus mu=0.5"), std::string::npos) << r.out;
   const fs::path compare = dir_ / "summary.compare.csv";
@@ -319,7 +326,8 @@ TEST_F(SummarizeCli, CompareGivesTheDifferenceOfMeans) {
   EXPECT_EQ(q.at("marker_sigma"), "0");
   EXPECT_EQ(q.at("metric"), "q_eps");
   EXPECT_EQ(q.at("a"), "0.5");
-  const double expected = expected_mean(study_.q_eps, 0.3, 0.0) - expected_mean(study_.q_eps, 0.5, 0.0);
+  const double expected =
+      expected_mean(study_.q_eps, 0.3, 0.0) - expected_mean(study_.q_eps, 0.5, 0.0);
   EXPECT_NEAR(std::stod(q.at("difference")), expected, 1e-12);
   EXPECT_LE(std::stod(q.at("difference_pct_lo")), expected);
   EXPECT_GE(std::stod(q.at("difference_pct_hi")), expected);
@@ -333,7 +341,8 @@ TEST_F(SummarizeCli, CompareGivesTheDifferenceOfMeans) {
 
 TEST_F(SummarizeCli, SameCsvOnOneAndTwoThreads) {
   const fs::path one = dir_ / "one.csv", two = dir_ / "two.csv";
-  const std::string args = quoted(results_.string()) + " --by marker_sigma --compare mu=0.3,0.5 --resamples 1000 --seed 3";
+  const std::string args = quoted(results_.string()) +
+                           " --by marker_sigma --compare mu=0.3,0.5 --resamples 1000 --seed 3";
   ASSERT_EQ(run(args + " --threads 1 --out " + quoted(one.string())).status, 0);
   ASSERT_EQ(run(args + " --threads 2 --out " + quoted(two.string())).status, 0);
   EXPECT_EQ(file_bytes(one), file_bytes(two));
@@ -345,7 +354,8 @@ TEST_F(SummarizeCli, BadOptionsGiveOneClearLine) {
   expect_error(file + " --by nope", kExitUsage,
                "--by: no column 'nope' in the file; columns: sample, mu, marker_sigma, grid_point, "
                "force_closure, q_eps, q_w_D1, q_w_D2, status$");
-  expect_error(file + " --metrics q_eps,q_w_D9", kExitUsage, "--metrics: no column 'q_w_D9'.*q_w_D1");
+  expect_error(file + " --metrics q_eps,q_w_D9", kExitUsage,
+               "--metrics: no column 'q_w_D9'.*q_w_D1");
   expect_error(file + " --metrics status", kExitUsage, "--metrics: column 'status' is not numeric");
   expect_error(file + " --ci 1.5", kExitUsage, "--ci.*must be in \\(0, 1\\)");
   expect_error(file + " --ci 0", kExitUsage, "--ci.*must be in \\(0, 1\\)");
@@ -370,11 +380,14 @@ TEST_F(SummarizeCli, AnUnwritableOutputIsAnInputErrorAndPrintsNoTable) {
   EXPECT_EQ(r.status, kExitInputData);
   const std::vector<std::string> lines = lines_of(r.err);
   ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_TRUE(std::regex_search(lines[0], std::regex("^gwsweep: error: .*s\\.csv: cannot write"))) << lines[0];
+  EXPECT_TRUE(std::regex_search(lines[0], std::regex("^gwsweep: error: .*s\\.csv: cannot write")))
+      << lines[0];
   EXPECT_TRUE(r.out.empty()) << r.out;
-  const RunResult bad = run(quoted(results_.string()) + " --out " + quoted((dir_ / "s.txt").string()));
+  const RunResult bad =
+      run(quoted(results_.string()) + " --out " + quoted((dir_ / "s.txt").string()));
   EXPECT_EQ(bad.status, kExitUsage);
-  EXPECT_TRUE(std::regex_search(bad.err, std::regex("^gwsweep: error: --out: .* must end in .csv or .parquet\n$")))
+  EXPECT_TRUE(std::regex_search(
+      bad.err, std::regex("^gwsweep: error: --out: .* must end in .csv or .parquet\n$")))
       << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "s.txt"));
 }
@@ -382,8 +395,10 @@ TEST_F(SummarizeCli, AnUnwritableOutputIsAnInputErrorAndPrintsNoTable) {
 TEST_F(SummarizeCli, FilesThatAreNotGwsweepsAreRefused) {
   const fs::path text = dir_ / "notes.parquet";
   std::ofstream(text) << "sample,q_eps\n0,0.5\n";
-  expect_error(quoted(text.string()), kExitInputData, "notes\\.parquet: .*(not a Parquet file|too small)");
-  expect_error(quoted((dir_ / "missing.parquet").string()), kExitInputData, "missing\\.parquet: cannot open");
+  expect_error(quoted(text.string()), kExitInputData,
+               "notes\\.parquet: .*(not a Parquet file|too small)");
+  expect_error(quoted((dir_ / "missing.parquet").string()), kExitInputData,
+               "missing\\.parquet: cannot open");
 
   // A real Parquet file from another writer (DuckDB: SNAPPY compression by default).
   const fs::path node_dir = fs::path(GWSWEEP_SOURCE_DIR) / "tests/support/duckdb_reader";

@@ -25,7 +25,6 @@ namespace fs = std::filesystem;
 
 class OutputTargetTest : public ::testing::Test {
  protected:
-
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::size_t entries() const {
     std::size_t n = 0;

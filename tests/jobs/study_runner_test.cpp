@@ -133,9 +133,11 @@ TEST(StudyRunner, FacetCountOffChangesOnlyTheFacetColumnAndRounding) {
         const auto& y = b.values<double>(c);
         ASSERT_EQ(x->size(), y.size());
         for (std::size_t i = 0; i < y.size(); ++i) {
-          if (std::isinf((*x)[i])) EXPECT_EQ(y[i], (*x)[i]) << "column " << ra.schema()[c].name << " row " << i;
-          else EXPECT_NEAR(y[i], (*x)[i], 1e-9 * std::max(1.0, std::abs((*x)[i])))
-              << "column " << ra.schema()[c].name << " row " << i;
+          if (std::isinf((*x)[i]))
+            EXPECT_EQ(y[i], (*x)[i]) << "column " << ra.schema()[c].name << " row " << i;
+          else
+            EXPECT_NEAR(y[i], (*x)[i], 1e-9 * std::max(1.0, std::abs((*x)[i])))
+                << "column " << ra.schema()[c].name << " row " << i;
         }
         continue;
       }
@@ -342,7 +344,8 @@ TEST(StudyRunner, ProgramIsSilentWithoutATerminal) {
   EXPECT_EQ(file_bytes(dir.file("log")),
             "gwsweep: error: " + dir.file("bad.toml") +
                 ":2: field 'sampels_per_point': unknown key (expected one of: seed, object, "
-                "samples_per_point, contact, space, grasp, disturbances, perturb, sweep, output, analysis)\n");
+                "samples_per_point, contact, space, grasp, disturbances, perturb, sweep, output, "
+                "analysis)\n");
 }
 
 // --resume with nothing there (never run, or killed before anything was written) is a run from
@@ -370,18 +373,26 @@ TEST(StudyRunner, ResumeFromAnyKillPointGivesTheUninterruptedFile) {
   run_in_process(spec, dir.file("reference.parquet"), 1, kRowGroup);
   const std::string reference = file_bytes(dir.file("reference.parquet"));
   const std::vector<std::pair<std::string, std::string>> kill_points = {
-      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "1"},  {"GWSWEEP_TEST_KILL_AFTER_ROWS", "15"},
-      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "16"}, {"GWSWEEP_TEST_KILL_AFTER_ROWS", "17"},
-      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "79"}, {"GWSWEEP_TEST_KILL_IN_CHECKPOINT", "1"},
+      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "1"},   {"GWSWEEP_TEST_KILL_AFTER_ROWS", "15"},
+      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "16"},  {"GWSWEEP_TEST_KILL_AFTER_ROWS", "17"},
+      {"GWSWEEP_TEST_KILL_AFTER_ROWS", "79"},  {"GWSWEEP_TEST_KILL_IN_CHECKPOINT", "1"},
       {"GWSWEEP_TEST_KILL_IN_CHECKPOINT", "3"}};
   int case_number = 0;
   for (const auto& kill : kill_points) {
     SCOPED_TRACE(kill.first + "=" + kill.second);
     const std::string out = dir.file("killed" + std::to_string(case_number++) + ".parquet");
-    const std::vector<std::string> args = {"run", study, "--out", out, "--threads", "1", "--quiet",
-                                           "--row-group-rows", std::to_string(kRowGroup)};
+    const std::vector<std::string> args = {"run",
+                                           study,
+                                           "--out",
+                                           out,
+                                           "--threads",
+                                           "1",
+                                           "--quiet",
+                                           "--row-group-rows",
+                                           std::to_string(kRowGroup)};
     const int status = wait_exit(spawn_gwsweep(args, dir.file("child.log"), {kill}));
-    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << file_bytes(dir.file("child.log"));
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+        << file_bytes(dir.file("child.log"));
     ASSERT_FALSE(fs::exists(out));
     ASSERT_TRUE(fs::exists(PartialFile::partial_path_for(out)));
     std::vector<std::string> resume = args;
@@ -390,8 +401,9 @@ TEST(StudyRunner, ResumeFromAnyKillPointGivesTheUninterruptedFile) {
         << file_bytes(dir.file("resume.log"));
     EXPECT_EQ(file_bytes(out), reference);
     for (const auto& entry : fs::directory_iterator(dir.file("")))
-      EXPECT_EQ(entry.path().filename().string().find(fs::path(out).filename().string() + ".partial"),
-                std::string::npos)
+      EXPECT_EQ(
+          entry.path().filename().string().find(fs::path(out).filename().string() + ".partial"),
+          std::string::npos)
           << "left behind: " << entry.path();
   }
 }
@@ -400,7 +412,8 @@ TEST(StudyRunner, ResumeOfAFinishedFileSaysItIsComplete) {
   ScratchDir dir;
   const std::string study = write_study(dir, 10);
   const std::string out = dir.file("done.parquet");
-  ASSERT_EQ(wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet"}, dir.file("a.log"))), 0);
+  ASSERT_EQ(wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet"}, dir.file("a.log"))),
+            0);
   const std::string before = file_bytes(out);
   EXPECT_EQ(wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet", "--resume"},
                                     dir.file("b.log"))),
@@ -413,15 +426,17 @@ TEST(StudyRunner, ADifferentRowGroupSizeNamesBothValues) {
   ScratchDir dir;
   const std::string study = write_study(dir, 40);
   const std::string out = dir.file("k.parquet");
-  const int status = wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet", "--row-group-rows", "16"},
-                                             dir.file("a.log"), {{"GWSWEEP_TEST_KILL_AFTER_ROWS", "40"}}));
+  const int status =
+      wait_exit(spawn_gwsweep({"run", study, "--out", out, "--quiet", "--row-group-rows", "16"},
+                              dir.file("a.log"), {{"GWSWEEP_TEST_KILL_AFTER_ROWS", "40"}}));
   ASSERT_TRUE(WIFSIGNALED(status));
   try {
     run_in_process(load_study_spec(study), out, 1, 32, /*resume=*/true);
     ADD_FAILURE() << "resumed with another row-group size";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--row-group-rows: it was written with 16, this run has 32"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("--row-group-rows: it was written with 16, this run has 32"),
+        std::string::npos)
         << e.what();
   }
 }

@@ -24,8 +24,10 @@ const std::string kMarkers =
 
 StudySpec marker_study(const std::string& sweep, bool mu_drawn = true) {
   const std::string text =
-      "seed = 5\nobject = \"" + kSource + "/examples/objects/reference_apparatus.toml\"\n"
-      "samples_per_point = 4\n" + kMarkers +
+      "seed = 5\nobject = \"" + kSource +
+      "/examples/objects/reference_apparatus.toml\"\n"
+      "samples_per_point = 4\n" +
+      kMarkers +
       "[disturbances]\nnames = [\"D1\", \"D4\"]\n"
       "[disturbances.random.R2]\nsites = [\"bin0\", \"bin1\", \"bin2\", \"bin3\", \"bin4\"]\n"
       "count = 3\nmass_g = 100\n"
@@ -36,9 +38,11 @@ StudySpec marker_study(const std::string& sweep, bool mu_drawn = true) {
 
 StudySpec trials_study(int replicates) {
   const std::string text =
-      "seed = 7\nobject = \"" + kSource + "/examples/objects/reference_apparatus.toml\"\n"
-      "[grasp]\ntrials = \"" + kSource + "/examples/trials/tiny_trials.csv\"\nreplicates = " +
-      std::to_string(replicates) + "\n[sweep]\nmarker_sigma = [0, 1, 3]\n";
+      "seed = 7\nobject = \"" + kSource +
+      "/examples/objects/reference_apparatus.toml\"\n"
+      "[grasp]\ntrials = \"" +
+      kSource + "/examples/trials/tiny_trials.csv\"\nreplicates = " + std::to_string(replicates) +
+      "\n[sweep]\nmarker_sigma = [0, 1, 3]\n";
   return parse_study_spec(text, kSource + "/examples/studies/sample_trials_test.toml");
 }
 
@@ -186,7 +190,8 @@ TEST(StudySample, TrialMarkersAtSigmaZeroProjectTheTrialsMarkers) {
   draw_sample(spec, 4, a);
   draw_sample(spec, 5, b);
   ASSERT_EQ(a.trial.trial, b.trial.trial);
-  for (std::size_t f = 0; f < a.contacts.size(); ++f) EXPECT_EQ(a.contacts[f].point, b.contacts[f].point);
+  for (std::size_t f = 0; f < a.contacts.size(); ++f)
+    EXPECT_EQ(a.contacts[f].point, b.contacts[f].point);
 }
 
 }  // namespace

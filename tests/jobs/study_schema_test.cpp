@@ -22,7 +22,8 @@ const std::string kSource = GWSWEEP_SOURCE_DIR;
 // Tripod markers, two named sets, one extra set and one random-bins set; marker_sigma swept.
 StudySpec plain_study() {
   const std::string text =
-      "seed = 5\nobject = \"" + kSource + "/examples/objects/reference_apparatus.toml\"\n"
+      "seed = 5\nobject = \"" + kSource +
+      "/examples/objects/reference_apparatus.toml\"\n"
       "samples_per_point = 3\n[contact]\nmodel = \"pcwf\"\n[space]\nkind = \"6d\"\n"
       "[grasp]\nmarkers = [{finger = \"thumb\", position = [-41.35, 0, -15.05]},\n"
       "  {finger = \"index\", position = [20.67, 35.81, -15.05]},\n"
@@ -38,10 +39,12 @@ StudySpec plain_study() {
 // The tiny trials file (8 trials, factors subject, condition, block, position_in_block,
 // disturbance), 2 replicates, q_w_applied from the disturbance factor, mu swept.
 StudySpec trials_study() {
-  const std::string text =
-      "seed = 7\nobject = \"" + kSource + "/examples/objects/reference_apparatus.toml\"\n"
-      "[grasp]\ntrials = \"" + kSource + "/examples/trials/tiny_trials.csv\"\nreplicates = 2\n"
-      "applied = \"disturbance\"\n[sweep]\nmu = [0.4, 0.8]\n";
+  const std::string text = "seed = 7\nobject = \"" + kSource +
+                           "/examples/objects/reference_apparatus.toml\"\n"
+                           "[grasp]\ntrials = \"" +
+                           kSource +
+                           "/examples/trials/tiny_trials.csv\"\nreplicates = 2\n"
+                           "applied = \"disturbance\"\n[sweep]\nmu = [0.4, 0.8]\n";
   return parse_study_spec(text, kSource + "/examples/studies/schema_trials_test.toml");
 }
 
@@ -68,16 +71,19 @@ int index_of(const TableSchema& schema, const std::string& name) {
 TEST(StudySchema, PlainStudyColumnsInOrder) {
   const StudySpec spec = plain_study();
   const TableSchema schema = study_schema(spec);
-  const std::vector<std::string> expected = {
-      "sample", "grid_point", "grid_marker_sigma", "marker_sigma",
-      "mu_thumb", "mu_index", "mu_middle",
-      "mass_D1_g", "mass_D4_g", "mass_light_g", "mass_R2_g", "sites_R2",
-      "thumb_x", "thumb_y", "thumb_z", "index_x", "index_y", "index_z",
-      "middle_x", "middle_y", "middle_z",
-      "thumb_nx", "thumb_ny", "thumb_nz", "index_nx", "index_ny", "index_nz",
-      "middle_nx", "middle_ny", "middle_nz",
-      "force_closure", "q_eps", "q_eps_signed", "n_facets",
-      "q_w_D1", "q_w_D4", "q_w_light", "q_w_R2", "status"};
+  const std::vector<std::string> expected = {"sample",        "grid_point", "grid_marker_sigma",
+                                             "marker_sigma",  "mu_thumb",   "mu_index",
+                                             "mu_middle",     "mass_D1_g",  "mass_D4_g",
+                                             "mass_light_g",  "mass_R2_g",  "sites_R2",
+                                             "thumb_x",       "thumb_y",    "thumb_z",
+                                             "index_x",       "index_y",    "index_z",
+                                             "middle_x",      "middle_y",   "middle_z",
+                                             "thumb_nx",      "thumb_ny",   "thumb_nz",
+                                             "index_nx",      "index_ny",   "index_nz",
+                                             "middle_nx",     "middle_ny",  "middle_nz",
+                                             "force_closure", "q_eps",      "q_eps_signed",
+                                             "n_facets",      "q_w_D1",     "q_w_D4",
+                                             "q_w_light",     "q_w_R2",     "status"};
   EXPECT_EQ(names_of(schema), expected);
   EXPECT_EQ(index_of(schema, "trial"), -1);
   EXPECT_EQ(index_of(schema, "q_w_applied"), -1);
@@ -89,8 +95,8 @@ TEST(StudySchema, ColumnTypesAndUnits) {
   EXPECT_EQ(column(schema, "grid_point").type, PhysicalType::int32);
   EXPECT_EQ(column(schema, "n_facets").type, PhysicalType::int32);
   EXPECT_EQ(column(schema, "force_closure").type, PhysicalType::boolean);
-  for (const char* name : {"grid_marker_sigma", "marker_sigma", "mu_thumb", "mass_R2_g",
-                           "middle_z", "thumb_nx", "q_eps", "q_eps_signed", "q_w_light"})
+  for (const char* name : {"grid_marker_sigma", "marker_sigma", "mu_thumb", "mass_R2_g", "middle_z",
+                           "thumb_nx", "q_eps", "q_eps_signed", "q_w_light"})
     EXPECT_EQ(column(schema, name).type, PhysicalType::float64) << name;
   EXPECT_EQ(column(schema, "sites_R2").type, column(schema, "status").type);
   EXPECT_EQ(column(schema, "sites_R2").logical, LogicalType::string);
@@ -112,8 +118,8 @@ TEST(StudySchema, StudyOfTrialsHasTrialReplicateFactorsAndQwApplied) {
   ASSERT_GE(names.size(), 10u);
   const std::vector<std::string> head(names.begin(), names.begin() + 10);
   const std::vector<std::string> expected_head = {
-      "sample", "grid_point", "trial", "replicate", "subject", "condition", "block",
-      "position_in_block", "disturbance", "grid_mu"};
+      "sample", "grid_point",        "trial",       "replicate", "subject", "condition",
+      "block",  "position_in_block", "disturbance", "grid_mu"};
   EXPECT_EQ(head, expected_head);
   EXPECT_EQ(column(schema, "trial").logical, LogicalType::string);
   EXPECT_EQ(column(schema, "replicate").type, PhysicalType::int32);
@@ -142,11 +148,13 @@ SampleRecord record_for(const StudySpec& spec, std::uint64_t index) {
   r.quality.q_eps_signed = 1.25;
   r.quality.n_facets = 321;
   for (std::size_t k = 0; k < spec.disturbances.size(); ++k)
-    r.q_w.push_back(k == 1 ? std::numeric_limits<double>::infinity() : 10.0 + static_cast<double>(k));
+    r.q_w.push_back(k == 1 ? std::numeric_limits<double>::infinity()
+                           : 10.0 + static_cast<double>(k));
   return r;
 }
 
-void expect_every_column_filled_once(const TableSchema& schema, const RowBatch& batch, std::size_t rows) {
+void expect_every_column_filled_once(const TableSchema& schema, const RowBatch& batch,
+                                     std::size_t rows) {
   ASSERT_EQ(batch.columns.size(), schema.size());
   for (std::size_t c = 0; c < schema.size(); ++c)
     EXPECT_EQ(column_size(batch.columns[c]), rows) << schema[c].name;
@@ -160,7 +168,9 @@ TEST(StudySchema, AppendSampleRowFillsEveryColumnOfAPlainStudy) {
   const SampleRecord r = record_for(spec, index);
   append_sample_row(spec, r, batch);
   expect_every_column_filled_once(schema, batch, 1);
-  const auto d = [&](const std::string& name) { return batch.values<double>(static_cast<std::size_t>(index_of(schema, name)))[0]; };
+  const auto d = [&](const std::string& name) {
+    return batch.values<double>(static_cast<std::size_t>(index_of(schema, name)))[0];
+  };
   EXPECT_EQ(batch.values<std::int64_t>(0)[0], 4);
   EXPECT_EQ(batch.values<std::int32_t>(1)[0], 1);
   EXPECT_EQ(d("grid_marker_sigma"), 2.0);
@@ -173,13 +183,17 @@ TEST(StudySchema, AppendSampleRowFillsEveryColumnOfAPlainStudy) {
   EXPECT_EQ(d("q_w_D1"), 10.0);
   EXPECT_TRUE(std::isinf(d("q_w_D4")));
   EXPECT_EQ(d("q_w_R2"), 13.0);
-  EXPECT_EQ(batch.values<bool>(static_cast<std::size_t>(index_of(schema, "force_closure")))[0], true);
-  EXPECT_EQ(batch.values<std::int32_t>(static_cast<std::size_t>(index_of(schema, "n_facets")))[0], 321);
+  EXPECT_EQ(batch.values<bool>(static_cast<std::size_t>(index_of(schema, "force_closure")))[0],
+            true);
+  EXPECT_EQ(batch.values<std::int32_t>(static_cast<std::size_t>(index_of(schema, "n_facets")))[0],
+            321);
   // The random bins' sites: `count` distinct candidates joined by '+'.
-  const std::string sites = batch.values<std::string>(static_cast<std::size_t>(index_of(schema, "sites_R2")))[0];
+  const std::string sites =
+      batch.values<std::string>(static_cast<std::size_t>(index_of(schema, "sites_R2")))[0];
   ASSERT_EQ(r.drawn.bins[3].size(), 2u);
-  EXPECT_EQ(sites, spec.random_bins[3]->sites[static_cast<std::size_t>(r.drawn.bins[3][0])].name + "+" +
-                       spec.random_bins[3]->sites[static_cast<std::size_t>(r.drawn.bins[3][1])].name);
+  EXPECT_EQ(sites,
+            spec.random_bins[3]->sites[static_cast<std::size_t>(r.drawn.bins[3][0])].name + "+" +
+                spec.random_bins[3]->sites[static_cast<std::size_t>(r.drawn.bins[3][1])].name);
   EXPECT_EQ(batch.values<std::string>(schema.size() - 1)[0], "ok");
   // A second row keeps every column equally long.
   append_sample_row(spec, record_for(spec, 0), batch);
@@ -198,14 +212,17 @@ TEST(StudySchema, AppendSampleRowFillsEveryColumnOfAStudyOfTrials) {
   EXPECT_EQ(batch.values<std::string>(2)[0], trial.id);
   EXPECT_EQ(batch.values<std::int32_t>(3)[0], 1);
   for (std::size_t f = 0; f < trial.factors.size(); ++f)
-    EXPECT_EQ(batch.values<std::string>(4 + f)[0], trial.factors[f]) << spec.trials->factor_names[f];
+    EXPECT_EQ(batch.values<std::string>(4 + f)[0], trial.factors[f])
+        << spec.trials->factor_names[f];
   // q_w_applied repeats the q_w of the trial's applied disturbance.
   const int applied = spec.trial_applied[2];
   EXPECT_EQ(spec.disturbances[static_cast<std::size_t>(applied)].name, trial.factors[4]);
   const double q_applied = batch.values<double>(schema.size() - 2)[0];
   const double q_expected = r.q_w[static_cast<std::size_t>(applied)];
-  if (std::isinf(q_expected)) EXPECT_TRUE(std::isinf(q_applied));
-  else EXPECT_EQ(q_applied, q_expected);
+  if (std::isinf(q_expected))
+    EXPECT_TRUE(std::isinf(q_applied));
+  else
+    EXPECT_EQ(q_applied, q_expected);
 }
 
 TEST(StudySchema, KeyValueMetadata) {
@@ -213,8 +230,9 @@ TEST(StudySchema, KeyValueMetadata) {
   const std::vector<KeyValue> kv = study_key_value_metadata(spec);
   std::vector<std::string> keys;
   for (const KeyValue& k : kv) keys.push_back(k.key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"gwsweep.study_file", "gwsweep.study_toml", "gwsweep.seed",
-                                            "gwsweep.total_samples", "gwsweep.version"}));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"gwsweep.study_file", "gwsweep.study_toml", "gwsweep.seed",
+                                      "gwsweep.total_samples", "gwsweep.version"}));
   EXPECT_EQ(kv[1].value, spec.text);
   EXPECT_EQ(kv[2].value, "5");
   EXPECT_EQ(kv[3].value, "6");

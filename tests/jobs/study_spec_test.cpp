@@ -63,7 +63,8 @@ TEST(StudySpec, BundledTrialsStudiesLoad) {
     EXPECT_EQ(spec.trial_applied.size(), 480u);
     EXPECT_EQ(spec.eval.model.kind, ContactModelKind::sfc);
   }
-  const std::string study = std::string(GWSWEEP_SOURCE_DIR) + "/examples/studies/reference_trials_study.toml";
+  const std::string study =
+      std::string(GWSWEEP_SOURCE_DIR) + "/examples/studies/reference_trials_study.toml";
   const AnalysisSpec analyses = parse_analysis_spec(load_study_spec(study).text, study);
   EXPECT_EQ(analyses.spreads.size(), 1u);
   EXPECT_EQ(analyses.compares.size(), 6u);
@@ -92,7 +93,8 @@ TEST(StudySpec, DefaultsAndDistributions) {
 
 TEST(StudySpec, OutputFacetCountDefaultsOnAndCanBeTurnedOff) {
   EXPECT_TRUE(parse_study_spec(study_text(), "study.toml").eval.quality.count_facets);
-  const StudySpec off = parse_study_spec(study_text("", "[output]\nfacet_count = false\n"), "study.toml");
+  const StudySpec off =
+      parse_study_spec(study_text("", "[output]\nfacet_count = false\n"), "study.toml");
   EXPECT_FALSE(off.eval.quality.count_facets);
 }
 
@@ -234,9 +236,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "field 'contact.edges': must be in [3, 256], got 2147483648"},
         BadCase{"edges_wrap", study_text("[contact]\nmodel = \"pcwf\"\nedges = 4294967299\n"),
                 "field 'contact.edges': must be in [3, 256], got 4294967299"},
-        BadCase{"bins_count_wrap",
-                study_text("", "[disturbances.random.R]\nsites = [\"bin0\"]\ncount = 4294967297\nmass_g = 1\n"),
-                "field 'disturbances.random.R.count': must be in [1, 2147483647], got 4294967297"},
+        BadCase{
+            "bins_count_wrap",
+            study_text(
+                "",
+                "[disturbances.random.R]\nsites = [\"bin0\"]\ncount = 4294967297\nmass_g = 1\n"),
+            "field 'disturbances.random.R.count': must be in [1, 2147483647], got 4294967297"},
         BadCase{"edges_wrong_model", study_text("[contact]\nmodel = \"sfc\"\nedges = 6\n"),
                 "field 'contact.edges': applies only to model pcwf"},
         BadCase{"model_unknown", study_text("[contact]\nmodel = \"hard\"\n"),

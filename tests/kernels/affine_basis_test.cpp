@@ -71,7 +71,8 @@ void expect_valid_basis(const std::vector<Point<D>>& points, const AffineBasis<D
   for (const Point<D>& p : points) {
     Point<D> r = p - origin;
     for (int j = 0; j < b.dim; ++j) r -= b.direction[j].dot(r) * b.direction[j];
-    EXPECT_LE(r.norm(), std::sqrt(static_cast<double>(D)) * eps + 1e-9 * (1.0 + (p - origin).norm()));
+    EXPECT_LE(r.norm(),
+              std::sqrt(static_cast<double>(D)) * eps + 1e-9 * (1.0 + (p - origin).norm()));
   }
 }
 

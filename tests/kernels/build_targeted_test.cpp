@@ -42,7 +42,8 @@ P<D> facet_normal(const ConvexHull<D>& hull, int f) {
 template <int D>
 int nearest(const ConvexHull<D>& hull) {
   int best = 0;
-  for (int f = 1; f < hull.facet_count(); ++f) best = -hull.offsets()[f] < -hull.offsets()[best] ? f : best;
+  for (int f = 1; f < hull.facet_count(); ++f)
+    best = -hull.offsets()[f] < -hull.offsets()[best] ? f : best;
   return best;
 }
 template <int D>
@@ -51,7 +52,10 @@ int exit_facet(const ConvexHull<D>& hull, const P<D>& u) {
   double best_q = -std::numeric_limits<double>::infinity();
   for (int f = 0; f < hull.facet_count(); ++f) {
     const double q = facet_normal<D>(hull, f).dot(u) / -hull.offsets()[f];
-    if (q > best_q) { best_q = q; best = f; }
+    if (q > best_q) {
+      best_q = q;
+      best = f;
+    }
   }
   return best;
 }
@@ -102,8 +106,11 @@ bool compare_builds(ConvexHull<D>& full, ConvexHull<D>& targeted, const std::vec
   EXPECT_NEAR(targeted.nearest_depth(), q_full, kRoundingTol * std::max(1.0, std::abs(q_full)));
   for (std::size_t k = 0; k < rays.size(); ++k) {
     const double norm = rays[k].norm();
-    const double expected = norm == 0.0 ? 0.0 : norm / ray_exit_distance<D>(full, rays[k] / norm, eps);
-    EXPECT_NEAR(targeted.ray_exit_ratio(static_cast<int>(k)), expected, kRoundingTol * std::max(1.0, expected)) << "ray " << k;
+    const double expected =
+        norm == 0.0 ? 0.0 : norm / ray_exit_distance<D>(full, rays[k] / norm, eps);
+    EXPECT_NEAR(targeted.ray_exit_ratio(static_cast<int>(k)), expected,
+                kRoundingTol * std::max(1.0, expected))
+        << "ray " << k;
   }
   facets_built[0] += targeted.facet_count();
   facets_built[1] += full.facet_count();
@@ -159,7 +166,8 @@ void clouds(int trials, int min_n, int max_n, unsigned seed, HullLinking linking
     const int kind = t % 3;  // 0 centred, 1 shifted, 2 grid
     std::vector<P<D>> pts(size(rng));
     for (auto& p : pts)
-      for (int c = 0; c < D; ++c) p[c] = kind == 2 ? grid(rng) : g(rng) + (kind == 1 && c == 0 ? 2.5 : 0.0);
+      for (int c = 0; c < D; ++c)
+        p[c] = kind == 2 ? grid(rng) : g(rng) + (kind == 1 && c == 0 ? 2.5 : 0.0);
     std::vector<P<D>> rays = random_rays<D>(rng, rays_count(rng));
     if (!rays.empty() && t % 5 == 0) rays[0].setZero();  // a zero ray is ignored
     const bool early = compare_builds<D>(full, targeted, pts, rays, "cloud", t);
@@ -181,8 +189,10 @@ void clouds(int trials, int min_n, int max_n, unsigned seed, HullLinking linking
     EXPECT_EQ(small, 0);
     EXPECT_EQ(rays_pivoted + rays_stepped, 0);
   }
-  std::printf("D=%d: %d stopped early (%ld facets, %ld in the whole hulls), %d whole; rays %ld by pivots, %ld by steps\n",
-              D, tally.partial, facets_built[0], facets_built[1], tally.whole, rays_pivoted, rays_stepped);
+  std::printf(
+      "D=%d: %d stopped early (%ld facets, %ld in the whole hulls), %d whole; rays %ld by pivots, "
+      "%ld by steps\n",
+      D, tally.partial, facets_built[0], facets_built[1], tally.whole, rays_pivoted, rays_stepped);
 }
 
 TEST(BuildTargeted, CloudsIn6D) { clouds<6>(150, 8, 40, 1, HullLinking::automatic); }
@@ -208,7 +218,8 @@ TEST(BuildTargeted, TripodWrenchSetsAgainstQhull) {
   facets_built[0] = facets_built[1] = 0;
   for (const ContactModel& model : models) {
     for (int g = 0; g < 40; ++g, ++grasps) {
-      const auto contacts = g % 2 ? oracle::random_tripod(rng, 40, 0.5) : oracle::random_sphere_grasp(rng, 3 + g % 3, 40, 0.5);
+      const auto contacts = g % 2 ? oracle::random_tripod(rng, 40, 0.5)
+                                  : oracle::random_sphere_grasp(rng, 3 + g % 3, 40, 0.5);
       const auto wrenches = oracle::grasp_wrenches(contacts, model, frame);
       std::vector<P<6>> pts6(wrenches.begin(), wrenches.end());
       std::vector<P<3>> pts3;
@@ -223,10 +234,13 @@ TEST(BuildTargeted, TripodWrenchSetsAgainstQhull) {
       EXPECT_NEAR(nearest_depth<6>(part6), oracle::qhull_q_eps_signed(q), kOracleTol);
       const double eps = oracle::hull_eps<6>(pts6);
       for (const P<6>& u : rays6) {
-        const double ours = q_w_from_exit(1.0, ray_exit_distance<6>(part6, u.normalized(), eps), eps);
+        const double ours =
+            q_w_from_exit(1.0, ray_exit_distance<6>(part6, u.normalized(), eps), eps);
         const double theirs = oracle::qhull_q_w(q, -u.normalized(), eps);
-        if (std::isinf(theirs)) EXPECT_EQ(ours, theirs);
-        else EXPECT_NEAR(ours, theirs, kOracleTol * std::max(1.0, theirs));
+        if (std::isinf(theirs))
+          EXPECT_EQ(ours, theirs);
+        else
+          EXPECT_NEAR(ours, theirs, kOracleTol * std::max(1.0, theirs));
       }
       if (::testing::Test::HasFailure()) return;
     }
@@ -236,8 +250,9 @@ TEST(BuildTargeted, TripodWrenchSetsAgainstQhull) {
   EXPECT_LT(facets_built[0], facets_built[1]);
   EXPECT_GT(rays_pivoted, grasps);  // the force projections' rays, by SmallHull3's pivots
   EXPECT_LE(rays_stepped * 20, rays_pivoted) << rays_stepped << " rays by hull steps";
-  std::printf("%d grasps: %d stopped early in 6-D, %d in 3-D (%ld facets, %ld in the whole hulls)\n", grasps, early6,
-              early3, facets_built[0], facets_built[1]);
+  std::printf(
+      "%d grasps: %d stopped early in 6-D, %d in 3-D (%ld facets, %ld in the whole hulls)\n",
+      grasps, early6, early3, facets_built[0], facets_built[1]);
 }
 
 // More rays than SmallHull3 targets (kMaxRays: it builds the whole hull; the general build targets
@@ -269,14 +284,20 @@ void many_or_non_finite_rays(HullLinking linking, unsigned seed, bool many_build
     }
     EXPECT_NEAR(nearest_depth<D>(targeted), nearest_depth<D>(full), kRoundingTol);
     for (const P<D>& u : many)
-      EXPECT_NEAR(ray_exit_distance<D>(targeted, u.normalized(), eps), ray_exit_distance<D>(full, u.normalized(), eps),
-                  kRoundingTol);
+      EXPECT_NEAR(ray_exit_distance<D>(targeted, u.normalized(), eps),
+                  ray_exit_distance<D>(full, u.normalized(), eps), kRoundingTol);
   }
 }
 
-TEST(BuildTargeted, ManyOrNonFiniteRaysIn3D) { many_or_non_finite_rays<3>(HullLinking::automatic, 10, true); }
-TEST(BuildTargeted, ManyOrNonFiniteRaysIn3DGeneralBuild) { many_or_non_finite_rays<3>(HullLinking::keys, 11, false); }
-TEST(BuildTargeted, ManyOrNonFiniteRaysIn6D) { many_or_non_finite_rays<6>(HullLinking::automatic, 12, false); }
+TEST(BuildTargeted, ManyOrNonFiniteRaysIn3D) {
+  many_or_non_finite_rays<3>(HullLinking::automatic, 10, true);
+}
+TEST(BuildTargeted, ManyOrNonFiniteRaysIn3DGeneralBuild) {
+  many_or_non_finite_rays<3>(HullLinking::keys, 11, false);
+}
+TEST(BuildTargeted, ManyOrNonFiniteRaysIn6D) {
+  many_or_non_finite_rays<6>(HullLinking::automatic, 12, false);
+}
 
 // The origin exactly on the boundary (a face, an edge, a vertex of a cube): not strictly inside,
 // so the whole hull is built.
@@ -286,7 +307,8 @@ TEST(BuildTargeted, OriginOnTheBoundaryBuildsTheWholeHull) {
   HullTestAccess::set_linking(hull, HullLinking::keys);
   for (const P<3>& shift : shifts) {
     std::vector<P<3>> pts;
-    for (int i = 0; i < 8; ++i) pts.push_back(P<3>(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1) + shift);
+    for (int i = 0; i < 8; ++i)
+      pts.push_back(P<3>(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1) + shift);
     const std::vector<P<3>> rays = {P<3>(-1, 0.2, 0.1)};
     ASSERT_EQ(hull.build_targeted(pts, oracle::hull_eps<3>(pts), rays), HullStatus::ok);
     EXPECT_TRUE(hull.whole());

@@ -25,14 +25,16 @@ ContactModel sfc(double e, SfcSampling sampling = SfcSampling::parametric) {
   return {.kind = ContactModelKind::sfc, .torsion_length = e, .sampling = sampling};
 }
 
-std::vector<Wrench> wrenches(const Contact& c, const ContactModel& m, const TorqueFrame& frame = {}) {
+std::vector<Wrench> wrenches(const Contact& c, const ContactModel& m,
+                             const TorqueFrame& frame = {}) {
   std::vector<Wrench> out(static_cast<std::size_t>(wrenches_per_contact(m)));
   contact_wrenches(c, m, frame, out);
   return out;
 }
 
 void expect_vec_near(const Vec3& a, const Vec3& b, double tol = kTol) {
-  EXPECT_NEAR((a - b).norm(), 0.0, tol) << "got (" << a.transpose() << "), want (" << b.transpose() << ")";
+  EXPECT_NEAR((a - b).norm(), 0.0, tol)
+      << "got (" << a.transpose() << "), want (" << b.transpose() << ")";
 }
 
 Vec3 random_unit(std::mt19937_64& random) {
@@ -42,7 +44,8 @@ Vec3 random_unit(std::mt19937_64& random) {
 
 TEST(ContactModels, WrenchesPerContact) {
   EXPECT_EQ(wrenches_per_contact(frictionless()), 1);
-  for (int edges : {3, 4, 8, 16, kMaxFrictionEdges}) EXPECT_EQ(wrenches_per_contact(pcwf(edges)), edges);
+  for (int edges : {3, 4, 8, 16, kMaxFrictionEdges})
+    EXPECT_EQ(wrenches_per_contact(pcwf(edges)), edges);
   EXPECT_EQ(wrenches_per_contact(sfc(0.0)), 20);
   EXPECT_EQ(wrenches_per_contact(sfc(5.0)), 20);
   EXPECT_EQ(wrenches_per_contact(sfc(5.0, SfcSampling::graspit)), 20);
@@ -109,7 +112,8 @@ TEST(ContactModels, PcwfEdgesAreTheInscribedConePolygonFirstAlongT1) {
   std::mt19937_64 random(11);
   for (int edges : {3, 4, 7, 8, 16}) {
     for (int trial = 0; trial < 20; ++trial) {
-      const Contact c{.point = Vec3::Zero(), .normal = random_unit(random), .mu = 0.1 + 0.1 * trial};
+      const Contact c{
+          .point = Vec3::Zero(), .normal = random_unit(random), .mu = 0.1 + 0.1 * trial};
       Vec3 t1, t2;
       tangent_frame(c.normal, t1, t2);
       const std::vector<Wrench> w = wrenches(c, pcwf(edges));
@@ -119,8 +123,8 @@ TEST(ContactModels, PcwfEdgesAreTheInscribedConePolygonFirstAlongT1) {
         const double th = 2.0 * std::numbers::pi * j / edges;
         const Vec3 f = w[static_cast<std::size_t>(j)].head<3>();
         expect_vec_near(f, c.normal + c.mu * (std::cos(th) * t1 + std::sin(th) * t2));
-        EXPECT_NEAR(f.dot(c.normal), 1.0, kTol);                       // unit normal force
-        EXPECT_NEAR((f - c.normal).norm(), c.mu, kTol);                // on the cone's rim
+        EXPECT_NEAR(f.dot(c.normal), 1.0, kTol);         // unit normal force
+        EXPECT_NEAR((f - c.normal).norm(), c.mu, kTol);  // on the cone's rim
         expect_vec_near(w[static_cast<std::size_t>(j)].tail<3>(), Vec3::Zero());  // point at c
       }
     }

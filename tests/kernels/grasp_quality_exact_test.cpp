@@ -17,8 +17,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kExact = 1e-12;  // closed forms are met to rounding
 
-ContactModel pcwf(int edges = 8) { return {ContactModelKind::pcwf, edges, 0.0, SfcSampling::parametric}; }
-ContactModel frictionless() { return {ContactModelKind::frictionless, 1, 0.0, SfcSampling::parametric}; }
+ContactModel pcwf(int edges = 8) {
+  return {ContactModelKind::pcwf, edges, 0.0, SfcSampling::parametric};
+}
+ContactModel frictionless() {
+  return {ContactModelKind::frictionless, 1, 0.0, SfcSampling::parametric};
+}
 
 Contact on_sphere(const Vec3& direction, double radius, double mu) {
   const Vec3 u = direction.normalized();
@@ -30,8 +34,9 @@ struct Evaluated {
   std::vector<double> q_w;
 };
 
-Evaluated evaluate(const std::vector<Contact>& contacts, const ContactModel& model, const TorqueFrame& frame,
-                   const std::vector<Wrench>& disturbances, Space space = {}) {
+Evaluated evaluate(const std::vector<Contact>& contacts, const ContactModel& model,
+                   const TorqueFrame& frame, const std::vector<Wrench>& disturbances,
+                   Space space = {}) {
   const auto w = oracle::grasp_wrenches(contacts, model, frame);
   QualityWorkspace ws;
   Evaluated e;
@@ -76,7 +81,8 @@ TEST(GraspQualityExact, EquatorialTripodHoldsAWeightWithTotalForceWeightOverMu) 
 // the definition also without full dimension). Torsion about the grasp axis needs soft fingers.
 TEST(GraspQualityExact, AntipodalPairResistsTangentialForceButNotTorsion) {
   const double r = 30.0, mu = 0.5, push = 1.0, twist = 10.0;
-  const std::vector<Contact> pair = {on_sphere(Vec3(1, 0, 0), r, mu), on_sphere(Vec3(-1, 0, 0), r, mu)};
+  const std::vector<Contact> pair = {on_sphere(Vec3(1, 0, 0), r, mu),
+                                     on_sphere(Vec3(-1, 0, 0), r, mu)};
   const TorqueFrame frame{Vec3::Zero(), r};
   const Wrench sideways = to_wrench(Vec3(0, -push, 0), Vec3::Zero(), frame);
   const Wrench torsion = to_wrench(Vec3::Zero(), Vec3(twist, 0, 0), frame);
@@ -114,7 +120,8 @@ TEST(GraspQualityExact, FrictionlessPlatonicGraspsInForceSpace) {
     octa.push_back(on_sphere(Vec3::Unit(c), 10, 0.0));
     octa.push_back(on_sphere(-Vec3::Unit(c), 10, 0.0));
   }
-  for (int i = 0; i < 8; ++i) cube.push_back(on_sphere(Vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1), 10, 0.0));
+  for (int i = 0; i < 8; ++i)
+    cube.push_back(on_sphere(Vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1), 10, 0.0));
 
   const Wrench lift = to_wrench(Vec3(0, 0, -1), Vec3::Zero(), frame);
   const Evaluated t = evaluate(tetra, frictionless(), frame, {lift}, force_projection());
@@ -161,8 +168,10 @@ TEST(GraspQualityDegenerate, ZeroFrictionEqualsFrictionless) {
     EXPECT_NEAR(a.r.q_eps_signed, b.r.q_eps_signed, kExact);
     EXPECT_EQ(a.r.n_facets, b.r.n_facets);
     EXPECT_EQ(a.r.affine_dim, b.r.affine_dim);
-    if (std::isinf(b.q_w[0])) EXPECT_EQ(a.q_w[0], kInf);
-    else EXPECT_NEAR(a.q_w[0], b.q_w[0], 1e-9 * b.q_w[0]);
+    if (std::isinf(b.q_w[0]))
+      EXPECT_EQ(a.q_w[0], kInf);
+    else
+      EXPECT_NEAR(a.q_w[0], b.q_w[0], 1e-9 * b.q_w[0]);
   }
 }
 

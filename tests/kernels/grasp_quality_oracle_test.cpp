@@ -50,8 +50,8 @@ Space slice_space() {
 
 // Disturbances: weights at random points of the object (the reference setting), a pure torque
 // and a random wrench, so rays point both inside and outside the cones.
-std::vector<Wrench> random_disturbances(std::mt19937_64& rng, const TorqueFrame& frame, double radius,
-                                        const std::vector<Wrench>& wrenches) {
+std::vector<Wrench> random_disturbances(std::mt19937_64& rng, const TorqueFrame& frame,
+                                        double radius, const std::vector<Wrench>& wrenches) {
   std::vector<Wrench> d;
   // Two disturbances the grasp can surely resist: minus a positive mix of all its wrenches (inside
   // the cone) and of three of them (often on a face of the cone: a boundary case).
@@ -108,10 +108,12 @@ double slice_q_eps_signed(const oracle::QhullResult& q, const Space& space) {
 // these degenerate LPs (see lp_oracle.hpp) and its exact simplex is slow, so: accept the
 // floating-point answer where it agrees with the kernel, and settle every disagreement with the
 // exact simplex.
-oracle::LpResult reference_q_w(const std::vector<Eigen::VectorXd>& points, const Eigen::VectorXd& w, double ours) {
+oracle::LpResult reference_q_w(const std::vector<Eigen::VectorXd>& points, const Eigen::VectorXd& w,
+                               double ours) {
   const oracle::LpResult rounded = oracle::lp_q_w(points, w, false);
   const bool agree = std::isinf(rounded.value) ? std::isinf(ours)
-                                               : std::abs(ours - rounded.value) <= kQwRelTol * std::max(1.0, rounded.value);
+                                               : std::abs(ours - rounded.value) <=
+                                                     kQwRelTol * std::max(1.0, rounded.value);
   return agree ? rounded : oracle::lp_q_w(points, w, true);
 }
 
@@ -123,14 +125,16 @@ void run_case(const Case& c, unsigned seed) {
   const double radius = 40.0;
   const TorqueFrame frame{Vec3(0, 0, -10.0), radius + 10.0};
   const bool projected = c.space.kind == SpaceKind::projection;
-  const std::vector<int> coords = projected ? std::vector<int>(c.space.free.begin(), c.space.free.end())
-                                            : std::vector<int>{0, 1, 2, 3, 4, 5};
+  const std::vector<int> coords = projected
+                                      ? std::vector<int>(c.space.free.begin(), c.space.free.end())
+                                      : std::vector<int>{0, 1, 2, 3, 4, 5};
   QualityWorkspace ws, ws_uncounted;
   int compared_facets = 0, compared_q_w = 0, force_closure = 0, not_full = 0;
   for (int g = 0; g < c.grasps; ++g) {
     const int n = contacts_dist(rng);
-    const auto contacts = n == 3 && g % 2 == 0 ? oracle::random_tripod(rng, radius, mu_dist(rng))
-                                               : oracle::random_sphere_grasp(rng, n, radius, mu_dist(rng));
+    const auto contacts = n == 3 && g % 2 == 0
+                              ? oracle::random_tripod(rng, radius, mu_dist(rng))
+                              : oracle::random_sphere_grasp(rng, n, radius, mu_dist(rng));
     const auto wrenches = oracle::grasp_wrenches(contacts, c.model, frame);
     const auto disturbances = random_disturbances(rng, frame, radius, wrenches);
     std::vector<double> q_w(disturbances.size());
@@ -140,8 +144,8 @@ void run_case(const Case& c, unsigned seed) {
     // the same status, the same metrics to rounding, and n_facets says "not counted". Both
     // results are then held against the oracles.
     std::vector<double> q_w_uncounted(disturbances.size());
-    const QualityResult u = evaluate_quality(wrenches, disturbances, c.space, ws_uncounted, q_w_uncounted,
-                                             QualityOptions{.count_facets = false});
+    const QualityResult u = evaluate_quality(wrenches, disturbances, c.space, ws_uncounted,
+                                             q_w_uncounted, QualityOptions{.count_facets = false});
     EXPECT_EQ(u.status, r.status) << c.name << " grasp " << g;
     EXPECT_EQ(u.force_closure, r.force_closure) << c.name << " grasp " << g;
     EXPECT_NEAR(u.q_eps_signed, r.q_eps_signed, kRoundingTol) << c.name << " grasp " << g;
@@ -150,8 +154,11 @@ void run_case(const Case& c, unsigned seed) {
       // A large Q_w is a ray nearly grazing its exit facet, where the same rounding of a plane
       // moves Q_w relatively more (about in proportion to Q_w).
       const double rel = kRoundingTol * std::max(1.0, q_w[k] / 100);
-      if (std::isinf(q_w[k])) EXPECT_EQ(q_w_uncounted[k], q_w[k]) << c.name << " grasp " << g;
-      else EXPECT_NEAR(q_w_uncounted[k], q_w[k], rel * std::max(1.0, q_w[k])) << c.name << " grasp " << g;
+      if (std::isinf(q_w[k]))
+        EXPECT_EQ(q_w_uncounted[k], q_w[k]) << c.name << " grasp " << g;
+      else
+        EXPECT_NEAR(q_w_uncounted[k], q_w[k], rel * std::max(1.0, q_w[k]))
+            << c.name << " grasp " << g;
     }
 
     const auto points = oracle::to_dynamic(wrenches, coords);
@@ -170,7 +177,8 @@ void run_case(const Case& c, unsigned seed) {
         ++compared_facets;
       } else if (r.force_closure) {
         // The slice's facets: Qhull's half-space intersection of the renormalised 6-D facets.
-        EXPECT_EQ(r.n_facets, oracle::qhull_halfspace_facets(slice_halfspaces(q, c.space))) << "grasp " << g;
+        EXPECT_EQ(r.n_facets, oracle::qhull_halfspace_facets(slice_halfspaces(q, c.space)))
+            << "grasp " << g;
         ++compared_facets;
       }
     }
@@ -183,13 +191,16 @@ void run_case(const Case& c, unsigned seed) {
       for (const double ours : {q_w[k], q_w_uncounted[k]}) {
         if (std::isinf(lp.value) || std::isinf(ours)) {
           // Both must agree that the disturbance cannot be resisted, except for rays grazing the cone.
-          EXPECT_TRUE(std::isinf(lp.value) == std::isinf(ours) || (std::isfinite(lp.value) && lp.value > kQwWellConditioned))
-              << "grasp " << g << " disturbance " << k << " ours " << ours << " lp " << lp.value << " glpk status " << lp.glpk_status;
+          EXPECT_TRUE(std::isinf(lp.value) == std::isinf(ours) ||
+                      (std::isfinite(lp.value) && lp.value > kQwWellConditioned))
+              << "grasp " << g << " disturbance " << k << " ours " << ours << " lp " << lp.value
+              << " glpk status " << lp.glpk_status;
           ++compared_q_w;
           continue;
         }
         if (lp.value > kQwWellConditioned) continue;
-        EXPECT_NEAR(ours, lp.value, kQwRelTol * std::max(1.0, lp.value)) << "grasp " << g << " disturbance " << k;
+        EXPECT_NEAR(ours, lp.value, kQwRelTol * std::max(1.0, lp.value))
+            << "grasp " << g << " disturbance " << k;
         ++compared_q_w;
       }
     }
@@ -201,8 +212,10 @@ void run_case(const Case& c, unsigned seed) {
     EXPECT_GT(compared_facets, c.grasps / 2);
     EXPECT_GT(force_closure, 0);
   }
-  std::printf("%s: %d grasps, %d facet counts and %d Q_w compared, %d force closure, %d not full-dimensional\n",
-              c.name, c.grasps, compared_facets, compared_q_w, force_closure, not_full);
+  std::printf(
+      "%s: %d grasps, %d facet counts and %d Q_w compared, %d force closure, %d not "
+      "full-dimensional\n",
+      c.name, c.grasps, compared_facets, compared_q_w, force_closure, not_full);
 }
 
 const ContactModel kPcwf4{ContactModelKind::pcwf, 4, 0.0, SfcSampling::parametric};
@@ -212,18 +225,32 @@ const ContactModel kSfc{ContactModelKind::sfc, 8, 5.0, SfcSampling::parametric};
 const ContactModel kSfcGraspit{ContactModelKind::sfc, 8, 5.0, SfcSampling::graspit};
 const ContactModel kFrictionless{ContactModelKind::frictionless, 1, 0.0, SfcSampling::parametric};
 
-TEST(GraspQualityOracle, Pcwf8In6DAgainstQhullAndLp) { run_case({"pcwf8-6d", kPcwf8, 3, 5, Space{}, 600}, 11); }
+TEST(GraspQualityOracle, Pcwf8In6DAgainstQhullAndLp) {
+  run_case({"pcwf8-6d", kPcwf8, 3, 5, Space{}, 600}, 11);
+}
 TEST(GraspQualityOracle, Pcwf4In6D) { run_case({"pcwf4-6d", kPcwf4, 2, 5, Space{}, 400}, 12); }
 TEST(GraspQualityOracle, Pcwf16In6D) { run_case({"pcwf16-6d", kPcwf16, 3, 4, Space{}, 150}, 13); }
 TEST(GraspQualityOracle, SoftFingersIn6D) { run_case({"sfc-6d", kSfc, 3, 3, Space{}, 100}, 14); }
-TEST(GraspQualityOracle, SoftFingersGraspitSamplingIn6D) { run_case({"sfc-graspit-6d", kSfcGraspit, 2, 3, Space{}, 60}, 15); }
-TEST(GraspQualityOracle, FrictionlessIn6D) { run_case({"frictionless-6d", kFrictionless, 4, 12, Space{}, 200}, 16); }
-TEST(GraspQualityOracle, Pcwf8Projection) { run_case({"pcwf8-projection", kPcwf8, 2, 5, projection_space(), 1500}, 17); }
-TEST(GraspQualityOracle, Pcwf8Slice) { run_case({"pcwf8-slice", kPcwf8, 3, 4, slice_space(), 300}, 18); }
+TEST(GraspQualityOracle, SoftFingersGraspitSamplingIn6D) {
+  run_case({"sfc-graspit-6d", kSfcGraspit, 2, 3, Space{}, 60}, 15);
+}
+TEST(GraspQualityOracle, FrictionlessIn6D) {
+  run_case({"frictionless-6d", kFrictionless, 4, 12, Space{}, 200}, 16);
+}
+TEST(GraspQualityOracle, Pcwf8Projection) {
+  run_case({"pcwf8-projection", kPcwf8, 2, 5, projection_space(), 1500}, 17);
+}
+TEST(GraspQualityOracle, Pcwf8Slice) {
+  run_case({"pcwf8-slice", kPcwf8, 3, 4, slice_space(), 300}, 18);
+}
 // Small 6-D hulls, whose slices' dual hulls have at most 64 points (SmallHull3's size), and the
 // 3-D projection of soft-finger sets (48 to 60 wrenches, also SmallHull3's).
-TEST(GraspQualityOracle, Pcwf4Slice) { run_case({"pcwf4-slice", kPcwf4, 3, 4, slice_space(), 300}, 20); }
-TEST(GraspQualityOracle, SoftFingersProjection) { run_case({"sfc-projection", kSfc, 3, 3, projection_space(), 400}, 21); }
+TEST(GraspQualityOracle, Pcwf4Slice) {
+  run_case({"pcwf4-slice", kPcwf4, 3, 4, slice_space(), 300}, 20);
+}
+TEST(GraspQualityOracle, SoftFingersProjection) {
+  run_case({"sfc-projection", kSfc, 3, 3, projection_space(), 400}, 21);
+}
 TEST(GraspQualityOracle, TwoContactsAndMuZero) {
   run_case({"pcwf8-2contacts", kPcwf8, 2, 2, Space{}, 300}, 19);
 }

@@ -20,10 +20,12 @@ TEST(NoAllocation, SteadyStateEvaluationDoesNotAllocate) {
   const ContactModel pcwf{ContactModelKind::pcwf, 8, 0.0, SfcSampling::parametric};
   // Grasps of one size: tripods (full-dimensional) and 3 coincident contacts (not).
   std::vector<std::vector<Wrench>> grasps;
-  for (int g = 0; g < 20; ++g) grasps.push_back(oracle::grasp_wrenches(oracle::random_tripod(rng, 40, 0.5), pcwf, frame));
+  for (int g = 0; g < 20; ++g)
+    grasps.push_back(oracle::grasp_wrenches(oracle::random_tripod(rng, 40, 0.5), pcwf, frame));
   const auto one = oracle::random_sphere_grasp(rng, 1, 40, 0.5);
   grasps.push_back(oracle::grasp_wrenches(std::vector<Contact>(3, one[0]), pcwf, frame));
-  const std::vector<Wrench> disturbances = {Wrench::Unit(2), -Wrench::Unit(2), Wrench::Unit(3), Wrench::Zero()};
+  const std::vector<Wrench> disturbances = {Wrench::Unit(2), -Wrench::Unit(2), Wrench::Unit(3),
+                                            Wrench::Zero()};
   std::vector<double> q_w(disturbances.size());
 
   Space slice, projection;
@@ -40,7 +42,8 @@ TEST(NoAllocation, SteadyStateEvaluationDoesNotAllocate) {
       const long before = test::heap_allocations();
       EXPECT_GT(before, 0);  // the counting hook is live: the warm-up did allocate
       int closures = 0;
-      for (const auto& w : grasps) closures += evaluate_quality(w, disturbances, space, ws, q_w, options).force_closure;
+      for (const auto& w : grasps)
+        closures += evaluate_quality(w, disturbances, space, ws, q_w, options).force_closure;
       EXPECT_EQ(test::heap_allocations() - before, 0)
           << "space " << static_cast<int>(space.kind) << " count_facets " << count_facets;
       EXPECT_GT(closures, 0);  // the loop did real work

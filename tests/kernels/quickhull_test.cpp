@@ -36,7 +36,8 @@ void expect_hull_properties(const ConvexHull<D>& hull, const std::vector<P<D>>& 
     P<D> a;
     for (int c = 0; c < D; ++c) a[c] = hull.normal(c)[f];
     EXPECT_NEAR(a.norm(), 1.0, 1e-12);
-    for (int v : hull.facet_vertices(f)) EXPECT_NEAR(a.dot(pts[v]) + hull.offsets()[f], 0.0, 10 * eps);
+    for (int v : hull.facet_vertices(f))
+      EXPECT_NEAR(a.dot(pts[v]) + hull.offsets()[f], 0.0, 10 * eps);
     for (const auto& p : pts) EXPECT_LE(a.dot(p) + hull.offsets()[f], 10 * eps) << "facet " << f;
   }
 }
@@ -75,12 +76,12 @@ TEST(QuickhullExact, CubeHasTwelveTrianglesAndSixFaces) {
 TEST(QuickhullExact, CubeWithFacePointsDuplicatesAndInteriorPoints) {
   auto pts = cube_points();
   const auto corners = pts;
-  for (const auto& c : corners) pts.push_back(c);              // duplicates
-  pts.push_back(P<3>(0, 0, 1));                                 // face centres (coplanar)
+  for (const auto& c : corners) pts.push_back(c);  // duplicates
+  pts.push_back(P<3>(0, 0, 1));                    // face centres (coplanar)
   pts.push_back(P<3>(1, 0.3, -0.2));
   pts.push_back(P<3>(0.5, 1, 0.5));
-  pts.push_back(P<3>(0.1, -0.2, 0.3));                          // interior
-  pts.push_back(P<3>(1, 1, 0));                                 // on an edge
+  pts.push_back(P<3>(0.1, -0.2, 0.3));  // interior
+  pts.push_back(P<3>(1, 1, 0));         // on an edge
   ConvexHull<3> hull;
   ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
   EXPECT_EQ(hull.merged_facet_count(), 6);
@@ -133,7 +134,8 @@ TEST(QuickhullDegenerate, LowerDimensionalInputIsReportedNotBuilt) {
   EXPECT_EQ(hull.build(line, 1e-9), HullStatus::not_full_dimensional);
   EXPECT_EQ(hull.affine_dim(), 1);
 
-  std::vector<P<3>> plane = {P<3>(0, 0, 0), P<3>(1, 0, 0), P<3>(0, 1, 0), P<3>(1, 1, 0), P<3>(0.5, 0.2, 1e-12)};
+  std::vector<P<3>> plane = {P<3>(0, 0, 0), P<3>(1, 0, 0), P<3>(0, 1, 0), P<3>(1, 1, 0),
+                             P<3>(0.5, 0.2, 1e-12)};
   EXPECT_EQ(hull.build(plane, 1e-9), HullStatus::not_full_dimensional);
   EXPECT_EQ(hull.affine_dim(), 2);
   EXPECT_EQ(hull.facet_count(), 0);
@@ -176,14 +178,26 @@ void random_cloud_against_qhull(int trials, int n, bool rounded, unsigned seed,
   }
 }
 
-TEST(QuickhullRandom, GaussianCloudsMatchQhull3D) { random_cloud_against_qhull<3>(300, 40, false, 1); }
-TEST(QuickhullRandom, GaussianCloudsMatchQhull4D) { random_cloud_against_qhull<4>(100, 30, false, 2); }
-TEST(QuickhullRandom, GaussianCloudsMatchQhull6D) { random_cloud_against_qhull<6>(60, 30, false, 3); }
-TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull3D) { random_cloud_against_qhull<3>(300, 60, true, 4); }
+TEST(QuickhullRandom, GaussianCloudsMatchQhull3D) {
+  random_cloud_against_qhull<3>(300, 40, false, 1);
+}
+TEST(QuickhullRandom, GaussianCloudsMatchQhull4D) {
+  random_cloud_against_qhull<4>(100, 30, false, 2);
+}
+TEST(QuickhullRandom, GaussianCloudsMatchQhull6D) {
+  random_cloud_against_qhull<6>(60, 30, false, 3);
+}
+TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull3D) {
+  random_cloud_against_qhull<3>(300, 60, true, 4);
+}
 // Massively coplanar in 4-D and 6-D too (a 5^D grid): where eps-thick visibility can make a
 // horizon that is not a manifold.
-TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull4D) { random_cloud_against_qhull<4>(100, 60, true, 5); }
-TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull6D) { random_cloud_against_qhull<6>(30, 40, true, 6); }
+TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull4D) {
+  random_cloud_against_qhull<4>(100, 60, true, 5);
+}
+TEST(QuickhullRandom, IntegerGridCloudsWithCoplanarPointsMatchQhull6D) {
+  random_cloud_against_qhull<6>(30, 40, true, 6);
+}
 
 }  // namespace
 }  // namespace gwsweep
@@ -203,7 +217,8 @@ TEST(QuickhullGraspWrenchSets, TripodsIn6DAndTheirForceProjections) {
   ConvexHull<3> hull3;
   for (const ContactModel& model : models) {
     for (int g = 0; g < 40; ++g) {
-      const auto wrenches = oracle::grasp_wrenches(oracle::random_tripod(rng, 40, 0.5), model, frame);
+      const auto wrenches =
+          oracle::grasp_wrenches(oracle::random_tripod(rng, 40, 0.5), model, frame);
       std::vector<P<6>> pts6(wrenches.begin(), wrenches.end());
       std::vector<P<3>> pts3;
       for (const Wrench& w : wrenches) pts3.push_back(w.head<3>());
@@ -269,7 +284,8 @@ TEST(QuickhullLinking, GraspWrenchSetsAreTheSameHullWhicheverWay) {
   HullTestAccess::set_linking(walks, Linking6::walks);
   for (int g = 0; g < 20; ++g) {
     // Tripods (24 and 60 wrenches) and a five-finger soft grasp (100 wrenches: hashed codes).
-    const auto contacts = g % 4 == 3 ? oracle::random_sphere_grasp(rng, 5, 40, 0.5) : oracle::random_tripod(rng, 40, 0.5);
+    const auto contacts = g % 4 == 3 ? oracle::random_sphere_grasp(rng, 5, 40, 0.5)
+                                     : oracle::random_tripod(rng, 40, 0.5);
     const auto wrenches = oracle::grasp_wrenches(contacts, g % 2 == 0 ? pcwf : sfc, frame);
     std::vector<P<6>> pts(wrenches.begin(), wrenches.end());
     const double eps = oracle::hull_eps<6>(pts);
@@ -312,7 +328,8 @@ bool expect_small_hull_matches_general(const std::vector<P<3>>& pts, const std::
   const HullStatus status = hull.build(pts, eps);
   EXPECT_EQ(status, general.build(pts, eps));
   EXPECT_FALSE(HullTestAccess::used_small_hull(general));
-  if (status != HullStatus::ok || general.status() != HullStatus::ok || thin) return HullTestAccess::used_small_hull(hull);
+  if (status != HullStatus::ok || general.status() != HullStatus::ok || thin)
+    return HullTestAccess::used_small_hull(hull);
   expect_hull_properties<3>(hull, pts, eps);
   EXPECT_EQ(hull.merged_facet_count(), general.merged_facet_count());
   const double scale = eps / tol::kRelative;
@@ -320,7 +337,9 @@ bool expect_small_hull_matches_general(const std::vector<P<3>>& pts, const std::
   std::mt19937_64 rng(7);
   for (int k = 0; k < 8; ++k) {
     const P<3> u = oracle::random_unit_vector(rng);
-    EXPECT_NEAR(ray_exit_distance<3>(hull, u, eps), ray_exit_distance<3>(general, u, eps), 1e-9 * scale) << "ray " << k;
+    EXPECT_NEAR(ray_exit_distance<3>(hull, u, eps), ray_exit_distance<3>(general, u, eps),
+                1e-9 * scale)
+        << "ray " << k;
   }
   expect_matches_qhull<3>(hull, pts);
   return HullTestAccess::used_small_hull(hull);
@@ -333,7 +352,8 @@ TEST(QuickhullSmall3D, GaussianCloudsOfEverySizeUpTo64) {
     for (int t = 0; t < 40; ++t) {
       std::vector<P<3>> pts(n);
       for (auto& p : pts) p = P<3>(g(rng), g(rng), g(rng));
-      EXPECT_TRUE(expect_small_hull_matches_general(pts, "n " + std::to_string(n) + " trial " + std::to_string(t)));
+      EXPECT_TRUE(expect_small_hull_matches_general(
+          pts, "n " + std::to_string(n) + " trial " + std::to_string(t)));
       if (::testing::Test::HasFailure()) return;
     }
   }
@@ -380,7 +400,8 @@ TEST(QuickhullSmall3D, GraspWrenchProjections) {
   for (const ContactModel& model : models) {
     for (int g = 0; g < 24; ++g) {
       const int contacts = 3 + g % 3;
-      const auto grasp = contacts == 3 ? oracle::random_tripod(rng, 40, 0.5) : oracle::random_sphere_grasp(rng, contacts, 40, 0.5);
+      const auto grasp = contacts == 3 ? oracle::random_tripod(rng, 40, 0.5)
+                                       : oracle::random_sphere_grasp(rng, contacts, 40, 0.5);
       const auto wrenches = oracle::grasp_wrenches(grasp, model, frame);
       if (wrenches.size() > 64) continue;
       for (const auto& free : projections) {
@@ -402,23 +423,23 @@ TEST(QuickhullSmall3D, GraspWrenchProjections) {
 TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
   std::mt19937_64 rng(65);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   // How far outside its own facets the general build leaves a point (in eps): printed and held
   // to the ceilings below, the docs/semantics.md section 5's figures for such slabs.
   auto worst_outside = [](const ConvexHull<3>& hull, const std::vector<P<3>>& pts) {
     double worst = 0.0;
     for (int f = 0; f < hull.facet_count(); ++f)
       for (const auto& p : pts)
-        worst = std::max(worst, hull.normal(0)[f] * p[0] + hull.normal(1)[f] * p[1] + hull.normal(2)[f] * p[2] +
-                                    hull.offsets()[f]);
+        worst = std::max(worst, hull.normal(0)[f] * p[0] + hull.normal(1)[f] * p[1] +
+                                    hull.normal(2)[f] * p[2] + hull.offsets()[f]);
     return worst / oracle::hull_eps<3>(pts);
   };
   // Measured figures (seed 65): 0, 0, 1.5, 726.5, 436.5, 72.6, 18.1, 49.6, 14.6 and 0 eps; the
   // ceilings sit slightly above them, so that a regression of the general build fails here.
-  const std::map<double, double> worst_ceiling = {{0.0, 0.5},    {0.5, 0.5},   {1.0, 2.0},
-                                                  {2.0, 760.0},  {4.0, 460.0}, {8.0, 80.0},
-                                                  {16.0, 20.0},  {64.0, 55.0}, {512.0, 16.0},
-                                                  {4096.0, 0.5}};
+  const std::map<double, double> worst_ceiling = {
+      {0.0, 0.5},  {0.5, 0.5},   {1.0, 2.0},   {2.0, 760.0},  {4.0, 460.0},
+      {8.0, 80.0}, {16.0, 20.0}, {64.0, 55.0}, {512.0, 16.0}, {4096.0, 0.5}};
   for (double thickness : {0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 64.0, 512.0, 4096.0}) {
     int used = 0;
     double general_worst = 0.0;
@@ -428,7 +449,8 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
       const double eps = oracle::hull_eps<3>(pts);
       for (auto& p : pts) p[2] = 0.5 * thickness * eps * unit(rng);
       for (auto& p : pts) p = turn * p;  // a tilted slab, so that no coordinate is special
-      const std::string what = "thickness " + std::to_string(thickness) + " trial " + std::to_string(t);
+      const std::string what =
+          "thickness " + std::to_string(thickness) + " trial " + std::to_string(t);
       const bool small = expect_small_hull_matches_general(pts, what, true);
       used += small;
       ConvexHull<3> general_only;
@@ -441,12 +463,15 @@ TEST(QuickhullSmall3D, FlatAndNearlyFlatInputsAgreeWithTheGeneralBuild) {
         ASSERT_EQ(hull.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
         ASSERT_EQ(general.build(pts, oracle::hull_eps<3>(pts)), HullStatus::ok);
         if (thickness >= 4096.0) expect_hull_properties<3>(hull, pts, oracle::hull_eps<3>(pts));
-        EXPECT_NEAR(nearest_depth<3>(hull), nearest_depth<3>(general), 4 * oracle::hull_eps<3>(pts)) << what;
+        EXPECT_NEAR(nearest_depth<3>(hull), nearest_depth<3>(general), 4 * oracle::hull_eps<3>(pts))
+            << what;
       }
       if (::testing::Test::HasFailure()) return;
     }
-    std::printf("slab %g eps thick: small build used %d of 40, general build leaves points up to %.1f eps outside\n",
-                thickness, used, general_worst);
+    std::printf(
+        "slab %g eps thick: small build used %d of 40, general build leaves points up to %.1f eps "
+        "outside\n",
+        thickness, used, general_worst);
     EXPECT_LE(general_worst, worst_ceiling.at(thickness)) << "thickness " << thickness;
     if (thickness <= 1.0) {
       EXPECT_EQ(used, 0) << "thickness " << thickness;
@@ -485,9 +510,10 @@ TEST(QuickhullSmall3D, NotUsedBeyond64PointsOrForDegenerateInput) {
   EXPECT_FALSE(expect_small_hull_matches_general(pts, "65 points"));
   pts.resize(64);
   EXPECT_TRUE(expect_small_hull_matches_general(pts, "64 points"));
-  EXPECT_FALSE(expect_small_hull_matches_general(std::vector<P<3>>(10, P<3>(1, 2, 3)), "one point ten times"));
-  EXPECT_FALSE(expect_small_hull_matches_general({P<3>(0, 0, 0), P<3>(1, 1, 1), P<3>(2, 2, 2), P<3>(3, 3, 3), P<3>(4, 4, 4)},
-                                                 "collinear"));
+  EXPECT_FALSE(expect_small_hull_matches_general(std::vector<P<3>>(10, P<3>(1, 2, 3)),
+                                                 "one point ten times"));
+  EXPECT_FALSE(expect_small_hull_matches_general(
+      {P<3>(0, 0, 0), P<3>(1, 1, 1), P<3>(2, 2, 2), P<3>(3, 3, 3), P<3>(4, 4, 4)}, "collinear"));
 }
 
 }  // namespace

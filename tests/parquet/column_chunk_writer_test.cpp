@@ -22,8 +22,8 @@ namespace gwsweep {
 namespace {
 
 namespace fs = std::filesystem;
-using parquet_format::ColumnChunkMetaData;
 using parquet_format::Codec;
+using parquet_format::ColumnChunkMetaData;
 
 template <typename T>
 std::string plain(const std::vector<T>& values) {
@@ -34,8 +34,8 @@ std::string plain(const std::vector<T>& values) {
 
 std::string page_header(std::int32_t values, std::int32_t size) {
   std::string out;
-  parquet_format::append_page_header(out, {.num_values = values, .uncompressed_page_size = size,
-                                           .compressed_page_size = size});
+  parquet_format::append_page_header(
+      out, {.num_values = values, .uncompressed_page_size = size, .compressed_page_size = size});
   return out;
 }
 

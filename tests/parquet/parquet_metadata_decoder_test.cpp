@@ -14,8 +14,8 @@ namespace {
 
 TEST(ParquetMetadataDecoder, PageHeaderRoundTrip) {
   std::string out;
-  append_page_header(out, {.num_values = 1000, .uncompressed_page_size = 8000,
-                           .compressed_page_size = 123});
+  append_page_header(
+      out, {.num_values = 1000, .uncompressed_page_size = 8000, .compressed_page_size = 123});
   const std::size_t size = out.size();
   out += "page body follows";
   const DecodedPageHeader h = decode_page_header(out);

@@ -39,10 +39,8 @@ class ParquetReaderTest : public ::testing::Test {
 
 TableSchema schema() {
   return {bool_column("force_closure", "resists every disturbance"),
-          int32_column("contacts", "", "contact count"),
-          int64_column("sample", "", "sample index"),
-          double_column("q_w", "N", "task quality"),
-          string_column("object", "object name")};
+          int32_column("contacts", "", "contact count"), int64_column("sample", "", "sample index"),
+          double_column("q_w", "N", "task quality"), string_column("object", "object name")};
 }
 
 RowBatch rows(std::size_t n, std::uint64_t seed) {
@@ -198,8 +196,8 @@ TEST_F(ParquetReaderTest, RefusesForeignFilesClearly) {
   ASSERT_EQ(test::duckdb_reader_problem(), "");
   const std::string ours = write(file("ours.parquet"), rows(10, 1), {});
   const std::string theirs = file("duckdb.parquet");
-  test::read_with_duckdb(ours, "copy (select * from t) to '" + theirs +
-                                  "' (format parquet, compression zstd)");
+  test::read_with_duckdb(
+      ours, "copy (select * from t) to '" + theirs + "' (format parquet, compression zstd)");
   try {
     ParquetReader reader(theirs);
     FAIL() << "a DuckDB file was accepted";

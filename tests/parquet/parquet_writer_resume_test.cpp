@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using testing_support::file_bytes;
 
 const TableSchema kSchema = {int64_column("sample", "", "index"),
-                               double_column("q", "N", "a value"), string_column("status", "text")};
+                             double_column("q", "N", "a value"), string_column("status", "text")};
 
 RowBatch rows(std::int64_t begin, std::int64_t end) {
   RowBatch b = RowBatch::for_schema(kSchema);

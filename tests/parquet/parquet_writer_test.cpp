@@ -53,10 +53,13 @@ TableSchema all_types_schema() {
 
 const std::vector<std::string>& sample_strings() {
   static const std::vector<std::string> strings = {
-      "",          "box",           "h\xC3\xA9llo w\xC3\xB6rld",  // héllo wörld
-      "\xE6\x97\xA5\xE6\x9C\xAC\xE8\xAA\x9E",                      // 日本語
-      "duck \xF0\x9F\xA6\x86",                                     // 🦆 (4-byte UTF-8)
-      "quote\" backslash\\ tab\t newline\n", "zzz",
+      "",
+      "box",
+      "h\xC3\xA9llo w\xC3\xB6rld",             // héllo wörld
+      "\xE6\x97\xA5\xE6\x9C\xAC\xE8\xAA\x9E",  // 日本語
+      "duck \xF0\x9F\xA6\x86",                 // 🦆 (4-byte UTF-8)
+      "quote\" backslash\\ tab\t newline\n",
+      "zzz",
   };
   return strings;
 }
@@ -165,11 +168,16 @@ void expect_double_stat(double expected, const JsonValue& reported) {
 
 const char* duckdb_type(PhysicalType type) {
   switch (type) {
-    case PhysicalType::boolean: return "BOOLEAN";
-    case PhysicalType::int32: return "INTEGER";
-    case PhysicalType::int64: return "BIGINT";
-    case PhysicalType::float64: return "DOUBLE";
-    case PhysicalType::byte_array: return "VARCHAR";
+    case PhysicalType::boolean:
+      return "BOOLEAN";
+    case PhysicalType::int32:
+      return "INTEGER";
+    case PhysicalType::int64:
+      return "BIGINT";
+    case PhysicalType::float64:
+      return "DOUBLE";
+    case PhysicalType::byte_array:
+      return "VARCHAR";
   }
   return "?";
 }
@@ -194,9 +202,9 @@ void expect_rows_equal(const RowBatch& expected, const JsonValue& rows) {
 }
 
 // Schema, row groups, statistics, offsets and metadata of `read` against what was written.
-void expect_file_matches(const JsonValue& read, const TableSchema& schema,
-                         const RowBatch& expected, std::size_t row_group_rows,
-                         const std::string& codec, const std::vector<KeyValue>& user_metadata) {
+void expect_file_matches(const JsonValue& read, const TableSchema& schema, const RowBatch& expected,
+                         std::size_t row_group_rows, const std::string& codec,
+                         const std::vector<KeyValue>& user_metadata) {
   // Schema as DuckDB sees it, and as stored: REQUIRED leaves, UTF8 strings.
   ASSERT_EQ(read["describe"].size(), schema.size());
   for (std::size_t c = 0; c < schema.size(); ++c) {
@@ -305,9 +313,8 @@ TEST_P(ParquetRoundTrip, EveryTypeSeveralRowGroupsAndPages) {
   const fs::path path = dir.file("results.parquet");
   const TableSchema schema = all_types_schema();
   const RowBatch rows = make_rows(10000, 20240611);
-  const std::vector<KeyValue> metadata = {{"study", "round trip"},
-                                          {"seed", "20240611"},
-                                          {"note", "unicode \xE2\x9C\x93"}};
+  const std::vector<KeyValue> metadata = {
+      {"study", "round trip"}, {"seed", "20240611"}, {"note", "unicode \xE2\x9C\x93"}};
   ParquetWriterOptions options;
   options.row_group_rows = 3000;
   options.compression = GetParam().compression;
@@ -327,8 +334,7 @@ TEST_P(ParquetRoundTrip, EveryTypeSeveralRowGroupsAndPages) {
 
   const JsonValue read = read_with_duckdb(path);
   expect_rows_equal(rows, read["rows"]);
-  expect_file_matches(read, schema, rows, options.row_group_rows, GetParam().duckdb_name,
-                      metadata);
+  expect_file_matches(read, schema, rows, options.row_group_rows, GetParam().duckdb_name, metadata);
 
   // Zero signs (lost in JSON) and filters that DuckDB answers with the help of the chunk
   // statistics: a wrong min/max would make it skip row groups and miscount.
@@ -349,9 +355,8 @@ TEST_P(ParquetRoundTrip, EveryTypeSeveralRowGroupsAndPages) {
             count(q.begin(), q.end(), [](double x) { return x == 0 && std::signbit(x); }));
   EXPECT_EQ(counts[1].as_int64(), count(q.begin(), q.end(), [](double x) { return x == kInf; }));
   EXPECT_EQ(counts[2].as_int64(), count(q.begin(), q.end(), [](double x) { return x > 50; }));
-  EXPECT_EQ(counts[3].as_int64(), count(ids.begin(), ids.end(), [](std::int64_t x) {
-              return x < -4611686018427387904LL;
-            }));
+  EXPECT_EQ(counts[3].as_int64(), count(ids.begin(), ids.end(),
+                                        [](std::int64_t x) { return x < -4611686018427387904LL; }));
   EXPECT_EQ(counts[4].as_int64(),
             count(names.begin(), names.end(), [](const std::string& x) { return x >= "zzz"; }));
   const auto& closure = rows.values<bool>(0);
@@ -369,7 +374,7 @@ TEST_P(ParquetRoundTrip, ZeroRows) {
   ParquetWriter writer;
   writer.open(path.string(), schema, options, {{"study", "empty"}});
   writer.append(RowBatch::for_schema(schema));  // an empty batch is a no-op
-  writer.checkpoint();                           // and so is a checkpoint with nothing buffered
+  writer.checkpoint();                          // and so is a checkpoint with nothing buffered
   writer.close();
   EXPECT_EQ(writer.num_row_groups(), 0u);
 
@@ -403,8 +408,7 @@ TEST(ParquetWriter, StringsLargerThanAPage) {
   writer.open(path.string(), schema, options);
   writer.append(batch);
   writer.close();
-  const JsonValue rows =
-      read_with_duckdb(path, "select length(text), text[1:1], n from t")["rows"];
+  const JsonValue rows = read_with_duckdb(path, "select length(text), text[1:1], n from t")["rows"];
   ASSERT_EQ(rows.size(), 50u);
   for (int i = 0; i < 50; ++i) {
     EXPECT_EQ(rows[i][0].as_int64(), i * 300);

@@ -69,15 +69,15 @@ TEST(ThriftCompactDecoder, ReadsWhatTheEncoderWrites) {
 // A struct with fields of every other type, all skipped, then field 15 = i32 1.
 TEST(ThriftCompactDecoder, SkipsUnknownFields) {
   const std::string data = bytes({
-      0x13, 0x7F,                          // 1: i8
-      0x17, 0, 0, 0, 0, 0, 0, 0xF0, 0x3F,  // 2: double 1.0
-      0x1D, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,  // 3: uuid
+      0x13, 0x7F,                                         // 1: i8
+      0x17, 0,    0,    0,    0,    0,    0, 0xF0, 0x3F,  // 2: double 1.0
+      0x1D, 0,    1,    2,    3,    4,    5, 6,    7,    8, 9, 10, 11, 12, 13, 14, 15,  // 3: uuid
       0x19, 0x31, 0x01, 0x00, 0x01,        // 4: list of 3 bools, a byte each
-      0x1B, 0x02, 0x85, 0x01, 'k', 0x02,   // 5: map<binary,i32> of 2 entries: "k" -> 1,
-      0x01, 'l', 0x04,                     //    "l" -> 2
+      0x1B, 0x02, 0x85, 0x01, 'k',  0x02,  // 5: map<binary,i32> of 2 entries: "k" -> 1,
+      0x01, 'l',  0x04,                    //    "l" -> 2
       0x1B, 0x00,                          // 6: empty map
       0x1C, 0x1C, 0x15, 0x02, 0x00, 0x00,  // 7: struct { 1: struct { 1: i32 } }
-      0x1A, 0x28, 0x01, 'x', 0x01, 'y',    // 8: set of 2 binaries
+      0x1A, 0x28, 0x01, 'x',  0x01, 'y',   // 8: set of 2 binaries
       0x75, 0x02,                          // 15: i32 1
       0x00,
   });
@@ -100,14 +100,14 @@ TEST(ThriftCompactDecoder, RefusesMalformedInput) {
     d.begin_struct();
     for (ThriftField f; d.next_field(f);) d.skip(f);
   };
-  EXPECT_THROW(decode_all(""), std::runtime_error);                          // no stop byte
-  EXPECT_THROW(decode_all(bytes({0x18, 0x05, 'a'})), std::runtime_error);    // binary cut short
-  EXPECT_THROW(decode_all(bytes({0x15, 0x80})), std::runtime_error);         // varint cut short
-  EXPECT_THROW(decode_all(bytes({0x15, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
-                                 0xFF, 0x01})),
-               std::runtime_error);                                          // 11-byte varint
-  EXPECT_THROW(decode_all(bytes({0x1E, 0x00})), std::runtime_error);         // type 14
-  EXPECT_THROW(decode_all(bytes({0x10, 0x00})), std::runtime_error);         // type 0
+  EXPECT_THROW(decode_all(""), std::runtime_error);                        // no stop byte
+  EXPECT_THROW(decode_all(bytes({0x18, 0x05, 'a'})), std::runtime_error);  // binary cut short
+  EXPECT_THROW(decode_all(bytes({0x15, 0x80})), std::runtime_error);       // varint cut short
+  EXPECT_THROW(
+      decode_all(bytes({0x15, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x01})),
+      std::runtime_error);                                            // 11-byte varint
+  EXPECT_THROW(decode_all(bytes({0x1E, 0x00})), std::runtime_error);  // type 14
+  EXPECT_THROW(decode_all(bytes({0x10, 0x00})), std::runtime_error);  // type 0
   // 100 nested structs: deeper than any Parquet metadata.
   std::string deep(100, static_cast<char>(0x1C));
   deep += std::string(101, '\0');

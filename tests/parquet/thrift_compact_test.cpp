@@ -29,10 +29,10 @@ std::string varint(std::uint64_t value) {
 TEST(ThriftCompact, Varint) {
   EXPECT_EQ(varint(0), bytes({0x00}));
   EXPECT_EQ(varint(1), bytes({0x01}));
-  EXPECT_EQ(varint(127), bytes({0x7F}));                  // largest one-byte value
-  EXPECT_EQ(varint(128), bytes({0x80, 0x01}));            // 1 0000000: low group 0 + continue
-  EXPECT_EQ(varint(300), bytes({0xAC, 0x02}));            // 300 = 10 0101100
-  EXPECT_EQ(varint(50399), bytes({0xDF, 0x89, 0x03}));    // the spec's worked example
+  EXPECT_EQ(varint(127), bytes({0x7F}));                        // largest one-byte value
+  EXPECT_EQ(varint(128), bytes({0x80, 0x01}));                  // 1 0000000: low group 0 + continue
+  EXPECT_EQ(varint(300), bytes({0xAC, 0x02}));                  // 300 = 10 0101100
+  EXPECT_EQ(varint(50399), bytes({0xDF, 0x89, 0x03}));          // the spec's worked example
   EXPECT_EQ(varint(std::numeric_limits<std::uint64_t>::max()),  // 64 bits = 9 x 7 + 1
             bytes({0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0x01}));
 }
@@ -63,8 +63,8 @@ TEST(ThriftCompact, ScalarFieldsUseShortHeaders) {
   e.i16_field(7, -300);     // 0x14, zigzag(-300) = 599 = 0xD7 0x04
   e.end_struct();           // stop
   EXPECT_TRUE(e.balanced());
-  EXPECT_EQ(out, bytes({0x15, 0x0A, 0x16, 0x01, 0x28, 0x02, 'a', 'b', 0x11, 0x12, 0x14, 0xD7,
-                        0x04, 0x00}));
+  EXPECT_EQ(out, bytes({0x15, 0x0A, 0x16, 0x01, 0x28, 0x02, 'a', 'b', 0x11, 0x12, 0x14, 0xD7, 0x04,
+                        0x00}));
 }
 
 TEST(ThriftCompact, LargeOrBackwardDeltasUseLongHeaders) {
@@ -98,14 +98,14 @@ TEST(ThriftCompact, Lists) {
   std::string out;
   CompactEncoder e(out);
   e.begin_struct();
-  e.begin_list_field(1, CompactType::i32, 3);  // 0x19, 0x35
-  e.i32_element(1);                            // 0x02
-  e.i32_element(-1);                           // 0x01
-  e.i32_element(64);                           // zigzag 128: 0x80 0x01
-  e.begin_list_field(2, CompactType::struct_, 0);  // 0x19, 0x0C: empty list
-  e.begin_list_field(3, CompactType::binary, 15);  // 0x19, 0xF8, 0x0F
+  e.begin_list_field(1, CompactType::i32, 3);          // 0x19, 0x35
+  e.i32_element(1);                                    // 0x02
+  e.i32_element(-1);                                   // 0x01
+  e.i32_element(64);                                   // zigzag 128: 0x80 0x01
+  e.begin_list_field(2, CompactType::struct_, 0);      // 0x19, 0x0C: empty list
+  e.begin_list_field(3, CompactType::binary, 15);      // 0x19, 0xF8, 0x0F
   for (int i = 0; i < 15; ++i) e.binary_element("x");  // 0x01 'x' each
-  e.begin_list_field(4, CompactType::struct_, 1);  // 0x19, 0x1C
+  e.begin_list_field(4, CompactType::struct_, 1);      // 0x19, 0x1C
   e.begin_struct();
   e.i32_field(2, 1);  // 0x25 0x02
   e.end_struct();     // 0x00

@@ -72,7 +72,8 @@ TEST(NormalQuantile, MatchesKnownValuesAndInvertsTheCdf) {
   EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, kQuantileTolerance);
   EXPECT_NEAR(normal_quantile(0.5), 0.0, kQuantileTolerance);
   EXPECT_NEAR(normal_quantile(0.025), -1.959963984540054, kQuantileTolerance);
-  for (double p : {1e-10, 0.001, 0.3, 0.9, 0.999999}) EXPECT_NEAR(normal_cdf(normal_quantile(p)), p, p * 1e-9);
+  for (double p : {1e-10, 0.001, 0.3, 0.9, 0.999999})
+    EXPECT_NEAR(normal_cdf(normal_quantile(p)), p, p * 1e-9);
   EXPECT_EQ(normal_quantile(0.0), -kInf);
   EXPECT_EQ(normal_quantile(1.0), kInf);
 }
@@ -83,7 +84,8 @@ TEST(Bootstrap, MeanOfANormalSampleCoversTheTInterval) {
   const double t = 1.971957;
   const double half = t * sample_sd(x) / std::sqrt(200.0);
   const double lo = sample_mean(x) - half, hi = sample_mean(x) + half;
-  const BootstrapInterval ci = bootstrap_interval(x, BootstrapStatistic::mean, options(10000), {0, 0});
+  const BootstrapInterval ci =
+      bootstrap_interval(x, BootstrapStatistic::mean, options(10000), {0, 0});
   EXPECT_EQ(ci.estimate, sample_mean(x));
   EXPECT_NEAR(ci.percentile.lower, lo, kNormalMeanPercentileTolerance * half);
   EXPECT_NEAR(ci.percentile.upper, hi, kNormalMeanPercentileTolerance * half);
@@ -95,7 +97,8 @@ TEST(Bootstrap, MeanOfANormalSampleCoversTheTInterval) {
 TEST(Bootstrap, MedianIntervalLandsOnTheDistributionFreeRanks) {
   const std::size_t n = 1001;
   std::vector<double> x = normal_sample(n, 0.0, 1.0, 12);
-  const BootstrapInterval ci = bootstrap_interval(x, BootstrapStatistic::median, options(10000), {0, 1});
+  const BootstrapInterval ci =
+      bootstrap_interval(x, BootstrapStatistic::median, options(10000), {0, 1});
   std::sort(x.begin(), x.end());
   EXPECT_EQ(ci.estimate, x[n / 2]);
   // 0-based rank of a value of the sample (interpolated ends lie between two ranks).
@@ -123,7 +126,8 @@ TEST(Bootstrap, BcaShiftsRightOfThePercentileIntervalOnRightSkewedData) {
   for (double& v : e) v = exponential(engine);
   for (double& v : l) v = lognormal(engine);
   for (const std::vector<double>* x : {&e, &l}) {
-    const BootstrapInterval ci = bootstrap_interval(*x, BootstrapStatistic::mean, options(10000), {0, 0});
+    const BootstrapInterval ci =
+        bootstrap_interval(*x, BootstrapStatistic::mean, options(10000), {0, 0});
     EXPECT_EQ(ci.bca_status, BcaStatus::ok);
     EXPECT_GT(ci.acceleration, 0.0);
     EXPECT_GT(ci.bca.lower, ci.percentile.lower);
@@ -132,7 +136,8 @@ TEST(Bootstrap, BcaShiftsRightOfThePercentileIntervalOnRightSkewedData) {
   // Mirrored data: BCa moves left.
   std::vector<double> mirrored(e.size());
   std::transform(e.begin(), e.end(), mirrored.begin(), [](double v) { return -v; });
-  const BootstrapInterval ci = bootstrap_interval(mirrored, BootstrapStatistic::mean, options(10000), {0, 0});
+  const BootstrapInterval ci =
+      bootstrap_interval(mirrored, BootstrapStatistic::mean, options(10000), {0, 0});
   EXPECT_LT(ci.acceleration, 0.0);
   EXPECT_LT(ci.bca.lower, ci.percentile.lower);
   EXPECT_LT(ci.bca.upper, ci.percentile.upper);
@@ -151,8 +156,8 @@ TEST(Bootstrap, NinetyFivePercentIntervalsCoverTheTrueMean) {
     const double truth[2] = {5.0, 1.0};
     const std::vector<double>* data[2] = {&x, &y};
     for (int k = 0; k < 2; ++k) {
-      const BootstrapInterval ci = bootstrap_interval(*data[k], BootstrapStatistic::mean,
-                                                      options(1000, 100 + std::uint64_t(d)), {0, 0});
+      const BootstrapInterval ci = bootstrap_interval(
+          *data[k], BootstrapStatistic::mean, options(1000, 100 + std::uint64_t(d)), {0, 0});
       covered[k][0] += ci.percentile.lower <= truth[k] && truth[k] <= ci.percentile.upper;
       covered[k][1] += ci.bca.lower <= truth[k] && truth[k] <= ci.bca.upper;
     }
@@ -173,9 +178,11 @@ TEST(Bootstrap, MedianReplicatesFollowTheExactBootstrapDistribution) {
   const std::size_t n = 101, resamples = 10000;
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[i] = double((i * 37) % n);  // 0..100, shuffled
-  const std::vector<double> reps = bootstrap_replicates(x, BootstrapStatistic::median, options(resamples), {3, 4});
+  const std::vector<double> reps =
+      bootstrap_replicates(x, BootstrapStatistic::median, options(resamples), {3, 4});
   ASSERT_EQ(reps.size(), resamples);
-  for (double r : reps) EXPECT_EQ(r, std::floor(r)) << "a resample median of odd n is a sample value";
+  for (double r : reps)
+    EXPECT_EQ(r, std::floor(r)) << "a resample median of odd n is a sample value";
   for (std::size_t k : {40u, 45u, 50u, 51u, 55u, 60u}) {
     const double p = double(k) / double(n);
     double exact = 0.0;  // P(Binomial(n, p) >= 51)
@@ -184,9 +191,9 @@ TEST(Bootstrap, MedianReplicatesFollowTheExactBootstrapDistribution) {
                         std::lgamma(double(n - j) + 1) + double(j) * std::log(p) +
                         double(n - j) * std::log1p(-p));
     }
-    const double observed =
-        double(std::count_if(reps.begin(), reps.end(), [&](double r) { return r <= double(k - 1); })) /
-        double(resamples);
+    const double observed = double(std::count_if(reps.begin(), reps.end(),
+                                                 [&](double r) { return r <= double(k - 1); })) /
+                            double(resamples);
     const double sd = std::sqrt(exact * (1 - exact) / double(resamples));
     EXPECT_NEAR(observed, exact, kFrequencySds * sd + 1e-4) << "k = " << k;
   }
@@ -200,15 +207,17 @@ TEST(Bootstrap, ResampledIndicesAreUniform) {
   for (std::size_t n : {2u, 3u, 5u, 7u}) {
     std::vector<double> x(n, 0.0);
     x[0] = 1.0;
-    const std::vector<double> reps = bootstrap_replicates(x, BootstrapStatistic::mean, options(resamples), {8, 9});
+    const std::vector<double> reps =
+        bootstrap_replicates(x, BootstrapStatistic::mean, options(resamples), {8, 9});
     for (std::size_t k = 0; k <= 2; ++k) {
       const double p = 1.0 / double(n);
       const double exact = std::exp(std::lgamma(double(n) + 1) - std::lgamma(double(k) + 1) -
                                     std::lgamma(double(n - k) + 1)) *
                            std::pow(p, double(k)) * std::pow(1 - p, double(n - k));
-      const double observed = double(std::count_if(reps.begin(), reps.end(), [&](double r) {
-                                return std::round(r * double(n)) == double(k);
-                              })) / double(resamples);
+      const double observed =
+          double(std::count_if(reps.begin(), reps.end(),
+                               [&](double r) { return std::round(r * double(n)) == double(k); })) /
+          double(resamples);
       const double sd = std::sqrt(exact * (1 - exact) / double(resamples));
       EXPECT_NEAR(observed, exact, kFrequencySds * sd + 1e-4) << "n = " << n << ", k = " << k;
     }
@@ -217,7 +226,8 @@ TEST(Bootstrap, ResampledIndicesAreUniform) {
 
 TEST(Bootstrap, MeanReplicatesHaveThePlugInVariance) {
   const std::vector<double> x = normal_sample(1000, 3.0, 1.5, 15);
-  const std::vector<double> reps = bootstrap_replicates(x, BootstrapStatistic::mean, options(10000), {0, 0});
+  const std::vector<double> reps =
+      bootstrap_replicates(x, BootstrapStatistic::mean, options(10000), {0, 0});
   double plug_in = 0.0;
   for (double v : x) plug_in += (v - sample_mean(x)) * (v - sample_mean(x));
   plug_in /= double(x.size()) * double(x.size());
@@ -238,8 +248,10 @@ TEST(Bootstrap, SameSeedSameIntervalOnOneAndTwoThreads) {
     EXPECT_EQ(a.percentile, b.percentile);
     EXPECT_EQ(a.bca, b.bca);
   }
-  const BootstrapInterval d1 = bootstrap_mean_difference(x, y, options(2000, 99, 1), {0, 2}, {0, 3});
-  const BootstrapInterval d2 = bootstrap_mean_difference(x, y, options(2000, 99, 2), {0, 2}, {0, 3});
+  const BootstrapInterval d1 =
+      bootstrap_mean_difference(x, y, options(2000, 99, 1), {0, 2}, {0, 3});
+  const BootstrapInterval d2 =
+      bootstrap_mean_difference(x, y, options(2000, 99, 2), {0, 2}, {0, 3});
   EXPECT_EQ(d1.percentile, d2.percentile);
   EXPECT_EQ(d1.bca, d2.bca);
   // Another seed or another stream gives other resamples.
@@ -256,7 +268,8 @@ TEST(Bootstrap, DifferenceOfMeansIsBMinusA) {
   const BootstrapInterval d = bootstrap_mean_difference(a, b, options(5000), {0, 2}, {0, 3});
   EXPECT_DOUBLE_EQ(d.estimate, sample_mean(b) - sample_mean(a));
   // Analytic: sqrt(s_a^2 / n_a + s_b^2 / n_b) * 1.96; bootstrap within 10% of the half-width.
-  const double half = 1.959964 * std::sqrt(std::pow(sample_sd(a), 2) / 400 + std::pow(sample_sd(b), 2) / 300);
+  const double half =
+      1.959964 * std::sqrt(std::pow(sample_sd(a), 2) / 400 + std::pow(sample_sd(b), 2) / 300);
   EXPECT_NEAR(d.percentile.lower, d.estimate - half, 0.1 * half);
   EXPECT_NEAR(d.percentile.upper, d.estimate + half, 0.1 * half);
   EXPECT_NEAR(d.bca.lower, d.estimate - half, 0.1 * half);
@@ -279,7 +292,8 @@ TEST(Bootstrap, MedianWithInfiniteValues) {
   // 30 of 50 values +inf (not resisted): the median is +inf and so are the intervals' ends.
   std::vector<double> x(50, kInf);
   for (int i = 0; i < 20; ++i) x[std::size_t(i)] = 1.0 + i;
-  const BootstrapInterval ci = bootstrap_interval(x, BootstrapStatistic::median, options(2000), {0, 1});
+  const BootstrapInterval ci =
+      bootstrap_interval(x, BootstrapStatistic::median, options(2000), {0, 1});
   EXPECT_EQ(ci.estimate, kInf);
   EXPECT_EQ(ci.percentile.upper, kInf);
   EXPECT_EQ(ci.bca.upper, kInf);
@@ -289,19 +303,27 @@ TEST(Bootstrap, MedianWithInfiniteValues) {
   // 20 of 50 infinite: a finite median whose upper end may be +inf; no NaN anywhere.
   std::vector<double> y(50, kInf);
   for (int i = 0; i < 30; ++i) y[std::size_t(i)] = 1.0 + i;
-  const BootstrapInterval cy = bootstrap_interval(y, BootstrapStatistic::median, options(2000), {0, 1});
+  const BootstrapInterval cy =
+      bootstrap_interval(y, BootstrapStatistic::median, options(2000), {0, 1});
   EXPECT_EQ(cy.estimate, 25.5);
-  for (double v : {cy.percentile.lower, cy.percentile.upper, cy.bca.lower, cy.bca.upper}) EXPECT_FALSE(std::isnan(v));
+  for (double v : {cy.percentile.lower, cy.percentile.upper, cy.bca.lower, cy.bca.upper})
+    EXPECT_FALSE(std::isnan(v));
   EXPECT_EQ(sample_median(y), 25.5);
 }
 
 TEST(Bootstrap, BadInputIsRejected) {
-  const std::vector<double> empty, nan = {1.0, std::nan("")}, inf = {1.0, kInf}, both = {-kInf, kInf};
-  EXPECT_THROW(bootstrap_interval(empty, BootstrapStatistic::mean, options(100), {}), std::invalid_argument);
-  EXPECT_THROW(bootstrap_interval(nan, BootstrapStatistic::median, options(100), {}), std::invalid_argument);
-  EXPECT_THROW(bootstrap_interval(inf, BootstrapStatistic::mean, options(100), {}), std::invalid_argument);
-  EXPECT_THROW(bootstrap_interval(both, BootstrapStatistic::median, options(100), {}), std::invalid_argument);
-  EXPECT_THROW(bootstrap_interval(inf, BootstrapStatistic::median, options(0), {}), std::invalid_argument);
+  const std::vector<double> empty, nan = {1.0, std::nan("")}, inf = {1.0, kInf},
+                                   both = {-kInf, kInf};
+  EXPECT_THROW(bootstrap_interval(empty, BootstrapStatistic::mean, options(100), {}),
+               std::invalid_argument);
+  EXPECT_THROW(bootstrap_interval(nan, BootstrapStatistic::median, options(100), {}),
+               std::invalid_argument);
+  EXPECT_THROW(bootstrap_interval(inf, BootstrapStatistic::mean, options(100), {}),
+               std::invalid_argument);
+  EXPECT_THROW(bootstrap_interval(both, BootstrapStatistic::median, options(100), {}),
+               std::invalid_argument);
+  EXPECT_THROW(bootstrap_interval(inf, BootstrapStatistic::median, options(0), {}),
+               std::invalid_argument);
   BootstrapOptions bad = options(100);
   bad.level = 1.0;
   EXPECT_THROW(bootstrap_interval(inf, BootstrapStatistic::median, bad, {}), std::invalid_argument);

@@ -24,9 +24,9 @@ constexpr double kExactTolerance = 1e-12;
 
 // A small study: mu (double), grid (int32), force_closure, q_eps, q_w_A, status.
 struct Table {
-  TableSchema schema = {double_column("mu", "", ""), int32_column("grid", "", ""),
-                          bool_column("force_closure", ""), double_column("q_eps", "", ""),
-                          double_column("q_w_A", "", ""), string_column("status", "")};
+  TableSchema schema = {double_column("mu", "", ""),      int32_column("grid", "", ""),
+                        bool_column("force_closure", ""), double_column("q_eps", "", ""),
+                        double_column("q_w_A", "", ""),   string_column("status", "")};
   RowBatch rows = RowBatch::for_schema(schema);
   void add(double mu, std::int32_t grid, bool fc, double q_eps, double q_w) {
     rows.values<double>(0).push_back(mu);
@@ -148,7 +148,8 @@ TEST(SummarizeTable, AnEmptyFileHasNoGroups) {
 
 TEST(SummarizeTable, IntegerAndBooleanGroupColumns) {
   const Table t = example();
-  const Summary s = summarize_table(t.schema, t.rows, request({"force_closure", "grid"}, {"q_eps"}));
+  const Summary s =
+      summarize_table(t.schema, t.rows, request({"force_closure", "grid"}, {"q_eps"}));
   // (false, 0) (false, 1) (true, 0) (true, 1) (true, 2)
   ASSERT_EQ(s.groups.size(), 5u);
   EXPECT_EQ(s.keys.values<bool>(0), (std::vector<bool>{false, false, true, true, true}));
@@ -177,9 +178,13 @@ TEST(SummarizeTable, CompareGivesBMinusAWithinEachGroup) {
 
 TEST(SummarizeTable, RequestsThatDoNotFitAreRejected) {
   const Table t = example();
-  expect_request_error(t, request({"nope"}), "^--by: no column 'nope' in the file; columns: mu, grid, force_closure, q_eps, q_w_A, status$");
+  expect_request_error(t, request({"nope"}),
+                       "^--by: no column 'nope' in the file; columns: mu, grid, force_closure, "
+                       "q_eps, q_w_A, status$");
   expect_request_error(t, request({}, {"q_w_B"}), "^--metrics: no column 'q_w_B'");
-  expect_request_error(t, request({}, {"status"}), "^--metrics: column 'status' is not numeric \\(BYTE_ARRAY\\); numeric columns: mu, grid, q_eps, q_w_A$");
+  expect_request_error(t, request({}, {"status"}),
+                       "^--metrics: column 'status' is not numeric \\(BYTE_ARRAY\\); numeric "
+                       "columns: mu, grid, q_eps, q_w_A$");
   expect_request_error(t, request({"mu", "mu"}), "named twice");
   SummaryRequest r = request({"grid"});
   r.compare = parse_compare_spec("mu=0.3,0.5");
@@ -203,18 +208,21 @@ TEST(ParseCompareSpec, AcceptsColumnEqualsTwoValues) {
   EXPECT_EQ(spec.column, "marker_sigma");
   EXPECT_EQ(spec.a, "0");
   EXPECT_EQ(spec.b, "1.5");
-  for (const char* bad : {"mu", "mu=", "mu=0.3", "=0.3,0.5", "mu=0.3,", "mu=,0.5", "mu=1,2,3", "mu=1,1"})
+  for (const char* bad :
+       {"mu", "mu=", "mu=0.3", "=0.3,0.5", "mu=0.3,", "mu=,0.5", "mu=1,2,3", "mu=1,1"})
     EXPECT_THROW(parse_compare_spec(bad), SummaryRequestError) << bad;
 }
 
 TEST(SummaryTable, NoNanInTheCsvAndUndefinedCellsEmpty) {
   const Table t = example();
   const Summary s = summarize_table(t.schema, t.rows, request({"mu"}));
-  const std::string csv = format_summary_csv(summary_output_table(s), summary_provenance(s, "x.parquet"));
+  const std::string csv =
+      format_summary_csv(summary_output_table(s), summary_provenance(s, "x.parquet"));
   EXPECT_EQ(csv.find("nan"), std::string::npos) << csv;
   EXPECT_NE(csv.find("# gwsweep.summarize.resamples: 200\n"), std::string::npos);
   // mu = 0.3, q_w_A: n 3, no finite value: empty mean cells, median inf.
-  EXPECT_NE(csv.find("\n0.3,3,0.3333333333333333,q_w_A,0,0,false,,,,,,,false,,inf,inf,inf,inf,inf,degenerate\n"),
+  EXPECT_NE(csv.find("\n0.3,3,0.3333333333333333,q_w_A,0,0,false,,,,,,,false,,inf,inf,inf,inf,inf,"
+                     "degenerate\n"),
             std::string::npos)
       << csv;
   const std::string text = format_summary_text(s, "x.parquet");

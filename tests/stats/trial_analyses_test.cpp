@@ -123,10 +123,10 @@ TEST(TrialAnalyses, MeanResistanceIsTheMeanOfOneOverQ) {
                            {0, 0.5, "b1", "S", "blocked", 1, 1.0, 0, 0, 0},
                            {0, 0.5, "b2", "S", "blocked", 2, 0.5, 0, 0, 0}};
   const Table t = make_table(rows);
-  const AnalysisReport report = run_analyses(
-      spec_of("[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\n"
-              "factor = \"condition\"\na = \"random\"\nb = \"blocked\"\n"),
-      t.schema, t.batch, 1);
+  const AnalysisReport report =
+      run_analyses(spec_of("[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\n"
+                           "factor = \"condition\"\na = \"random\"\nb = \"blocked\"\n"),
+                   t.schema, t.batch, 1);
   const CompareResult& c = report.rows.at(0).compare;
   EXPECT_NEAR(*c.estimate_a, (0.5 + 0.0 + 0.25) / 3, 1e-15);  // inf -> resistance 0
   EXPECT_NEAR(*c.estimate_b, (1.0 + 2.0) / 2, 1e-15);
@@ -170,9 +170,8 @@ TEST(TrialAnalyses, SpreadIsTheRmsDistanceToTheFingersMeanContact) {
   // Thumb at x = 0, 1, 2 (cycling) over 12 rows per grid point: mean 1, RMS distance
   // sqrt((1 + 0 + 1) / 3); only x varies.
   const Table t = make_table(two_by_two());
-  const AnalysisReport report =
-      run_analyses(spec_of("[[analysis.spread]]\nname = \"s\"\nby = [\"subject\"]\n"), t.schema,
-                   t.batch, 1);
+  const AnalysisReport report = run_analyses(
+      spec_of("[[analysis.spread]]\nname = \"s\"\nby = [\"subject\"]\n"), t.schema, t.batch, 1);
   ASSERT_EQ(report.rows.size(), 4u);
   EXPECT_EQ(report.fingers, std::vector<std::string>{"thumb"});
   for (const AnalysisRow& row : report.rows) {
@@ -194,7 +193,8 @@ TEST(TrialAnalyses, TheCsvHasOneRowPerResult) {
   std::size_t lines = 0;
   for (char c : csv) lines += c == '\n';
   EXPECT_EQ(lines, 2u + 1u + 4u);  // two comment lines, the header, 2 spreads + 2 compares
-  EXPECT_NE(csv.find("\nc,compare,1,1,all,q,mean_resistance,random,blocked,6,6,"), std::string::npos)
+  EXPECT_NE(csv.find("\nc,compare,1,1,all,q,mean_resistance,random,blocked,6,6,"),
+            std::string::npos)
       << csv;
 }
 
@@ -216,11 +216,13 @@ TEST(TrialAnalyses, ColumnsThatAreMissingOrOfTheWrongTypeAreNamed) {
                         "analysis 'c': the results have no metric column 'q_w_D9'");
   expect_analysis_error(rows, "[[analysis.compare]]\nname = \"c\"\nmetric = \"trial\"\n" + levels,
                         "analysis 'c': metric column 'trial' is not a floating-point column");
-  expect_analysis_error(rows, "[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\nby = [\"hand\"]\n" + levels,
-                        "analysis 'c': the results have no column 'hand'");
-  expect_analysis_error(rows, "[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\nwhere = {q = 1}\n" + levels,
-                        "analysis 'c': column 'q' is not a string or integer column (filters and "
-                        "groups compare text)");
+  expect_analysis_error(
+      rows, "[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\nby = [\"hand\"]\n" + levels,
+      "analysis 'c': the results have no column 'hand'");
+  expect_analysis_error(
+      rows, "[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\nwhere = {q = 1}\n" + levels,
+      "analysis 'c': column 'q' is not a string or integer column (filters and "
+      "groups compare text)");
 }
 
 TEST(TrialAnalyses, ALevelWithoutTrialsIsUndefinedNotAnError) {
@@ -255,15 +257,17 @@ TEST(AnalysisSpec, MalformedSectionsNameTheFileLineAndKey) {
                     "study.toml:1: field 'analysis.compare[0].name': missing required key");
   expect_spec_error("[[analysis.spread]]\nname = \"x\"\n[[analysis.spread]]\nname = \"x\"\n",
                     "study.toml:4: field 'analysis.spread[1].name': another analysis is named 'x'");
-  expect_spec_error("[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\nstatistic = \"mode\"\n"
-                    "factor = \"f\"\na = \"x\"\nb = \"y\"\n",
-                    "study.toml:4: field 'analysis.compare[0].statistic': must be mean, median or "
-                    "mean_resistance, not 'mode'");
+  expect_spec_error(
+      "[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\nstatistic = \"mode\"\n"
+      "factor = \"f\"\na = \"x\"\nb = \"y\"\n",
+      "study.toml:4: field 'analysis.compare[0].statistic': must be mean, median or "
+      "mean_resistance, not 'mode'");
   expect_spec_error("[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\na = \"x\"\nb = \"y\"\n",
                     "study.toml:4: field 'analysis.compare[0].a': without 'factor', a and b are "
                     "filters: {column = value, ...}");
-  expect_spec_error("[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\na = {p = 1.5}\nb = {p = 2}\n",
-                    "study.toml:4: field 'analysis.compare[0].a.p': must be a string or an integer");
+  expect_spec_error(
+      "[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\na = {p = 1.5}\nb = {p = 2}\n",
+      "study.toml:4: field 'analysis.compare[0].a.p': must be a string or an integer");
 }
 
 TEST(AnalysisSpec, NoSectionIsAnEmptySpec) {

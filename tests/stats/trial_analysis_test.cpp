@@ -61,7 +61,8 @@ CompareOptions options(TrialStatistic statistic, std::size_t resamples = 2000,
 std::optional<double> reference_statistic(const std::vector<const TrialValues*>& chosen,
                                           TrialStatistic statistic) {
   std::vector<double> all;
-  for (const TrialValues* t : chosen) all.insert(all.end(), t->replicates.begin(), t->replicates.end());
+  for (const TrialValues* t : chosen)
+    all.insert(all.end(), t->replicates.begin(), t->replicates.end());
   if (statistic == TrialStatistic::median) {
     std::sort(all.begin(), all.end());
     const std::size_t n = all.size();
@@ -108,7 +109,8 @@ struct BruteForcePermutation {
   std::size_t undefined = 0;
 };
 
-BruteForcePermutation brute_force_exact(const Trials& a, const Trials& b, TrialStatistic statistic) {
+BruteForcePermutation brute_force_exact(const Trials& a, const Trials& b,
+                                        TrialStatistic statistic) {
   std::vector<const TrialValues*> pooled;
   for (const auto& t : a) pooled.push_back(&t);
   for (const auto& t : b) pooled.push_back(&t);
@@ -194,7 +196,8 @@ void expect_within_exact_quantiles(const std::vector<double>& exact, const Compa
 
 // The exact bootstrap distribution of the difference for 3 trials per level: all 27 x 27
 // equally likely resamples, the undefined ones left out; sorted.
-std::vector<double> exact_bootstrap_3x3(const Trials& a, const Trials& b, TrialStatistic statistic) {
+std::vector<double> exact_bootstrap_3x3(const Trials& a, const Trials& b,
+                                        TrialStatistic statistic) {
   std::vector<double> exact;
   for (int ia = 0; ia < 27; ++ia) {
     const std::vector<const TrialValues*> ra = {&a[ia % 3], &a[ia / 3 % 3], &a[ia / 9]};
@@ -288,7 +291,8 @@ TEST(TrialAnalysis, OneReplicatePerTrialIsThePlainStatistic) {
 
 TEST(TrialAnalysis, MedianTreatsInfinityAsLargest) {
   EXPECT_EQ(*level_statistic(trials({{kInf, kInf}, {1.0}}), TrialStatistic::median), kInf);
-  EXPECT_EQ(*level_statistic(trials({{kInf}, {1.0}}), TrialStatistic::median), kInf);  // (1 + inf)/2
+  EXPECT_EQ(*level_statistic(trials({{kInf}, {1.0}}), TrialStatistic::median),
+            kInf);  // (1 + inf)/2
   EXPECT_EQ(*level_statistic(trials({{kInf}, {1.0, 2.0}}), TrialStatistic::median), 2.0);
 }
 
@@ -329,7 +333,8 @@ TEST(TrialAnalysis, RejectsBadInput) {
   const CompareOptions res = options(TrialStatistic::mean_resistance);
   EXPECT_THROW(compare_levels(good, trials({{1.0, 0.0}}), res), std::invalid_argument);
   EXPECT_THROW(compare_levels(good, trials({{-2.0}}), res), std::invalid_argument);
-  EXPECT_THROW(level_statistic(trials({{0.0}}), TrialStatistic::mean_resistance), std::invalid_argument);
+  EXPECT_THROW(level_statistic(trials({{0.0}}), TrialStatistic::mean_resistance),
+               std::invalid_argument);
   EXPECT_NO_THROW(compare_levels(good, trials({{1.0, 0.0}}), o));  // 0 is fine for the mean
   CompareOptions bad = o;
   bad.level = 1.0;
@@ -409,7 +414,8 @@ TEST(TrialAnalysis, IdenticalReplicatesAddNothingToTheClusterBootstrap) {
   for (const auto& t : a50) pool_a.insert(pool_a.end(), t.replicates.begin(), t.replicates.end());
   for (const auto& t : b50) pool_b.insert(pool_b.end(), t.replicates.begin(), t.replicates.end());
   std::mt19937_64 engine(5);
-  std::uniform_int_distribution<std::size_t> pick_a(0, pool_a.size() - 1), pick_b(0, pool_b.size() - 1);
+  std::uniform_int_distribution<std::size_t> pick_a(0, pool_a.size() - 1),
+      pick_b(0, pool_b.size() - 1);
   std::vector<double> naive(10000);
   for (double& d : naive) {
     double sa = 0.0, sb = 0.0;
@@ -520,11 +526,11 @@ TEST(TrialAnalysis, MonteCarloPermutationMatchesBruteForce) {
     ASSERT_TRUE(r.defined);
     EXPECT_FALSE(r.permutation_exact);
     EXPECT_EQ(r.permutations, permutations);
-    const double reference =
-        brute_force_monte_carlo(a, b, statistic, reference_permutations, 1234);
+    const double reference = brute_force_monte_carlo(a, b, statistic, reference_permutations, 1234);
     // Both are binomial proportions around the same p.
-    const double sd = std::sqrt(reference * (1 - reference) *
-                                (1.0 / double(permutations) + 1.0 / double(reference_permutations)));
+    const double sd =
+        std::sqrt(reference * (1 - reference) *
+                  (1.0 / double(permutations) + 1.0 / double(reference_permutations)));
     EXPECT_NEAR(r.p_value, reference, kSds * sd + 1.0 / double(permutations));
     // The case is informative: p is neither trivially small nor near 1.
     EXPECT_GT(reference, 0.005);
@@ -545,7 +551,8 @@ TEST(TrialAnalysis, MonteCarloPermutationMatchesTheExactP) {
   EXPECT_EQ(exact.permutations, 184756u);
   EXPECT_DOUBLE_EQ(exact.p_value, reference.p);
   const std::size_t permutations = 150000;
-  const CompareResult mc = compare_levels(a, b, options(TrialStatistic::mean, 100, permutations, 8));
+  const CompareResult mc =
+      compare_levels(a, b, options(TrialStatistic::mean, 100, permutations, 8));
   ASSERT_FALSE(mc.permutation_exact);
   const double sd = std::sqrt(reference.p * (1 - reference.p) / double(permutations));
   EXPECT_NEAR(mc.p_value, reference.p, kSds * sd + 1.0 / double(permutations));
@@ -589,8 +596,10 @@ TEST(TrialAnalysis, OneAndTwoThreadsGiveTheSameBits) {
   }
   // Exact enumeration split over threads gives the same counts.
   const Trials small_a = normal_trials(6, 0.0, 43), small_b = normal_trials(7, 0.5, 44);
-  const CompareResult e1 = compare_levels(small_a, small_b, options(TrialStatistic::median, 500, 5000, 1, 1));
-  const CompareResult e2 = compare_levels(small_a, small_b, options(TrialStatistic::median, 500, 5000, 1, 2));
+  const CompareResult e1 =
+      compare_levels(small_a, small_b, options(TrialStatistic::median, 500, 5000, 1, 1));
+  const CompareResult e2 =
+      compare_levels(small_a, small_b, options(TrialStatistic::median, 500, 5000, 1, 2));
   ASSERT_TRUE(e1.permutation_exact);
   EXPECT_EQ(e1.permutations, 1716u);  // C(13, 6)
   EXPECT_EQ(bits(e1.p_value), bits(e2.p_value));

@@ -61,7 +61,8 @@ inline std::vector<std::map<std::string, std::string>> table_of(const std::strin
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::vector<std::string> fields = fields_of(lines[i]);
     std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < fields.size() && k < columns.size(); ++k) row[columns[k]] = fields[k];
+    for (std::size_t k = 0; k < fields.size() && k < columns.size(); ++k)
+      row[columns[k]] = fields[k];
     rows.push_back(row);
   }
   return rows;
@@ -73,7 +74,6 @@ inline double number(const std::string& text) { return std::strtod(text.c_str(),
 /// afterwards; `write` puts a file in it.
 class TempDirTest : public ::testing::Test {
  protected:
-
   /// Runs `gwsweep eval ARGS --out OUT` (ARGS already shell-quoted) and checks the failure
   /// contract: exit status, nothing on stdout, exactly one stderr line "gwsweep: error: " + a match
   /// of `message_regex`, no --out file created and an existing one left untouched, no temporary

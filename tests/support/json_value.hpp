@@ -63,8 +63,8 @@ class JsonParser {
     throw std::runtime_error("JSON: " + what + " at offset " + std::to_string(pos_));
   }
   void skip_space() {
-    while (pos_ < in_.size() && (in_[pos_] == ' ' || in_[pos_] == '\n' || in_[pos_] == '\r' ||
-                                 in_[pos_] == '\t')) {
+    while (pos_ < in_.size() &&
+           (in_[pos_] == ' ' || in_[pos_] == '\n' || in_[pos_] == '\r' || in_[pos_] == '\t')) {
       ++pos_;
     }
   }
@@ -119,8 +119,8 @@ class JsonParser {
     } else {
       v.kind = JsonValue::Kind::number;
       const std::size_t start = pos_;
-      while (pos_ < in_.size() && std::string_view("+-0123456789.eE").find(in_[pos_]) !=
-                                      std::string_view::npos) {
+      while (pos_ < in_.size() &&
+             std::string_view("+-0123456789.eE").find(in_[pos_]) != std::string_view::npos) {
         ++pos_;
       }
       if (pos_ == start) fail("unexpected character");
@@ -144,16 +144,35 @@ class JsonParser {
       if (pos_ >= in_.size()) fail("unterminated escape");
       const char e = in_[pos_++];
       switch (e) {
-        case '"': out.push_back('"'); break;
-        case '\\': out.push_back('\\'); break;
-        case '/': out.push_back('/'); break;
-        case 'b': out.push_back('\b'); break;
-        case 'f': out.push_back('\f'); break;
-        case 'n': out.push_back('\n'); break;
-        case 'r': out.push_back('\r'); break;
-        case 't': out.push_back('\t'); break;
-        case 'u': append_utf8(out, parse_code_point()); break;
-        default: fail("bad escape");
+        case '"':
+          out.push_back('"');
+          break;
+        case '\\':
+          out.push_back('\\');
+          break;
+        case '/':
+          out.push_back('/');
+          break;
+        case 'b':
+          out.push_back('\b');
+          break;
+        case 'f':
+          out.push_back('\f');
+          break;
+        case 'n':
+          out.push_back('\n');
+          break;
+        case 'r':
+          out.push_back('\r');
+          break;
+        case 't':
+          out.push_back('\t');
+          break;
+        case 'u':
+          append_utf8(out, parse_code_point());
+          break;
+        default:
+          fail("bad escape");
       }
     }
   }

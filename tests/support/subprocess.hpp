@@ -36,7 +36,8 @@ struct ProcessResult {
 /// Runs the shell command line `command` (already quoted) through std::system, capturing stdout
 /// and stderr through files stdout.txt and stderr.txt in `scratch_dir`, which are removed
 /// afterwards.
-inline ProcessResult run_command(const std::string& command, const std::filesystem::path& scratch_dir) {
+inline ProcessResult run_command(const std::string& command,
+                                 const std::filesystem::path& scratch_dir) {
   const std::filesystem::path out = scratch_dir / "stdout.txt";
   const std::filesystem::path err = scratch_dir / "stderr.txt";
   const std::string line =
@@ -52,7 +53,8 @@ inline ProcessResult run_command(const std::string& command, const std::filesyst
 }
 
 /// Runs `gwsweep ARGS` (ARGS already shell-quoted) to completion; see run_command.
-inline ProcessResult run_gwsweep(const std::string& args, const std::filesystem::path& scratch_dir) {
+inline ProcessResult run_gwsweep(const std::string& args,
+                                 const std::filesystem::path& scratch_dir) {
   return run_command(shell_quoted(GWSWEEP_BINARY) + " " + args, scratch_dir);
 }
 

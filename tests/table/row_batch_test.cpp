@@ -13,8 +13,8 @@ namespace {
 
 const TableSchema& schema() {
   static const TableSchema s = {bool_column("ok", ""), int32_column("n", "", ""),
-                                  int64_column("id", "", ""), double_column("q", "N", ""),
-                                  string_column("name", "")};
+                                int64_column("id", "", ""), double_column("q", "N", ""),
+                                string_column("name", "")};
   return s;
 }
 

@@ -55,9 +55,8 @@ TEST(TableSchema, TypeNamesFollowTheSpec) {
 }
 
 TEST(TableSchema, UnitsAndDescriptionsBecomeMetadata) {
-  const TableSchema schema = {double_column("q_w", "N", "quality"),
-                                int32_column("n", "", ""),
-                                string_column("object", "name")};
+  const TableSchema schema = {double_column("q_w", "N", "quality"), int32_column("n", "", ""),
+                              string_column("object", "name")};
   const std::vector<KeyValue> expected = {{"gwsweep.unit.q_w", "N"},
                                           {"gwsweep.description.q_w", "quality"},
                                           {"gwsweep.description.object", "name"}};

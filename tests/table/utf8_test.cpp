@@ -24,18 +24,18 @@ TEST(Utf8, AcceptsValidText) {
 }
 
 TEST(Utf8, FindsTheFirstInvalidByte) {
-  EXPECT_EQ(find_invalid_utf8("ab\x80"), 2u);              // stray continuation byte
-  EXPECT_EQ(find_invalid_utf8("\xC0\x80"), 0u);            // overlong U+0000
-  EXPECT_EQ(find_invalid_utf8("\xC1\xBF"), 0u);            // overlong U+007F
-  EXPECT_EQ(find_invalid_utf8("\xE0\x9F\xBF"), 0u);        // overlong U+07FF
-  EXPECT_EQ(find_invalid_utf8("\xF0\x8F\xBF\xBF"), 0u);    // overlong U+FFFF
-  EXPECT_EQ(find_invalid_utf8("x\xED\xA0\x80"), 1u);       // surrogate U+D800
-  EXPECT_EQ(find_invalid_utf8("\xF4\x90\x80\x80"), 0u);    // U+110000, beyond Unicode
-  EXPECT_EQ(find_invalid_utf8("\xF5\x80\x80\x80"), 0u);    // lead byte F5
+  EXPECT_EQ(find_invalid_utf8("ab\x80"), 2u);            // stray continuation byte
+  EXPECT_EQ(find_invalid_utf8("\xC0\x80"), 0u);          // overlong U+0000
+  EXPECT_EQ(find_invalid_utf8("\xC1\xBF"), 0u);          // overlong U+007F
+  EXPECT_EQ(find_invalid_utf8("\xE0\x9F\xBF"), 0u);      // overlong U+07FF
+  EXPECT_EQ(find_invalid_utf8("\xF0\x8F\xBF\xBF"), 0u);  // overlong U+FFFF
+  EXPECT_EQ(find_invalid_utf8("x\xED\xA0\x80"), 1u);     // surrogate U+D800
+  EXPECT_EQ(find_invalid_utf8("\xF4\x90\x80\x80"), 0u);  // U+110000, beyond Unicode
+  EXPECT_EQ(find_invalid_utf8("\xF5\x80\x80\x80"), 0u);  // lead byte F5
   EXPECT_EQ(find_invalid_utf8("\xFF"), 0u);
-  EXPECT_EQ(find_invalid_utf8("caf\xC3"), 3u);             // truncated at the end
-  EXPECT_EQ(find_invalid_utf8("\xE6\x97z"), 0u);           // truncated before ASCII
-  EXPECT_EQ(find_invalid_utf8("ok \xF0\x9F\xA6"), 3u);     // 4-byte sequence cut short
+  EXPECT_EQ(find_invalid_utf8("caf\xC3"), 3u);          // truncated at the end
+  EXPECT_EQ(find_invalid_utf8("\xE6\x97z"), 0u);        // truncated before ASCII
+  EXPECT_EQ(find_invalid_utf8("ok \xF0\x9F\xA6"), 3u);  // 4-byte sequence cut short
 }
 
 }  // namespace

@@ -46,8 +46,8 @@ std::string printf_17g(double value) {
 }
 
 TEST(EvalTable, ColumnsAreTheDocumentedSchema) {
-  EXPECT_EQ(eval_table_columns(0),
-            (std::vector<std::string>{"grasp", "force_closure", "q_eps", "q_eps_signed", "n_facets"}));
+  EXPECT_EQ(eval_table_columns(0), (std::vector<std::string>{"grasp", "force_closure", "q_eps",
+                                                             "q_eps_signed", "n_facets"}));
   const auto columns = eval_table_columns(3);
   ASSERT_EQ(columns.size(), 8u);
   EXPECT_EQ(columns[5], "q_w_0");
@@ -58,7 +58,8 @@ TEST(EvalTable, HeaderIsTheColumnList) {
   for (std::size_t k : {0u, 1u, 4u}) {
     const std::string text = table({}, k);
     std::string expected;
-    for (const std::string& c : eval_table_columns(k)) expected += (expected.empty() ? "" : ",") + c;
+    for (const std::string& c : eval_table_columns(k))
+      expected += (expected.empty() ? "" : ",") + c;
     EXPECT_EQ(text, expected + "\n");
   }
 }
@@ -102,14 +103,16 @@ TEST(EvalTable, NumbersMatchPrintfAndRoundTrip) {
 }
 
 TEST(EvalTable, QuotesIdsThatWouldBreakTheCsv) {
-  const std::string text = table({row("a,b", false, 0, 0, 0, {}), row("say \"hi\"", false, 0, 0, 0, {})}, 0);
+  const std::string text =
+      table({row("a,b", false, 0, 0, 0, {}), row("say \"hi\"", false, 0, 0, 0, {})}, 0);
   EXPECT_NE(text.find("\n\"a,b\",0,"), std::string::npos) << text;
   EXPECT_NE(text.find("\n\"say \"\"hi\"\"\",0,"), std::string::npos) << text;
 }
 
 TEST(EvalTable, RejectsRowsWithTheWrongNumberOfQw) {
   std::ostringstream out;
-  const std::vector<EvalRow> rows = {row("ok", true, 1, 1, 4, {1.0}), row("bad", true, 1, 1, 4, {})};
+  const std::vector<EvalRow> rows = {row("ok", true, 1, 1, 4, {1.0}),
+                                     row("bad", true, 1, 1, 4, {})};
   EXPECT_THROW(write_eval_table(out, rows, 1), std::invalid_argument);
   EXPECT_TRUE(out.str().empty()) << "nothing is written when a row is wrong";
 }
@@ -130,10 +133,27 @@ EvalContact contact(Vec3 point, Vec3 normal, double distance) {
 TEST(EvalTable, LayoutColumnsAreMetricsThenQwThenSevenPerFinger) {
   EXPECT_EQ(eval_table_columns(indexed_layout(2)), eval_table_columns(2));
   const std::vector<std::string> columns = eval_table_columns(marker_layout());
-  const std::vector<std::string> expected = {
-      "grasp", "force_closure", "q_eps", "q_eps_signed", "n_facets", "q_w_D1", "q_w_1",
-      "thumb_x", "thumb_y", "thumb_z", "thumb_nx", "thumb_ny", "thumb_nz", "thumb_marker_distance",
-      "index_x", "index_y", "index_z", "index_nx", "index_ny", "index_nz", "index_marker_distance"};
+  const std::vector<std::string> expected = {"grasp",
+                                             "force_closure",
+                                             "q_eps",
+                                             "q_eps_signed",
+                                             "n_facets",
+                                             "q_w_D1",
+                                             "q_w_1",
+                                             "thumb_x",
+                                             "thumb_y",
+                                             "thumb_z",
+                                             "thumb_nx",
+                                             "thumb_ny",
+                                             "thumb_nz",
+                                             "thumb_marker_distance",
+                                             "index_x",
+                                             "index_y",
+                                             "index_z",
+                                             "index_nx",
+                                             "index_ny",
+                                             "index_nz",
+                                             "index_marker_distance"};
   EXPECT_EQ(columns, expected);
 }
 

@@ -97,9 +97,10 @@ TEST(GraspCsv, NormalisesAnyNonzeroNormal) {
 }
 
 TEST(GraspCsv, AcceptsAnyColumnOrderAndPerContactMu) {
-  const auto grasps = parse("nz,mu,x,grasp,ny,y,nx,z\n"
-                            "-1,0.25,1,g,0,2,0,3\n"
-                            "1,0,4,g,0,5,0,6\n");
+  const auto grasps = parse(
+      "nz,mu,x,grasp,ny,y,nx,z\n"
+      "-1,0.25,1,g,0,2,0,3\n"
+      "1,0,4,g,0,5,0,6\n");
   const auto& c = grasps.at(0).contacts;
   ASSERT_EQ(c.size(), 2u);
   EXPECT_EQ(c[0].point, Vec3(1, 2, 3));
@@ -114,11 +115,12 @@ TEST(GraspCsv, UsesDefaultMuWithoutMuColumn) {
 }
 
 TEST(GraspCsv, AcceptsCrlfBomBlanksAroundFieldsAndTrailingBlankLines) {
-  const auto grasps = parse("\xEF\xBB\xBFgrasp, x ,y,z,nx,ny,nz\r\n"
-                            "g 1 ,\t+1.5e1 ,2,3,0,0,1\r\n"
-                            "\r\n"
-                            "   \n"
-                            "\n");
+  const auto grasps = parse(
+      "\xEF\xBB\xBFgrasp, x ,y,z,nx,ny,nz\r\n"
+      "g 1 ,\t+1.5e1 ,2,3,0,0,1\r\n"
+      "\r\n"
+      "   \n"
+      "\n");
   ASSERT_EQ(grasps.size(), 1u);
   EXPECT_EQ(grasps[0].id, "g 1");
   EXPECT_EQ(grasps[0].contacts.at(0).point, Vec3(15, 2, 3));
@@ -161,7 +163,8 @@ TEST(GraspCsvErrors, HeaderOnlyHasNoGrasps) {
 }
 
 TEST(GraspCsvErrors, BlankHeaderLine) {
-  expect_input_error(std::string("\n") + kHeader + "g,1,2,3,0,0,1\n", 1, "", "header line is blank");
+  expect_input_error(std::string("\n") + kHeader + "g,1,2,3,0,0,1\n", 1, "",
+                     "header line is blank");
 }
 
 TEST(GraspCsvErrors, MissingColumn) {
@@ -281,7 +284,8 @@ TEST(InputErrorMessage, HasTheDocumentedForms) {
   EXPECT_STREQ(InputError("f.csv", 3, "x", "bad").what(), "f.csv:3: field 'x': bad");
   EXPECT_STREQ(InputError("f.csv", 3, "bad").what(), "f.csv:3: bad");
   EXPECT_STREQ(InputError("f.csv", "bad").what(), "f.csv: bad");
-  EXPECT_STREQ(InputError("f\n.csv", 1, "x\r", "two\nlines").what(), "f .csv:1: field 'x ': two lines");
+  EXPECT_STREQ(InputError("f\n.csv", 1, "x\r", "two\nlines").what(),
+               "f .csv:1: field 'x ': two lines");
 }
 
 }  // namespace
