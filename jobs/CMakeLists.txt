@@ -7,5 +7,7 @@ file(GLOB GWSWEEP_JOBS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(gwsweep_jobs STATIC ${GWSWEEP_JOBS_SOURCES})
 gwsweep_expose_headers(gwsweep_jobs jobs)
 target_include_directories(gwsweep_jobs SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
+# The results' metadata records the version (gwsweep.version, study_schema.cpp).
+target_compile_definitions(gwsweep_jobs PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine gwsweep_parquet gwsweep_stats gwsweep_table gwsweep_io
   PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)

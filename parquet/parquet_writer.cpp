@@ -7,7 +7,7 @@
 
 // The project version, set by jobs/CMakeLists.txt.
 #ifndef GWSWEEP_VERSION
-#define GWSWEEP_VERSION "unknown"
+#error "GWSWEEP_VERSION must be defined by the build (the file records it)"
 #endif
 
 namespace gwsweep {

@@ -236,6 +236,8 @@ TEST(StudySchema, KeyValueMetadata) {
   EXPECT_EQ(kv[1].value, spec.text);
   EXPECT_EQ(kv[2].value, "5");
   EXPECT_EQ(kv[3].value, "6");
+  // The project's version, as the build defines it (a missing definition once wrote "unknown").
+  EXPECT_EQ(kv[4].value, GWSWEEP_VERSION);
   EXPECT_TRUE(std::filesystem::path(kv[0].value).is_absolute());
 }
 
