@@ -119,4 +119,18 @@ Space read_space_section(const TomlFields& f, const toml::table& root) {
 
 // [output] facet_count = true: whether n_facets is computed (-1 in every row when false).
 
+const DisturbanceSpec& object_disturbance(const TomlFields& f, const toml::node& node,
+                                          const std::string& path, const ObjectSpec& object) {
+  const std::string name = f.as_string(node, path);
+  for (const DisturbanceSpec& d : object.disturbances) {
+    if (d.name == name) return d;
+  }
+  std::string known;
+  for (const DisturbanceSpec& d : object.disturbances)
+    known += (known.empty() ? "" : ", ") + d.name;
+  f.fail(node, path,
+         "no disturbance " + quoted_for_message(name) + " in " + object.source.string() +
+             " (it has: " + (known.empty() ? "none" : known) + ")");
+}
+
 }  // namespace gwsweep

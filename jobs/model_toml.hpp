@@ -14,6 +14,7 @@
 #include <initializer_list>
 #include <string_view>
 
+#include "engine/formats/object_spec.hpp"
 #include "engine/formats/toml_fields.hpp"
 #include "kernels/contact_models.hpp"
 #include "kernels/grasp_quality.hpp"
@@ -27,5 +28,10 @@ ContactModel read_contact_section(const TomlFields& f, const toml::table& root,
 
 /// The metric space of root's [space] table (6-D without one).
 Space read_space_section(const TomlFields& f, const toml::table& root);
+
+/// The object's disturbance set named by the string at `node` (key `path`), or an error that
+/// names it and lists the sets the object has.
+const DisturbanceSpec& object_disturbance(const TomlFields& f, const toml::node& node,
+                                          const std::string& path, const ObjectSpec& object);
 
 }  // namespace gwsweep

@@ -213,20 +213,7 @@ void read_disturbances(const TomlFields& f, const toml::table& root, StudySpec& 
     const toml::array& names = f.as_array(*n, "disturbances.names");
     for (std::size_t i = 0; i < names.size(); ++i) {
       const std::string path = "disturbances.names[" + std::to_string(i) + "]";
-      const std::string name = f.as_string(names[i], path);
-      const DisturbanceSpec* found = nullptr;
-      for (const DisturbanceSpec& d : spec.object.disturbances) {
-        if (d.name == name) found = &d;
-      }
-      if (!found) {
-        std::string known;
-        for (const DisturbanceSpec& d : spec.object.disturbances)
-          known += (known.empty() ? "" : ", ") + d.name;
-        f.fail(names[i], path,
-               "no disturbance " + quoted_for_message(name) + " in " + spec.object.source.string() +
-                   " (it has: " + known + ")");
-      }
-      add_disturbance(f, names[i], path, *found, spec);
+      add_disturbance(f, names[i], path, object_disturbance(f, names[i], path, spec.object), spec);
     }
   }
   if (const toml::node* n = t.get("extra")) {

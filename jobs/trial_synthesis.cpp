@@ -154,22 +154,9 @@ void read_trials(const TomlFields& f, const toml::table& root, TrialDesign& desi
     if (names.empty()) f.fail(*n, "trials.disturbances", "must list at least one disturbance");
     for (std::size_t i = 0; i < names.size(); ++i) {
       const std::string path = "trials.disturbances[" + std::to_string(i) + "]";
-      const std::string name = f.as_string(names[i], path);
-      const DisturbanceSpec* found = nullptr;
-      for (const DisturbanceSpec& d : design.object.disturbances) {
-        if (d.name == name) found = &d;
-      }
-      if (!found) {
-        std::string known;
-        for (const DisturbanceSpec& d : design.object.disturbances)
-          known += (known.empty() ? "" : ", ") + d.name;
-        f.fail(names[i], path,
-               "no disturbance " + quoted_for_message(name) + " in " +
-                   design.object.source.string() + " (it has: " + (known.empty() ? "none" : known) +
-                   ")");
-      }
+      const DisturbanceSpec* found = &object_disturbance(f, names[i], path, design.object);
       if (std::find(chosen.begin(), chosen.end(), found) != chosen.end()) {
-        f.fail(names[i], path, "disturbance " + quoted_for_message(name) + " appears twice");
+        f.fail(names[i], path, "disturbance " + quoted_for_message(found->name) + " appears twice");
       }
       chosen.push_back(found);
     }
