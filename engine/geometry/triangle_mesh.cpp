@@ -3,10 +3,15 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "engine/formats/input_error.hpp"
 
@@ -23,6 +28,88 @@ struct PositionLess {
   }
 };
 
+// The largest OBJ file read (a mesh of some ten million triangles); larger ones are refused
+// rather than read into memory.
+constexpr std::uintmax_t kMaxObjBytes = std::uintmax_t{512} << 20;
+
+// A whole token as a finite double, or nothing ("nan", "inf", "1e999", "abc" and "1x" are not).
+std::optional<double> finite_number(std::string_view token) {
+  if (token.size() > 1 && token.front() == '+') token.remove_prefix(1);  // from_chars takes no '+'
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) return {};
+  return value;
+}
+
+// A face's vertex reference: i, i/j, i//k or i/j/k with non-zero integers (negative: relative).
+bool vertex_reference(std::string_view token) {
+  int field = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= token.size(); ++i) {
+    if (i < token.size() && token[i] != '/') continue;
+    const std::string_view part = token.substr(start, i - start);
+    // Only the texture index may be empty (i//k); the position index never is.
+    if (!(part.empty() && field == 1)) {
+      long value = 0;
+      const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+      if (ec != std::errc() || end != part.data() + part.size() || value == 0) return false;
+    }
+    ++field;
+    start = i + 1;
+  }
+  return field >= 1 && field <= 3;
+}
+
+std::vector<std::string_view> tokens_of(std::string_view line) {
+  std::vector<std::string_view> tokens;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    if (i > start) tokens.push_back(line.substr(start, i - start));
+  }
+  return tokens;
+}
+
+// Checks the lines tinyobjloader would read leniently (it takes "nan" as 0, accepts "abc", a
+// vertex with two coordinates and a face with two vertices): every `v` needs 3 finite
+// coordinates (a 4th, w, is allowed), every `f` at least 3 well-formed vertex references.
+// Material libraries are never read (gwsweep does not use materials), so `mtllib` is ignored.
+void validate_obj_text(const std::filesystem::path& path, const std::string& text) {
+  long line_number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + start, end - start);
+    start = end + 1;
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::vector<std::string_view> t = tokens_of(line);
+    if (t.empty() || t[0].front() == '#') continue;
+    if (t[0] == "v") {
+      if (t.size() != 4 && t.size() != 5)
+        throw InputError(
+            path.string(), static_cast<int>(line_number), "v",
+            "a vertex needs 3 coordinates (x y z), got " + std::to_string(t.size() - 1));
+      for (std::size_t k = 1; k < t.size(); ++k)
+        if (!finite_number(t[k]))
+          throw InputError(path.string(), static_cast<int>(line_number), "v",
+                           "coordinate " + quoted_for_message(t[k]) + " is not a finite number");
+    } else if (t[0] == "f") {
+      if (t.size() < 4)
+        throw InputError(path.string(), static_cast<int>(line_number), "f",
+                         "a face needs at least 3 vertices, got " + std::to_string(t.size() - 1));
+      for (std::size_t k = 1; k < t.size(); ++k)
+        if (!vertex_reference(t[k]))
+          throw InputError(path.string(), static_cast<int>(line_number), "f",
+                           "vertex reference " + quoted_for_message(t[k]) +
+                               " is not i, i/j, i//k or i/j/k with non-zero integers");
+    }
+  }
+}
+
 // First line of tinyobjloader's (possibly multi-line) message, so our error stays one line.
 std::string first_line(const std::string& text) {
   std::string line = text.substr(0, text.find('\n'));
@@ -33,17 +120,26 @@ std::string first_line(const std::string& text) {
 }  // namespace
 
 TriangleMesh load_obj_mesh(const std::filesystem::path& path, double scale) {
-  // Check readability ourselves: tinyobjloader's message for a missing file is less clear.
-  {
-    std::ifstream probe(path);
-    if (!probe) throw InputError(path.string(), "cannot open mesh file");
-  }
+  // Read and check the text ourselves: tinyobjloader's messages for a missing file are less clear,
+  // it would block on a FIFO, and it accepts malformed numbers and faces silently.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw InputError(path.string(), std::filesystem::exists(path, error)
+                                        ? "not a regular file (a mesh must be a file)"
+                                        : "cannot open mesh file");
+  if (std::filesystem::file_size(path, error) > kMaxObjBytes)
+    throw InputError(path.string(),
+                     "mesh file larger than " + std::to_string(kMaxObjBytes >> 20) + " MiB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot open mesh file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  validate_obj_text(path, text);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
-  config.mtl_search_path = path.parent_path().string();
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path.string(), config))
+  // From the text, with no material library: `mtllib` names are never opened.
+  if (!reader.ParseFromString(text, std::string(), config))
     throw InputError(path.string(), "cannot parse OBJ: " + first_line(reader.Error()));
 
   const std::vector<tinyobj::real_t>& coords = reader.GetAttrib().vertices;
