@@ -71,6 +71,23 @@ std::vector<double> parallel_replicates(std::size_t resamples, int threads, Repl
   return out;
 }
 
+// Values as deviations from their first one. Means are summed on this scale and the origin added
+// back: a group whose values are all equal then has exactly that mean, sd 0 and the interval
+// [value, value] (summing the raw values left the mean off in its last digits and the interval
+// excluding its own estimate), and nearby values lose less to cancellation.
+struct Deviations {
+  double origin = 0.0;
+  std::vector<double> values;
+};
+
+Deviations deviations_of(std::span<const double> values) {
+  Deviations d;
+  d.origin = values.empty() ? 0.0 : values.front();
+  d.values.reserve(values.size());
+  for (double v : values) d.values.push_back(v - d.origin);
+  return d;
+}
+
 // Mean of one resample of `values`. Four partial sums (draw i goes to sum i mod 4) keep the adds
 // from waiting on each other; the order is fixed, so the result does not depend on threads.
 double mean_replicate(std::span<const double> values, std::uint64_t seed, BootstrapStream stream,
@@ -296,9 +313,12 @@ std::string_view bca_status_name(BcaStatus status) {
 }
 
 double sample_mean(std::span<const double> values) {
+  // Summed as deviations from the first value (see Deviations).
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double origin = values.front();
   double sum = 0.0;
-  for (double v : values) sum += v;
-  return sum / double(values.size());
+  for (double v : values) sum += v - origin;
+  return origin + sum / double(values.size());
 }
 
 double sample_median(std::span<const double> values) {
@@ -321,8 +341,9 @@ std::vector<double> bootstrap_replicates(std::span<const double> values,
     const std::vector<double> sorted = sorted_copy(values);
     return median_replicates(sorted, options, stream);
   }
+  const Deviations d = deviations_of(values);
   return parallel_replicates(options.resamples, options.threads, [&](std::uint32_t b) {
-    return mean_replicate(values, options.seed, stream, b);
+    return d.origin + mean_replicate(d.values, options.seed, stream, b);
   });
 }
 
@@ -349,10 +370,11 @@ BootstrapInterval bootstrap_mean_difference(std::span<const double> a, std::span
   check_options(options);
   check_sample(a, BootstrapStatistic::mean);
   check_sample(b, BootstrapStatistic::mean);
+  const Deviations da = deviations_of(a), db = deviations_of(b);
   const std::vector<double> reps =
       parallel_replicates(options.resamples, options.threads, [&](std::uint32_t r) {
-        return mean_replicate(b, options.seed, stream_b, r) -
-               mean_replicate(a, options.seed, stream_a, r);
+        return (db.origin + mean_replicate(db.values, options.seed, stream_b, r)) -
+               (da.origin + mean_replicate(da.values, options.seed, stream_a, r));
       });
   // Empirical influence of each value on mean(b) - mean(a).
   const double mean_a = sample_mean(a), mean_b = sample_mean(b);

@@ -81,7 +81,8 @@ struct BootstrapInterval {
   BcaStatus bca_status = BcaStatus::ok;
 };
 
-/// Mean of `values` (plain left-to-right sum / n). Precondition: non-empty.
+/// Mean of `values`, summed as deviations from the first value and that value added back (all
+/// equal values give exactly that value). Precondition: non-empty.
 double sample_mean(std::span<const double> values);
 /// Median of `values` (mean of the two middle values for even n; may be +inf). Precondition:
 /// non-empty, no NaN.

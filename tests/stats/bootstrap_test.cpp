@@ -338,3 +338,32 @@ TEST(SampleMedian, EvenAndOddCounts) {
 }
 
 }  // namespace
+
+namespace gwsweep {
+namespace {
+
+// Hardening item 8: a sample whose values are all equal has exactly that mean, and its
+// intervals are [value, value] (the raw sum left the mean off in its last digits, and the
+// interval excluded its own estimate).
+TEST(BootstrapConstantSample, MeanAndIntervalsAreTheValueExactly) {
+  for (const double value : {16.385265994571636, 0.1, -3.0e-7, 12345.678901234567}) {
+    const std::vector<double> values(137, value);
+    EXPECT_EQ(sample_mean(values), value);
+    BootstrapOptions options;
+    options.resamples = 500;
+    const BootstrapInterval mean =
+        bootstrap_interval(values, BootstrapStatistic::mean, options, {});
+    EXPECT_EQ(mean.percentile.lower, value);
+    EXPECT_EQ(mean.percentile.upper, value);
+    EXPECT_EQ(mean.estimate, value);
+    EXPECT_EQ(mean.bca.lower, value);
+    EXPECT_EQ(mean.bca.upper, value);
+    const BootstrapInterval diff =
+        bootstrap_mean_difference(values, values, options, {0, 0}, {1, 0});
+    EXPECT_EQ(diff.percentile.lower, 0.0);
+    EXPECT_EQ(diff.percentile.upper, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace gwsweep
