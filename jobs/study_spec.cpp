@@ -430,13 +430,7 @@ void add_applied_disturbances(const TomlFields& f, const toml::node& grasp_node,
 
 StudySpec parse_study_spec(const std::string& text, const std::filesystem::path& source) {
   const TomlFields f(source);
-  toml::table root;
-  try {
-    root = toml::parse(text, source.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(source.string(), static_cast<int>(e.source().begin.line),
-                     "invalid TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parse_toml_text(text, source);
   f.reject_unknown_keys(root, "",
                         {"seed", "object", "samples_per_point", "contact", "space", "grasp",
                          "disturbances", "perturb", "sweep", "output", "analysis"});

@@ -288,13 +288,7 @@ const char* trial_condition_name(TrialCondition condition) {
 
 TrialDesign parse_trial_design(const std::string& text, const std::filesystem::path& source) {
   const TomlFields f(source);
-  toml::table root;
-  try {
-    root = toml::parse(text, source.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(source.string(), static_cast<int>(e.source().begin.line),
-                     "invalid TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parse_toml_text(text, source);
   f.reject_unknown_keys(root, "",
                         {"seed", "object", "marker_offset", "finger_spacing_deg", "subjects",
                          "trials", "contact", "space"});

@@ -159,13 +159,7 @@ std::string RowFilter::describe() const {
 AnalysisSpec parse_analysis_spec(const std::string& study_text,
                                  const std::filesystem::path& source) {
   const TomlFields f(source);
-  toml::table root;
-  try {
-    root = toml::parse(study_text, source.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(source.string(), static_cast<int>(e.source().begin.line),
-                     "invalid TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parse_toml_text(study_text, source);
   AnalysisSpec spec;
   const toml::node* node = root.get("analysis");
   if (!node) return spec;

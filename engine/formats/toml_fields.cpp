@@ -45,6 +45,15 @@ std::string got(const toml::node& node) { return std::string(", got ") + type_na
 
 }  // namespace
 
+toml::table parse_toml_text(const std::string& text, const std::filesystem::path& source) {
+  try {
+    return toml::parse(text, source.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(source.string(), static_cast<int>(e.source().begin.line),
+                     "invalid TOML: " + std::string(e.description()));
+  }
+}
+
 std::string join_key(std::string_view parent, std::string_view key) {
   if (parent.empty()) return std::string(key);
   std::string out(parent);

@@ -18,6 +18,9 @@
 namespace gwsweep {
 
 /// `parent.key`, or `key` at the top level.
+/// Parses TOML text; a syntax error is InputError `SOURCE:LINE: invalid TOML: what`.
+toml::table parse_toml_text(const std::string& text, const std::filesystem::path& source);
+
 std::string join_key(std::string_view parent, std::string_view key);
 
 class TomlFields {
