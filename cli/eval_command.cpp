@@ -1,12 +1,14 @@
 #include "cli/eval_command.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstddef>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <set>
-#include <sstream>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@
 #include "engine/formats/marker_csv.hpp"
 #include "engine/formats/object_loader.hpp"
 #include "engine/formats/trials_csv.hpp"
+#include "jobs/eval_pipeline.hpp"
 
 namespace gwsweep::cli {
 namespace {
@@ -47,6 +50,7 @@ struct EvalArguments {
   std::string slice_at = "0,0,0";
   std::vector<std::string> disturbances;
   std::string out = "-";
+  std::string threads = "0";
   bool no_facet_count = false;
 };
 
@@ -243,26 +247,6 @@ ResolvedDisturbances resolve_disturbances(const std::vector<DisturbanceRequest>&
   return out;
 }
 
-// One evaluator for the whole file: it reuses its buffers from grasp to grasp.
-std::vector<EvalRow> evaluate_grasps(const std::vector<GraspRecord>& grasps,
-                                     GraspEvaluator& evaluator) {
-  std::vector<EvalRow> rows;
-  rows.reserve(grasps.size());
-  for (const GraspRecord& grasp : grasps) {
-    EvalRow row;
-    row.grasp = grasp.id;
-    row.q_w.assign(evaluator.disturbances().size(), 0.0);
-    row.quality = evaluator.evaluate(grasp.contacts, row.q_w);
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-// The table is complete in memory before this is called, so output is all or nothing.
-void emit(const std::string& table, const OutputTarget& destination) {
-  write_output(destination, table);
-}
-
 // The fingers of the contact columns: those of the first grasp, in its order. Every grasp must
 // have the same set (in any order), so that each row fills the same columns.
 std::vector<std::string> finger_layout(const std::vector<MarkerGrasp>& grasps,
@@ -293,37 +277,33 @@ std::vector<std::string> finger_layout(const std::vector<MarkerGrasp>& grasps,
   return fingers;
 }
 
-// Evaluates marker grasps and fills the contact columns in `fingers` order.
-std::vector<EvalRow> evaluate_marker_grasps(const std::vector<MarkerGrasp>& grasps,
-                                            const std::vector<std::string>& fingers,
-                                            GraspEvaluator& evaluator) {
-  std::vector<EvalRow> rows;
-  rows.reserve(grasps.size());
-  for (const MarkerGrasp& grasp : grasps) {
-    EvalRow row;
-    row.grasp = grasp.name;
-    row.q_w.assign(evaluator.disturbances().size(), 0.0);
-    row.quality = evaluator.evaluate(grasp.contacts, row.q_w);
-    for (const std::string& finger : fingers)
-      for (std::size_t i = 0; i < grasp.provenance.size(); ++i)
-        if (grasp.provenance[i].finger == finger)
-          row.contacts.push_back(EvalContact{grasp.contacts[i].point, grasp.contacts[i].normal,
-                                             grasp.provenance[i].marker_distance});
-    rows.push_back(std::move(row));
-  }
-  return rows;
+// Fills `row` with the metrics of marker grasp `grasp` and its contact columns in `fingers`
+// order.
+void make_marker_row(const MarkerGrasp& grasp, const std::vector<std::string>& fingers,
+                     std::size_t disturbance_count, GraspEvaluator& evaluator, EvalRow& row) {
+  row.grasp = grasp.name;
+  row.q_w.assign(disturbance_count, 0.0);
+  row.quality = evaluator.evaluate(grasp.contacts, row.q_w);
+  row.contacts.clear();
+  for (const std::string& finger : fingers)
+    for (std::size_t i = 0; i < grasp.provenance.size(); ++i)
+      if (grasp.provenance[i].finger == finger)
+        row.contacts.push_back(EvalContact{grasp.contacts[i].point, grasp.contacts[i].normal,
+                                           grasp.provenance[i].marker_distance});
 }
 
-// The table, complete in memory. Fails before any output for a layout whose columns clash (a
-// finger named like another column).
-std::string table_text(const std::vector<EvalRow>& rows, const EvalTableLayout& layout,
-                       const std::string& blame) {
+// Fails before any output for a layout whose columns clash (a finger named like another
+// column), blaming the input file that named them.
+void check_layout(const EvalTableLayout& layout, const std::string& blame) {
   if (const auto column = duplicate_eval_column(layout))
     throw InputError(blame, "output column '" + *column +
                                 "' would appear twice: rename the finger or the disturbance");
-  std::ostringstream table;
-  write_eval_table(table, rows, layout);
-  return table.str();
+}
+
+EvalPipelineOptions pipeline_options(const EvalArguments& args) {
+  EvalPipelineOptions options;
+  options.threads = parse_integer(args.threads, "--threads");
+  return options;
 }
 
 void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_options,
@@ -331,13 +311,16 @@ void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_option
                          const std::vector<DisturbanceRequest>& requests, const OutputTarget& out) {
   eval_options.frame = torque_frame(args, options);
   ResolvedDisturbances loads = resolve_disturbances(requests, nullptr);
+  EvalPipelineModel model{eval_options, std::move(loads.loads), {}};
+  model.layout.disturbance_labels = std::move(loads.labels);
 
-  const std::vector<GraspRecord> grasps = read_grasps_csv(args.grasps_path, default_mu);
-  GraspEvaluator evaluator(eval_options, std::move(loads.loads));
-  const std::vector<EvalRow> rows = evaluate_grasps(grasps, evaluator);
-  EvalTableLayout layout;
-  layout.disturbance_labels = std::move(loads.labels);
-  emit(table_text(rows, layout, args.grasps_path), out);
+  std::ifstream in(args.grasps_path, std::ios::binary);
+  if (!in) throw InputError(args.grasps_path, std::string("cannot open: ") + std::strerror(errno));
+  // The header is read before the output is created: a wrong file leaves nothing behind.
+  GraspCsvReader reader(in, args.grasps_path, default_mu);
+  PartialFile table(out);
+  evaluate_grasps_csv(reader, model, table, pipeline_options(args));
+  table.commit();
 }
 
 void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
@@ -367,9 +350,17 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
     const std::vector<MarkerGrasp> grasps =
         load_marker_grasps(args.markers_path, object.surface, mu);
     layout.fingers = finger_layout(grasps, args.markers_path);
-    GraspEvaluator evaluator(eval_options, std::move(loads.loads));
-    const std::vector<EvalRow> rows = evaluate_marker_grasps(grasps, layout.fingers, evaluator);
-    emit(table_text(rows, layout, args.markers_path), out);
+    check_layout(layout, args.markers_path);
+    const std::size_t columns = loads.loads.size();
+    const EvalPipelineModel model{eval_options, std::move(loads.loads), layout};
+    PartialFile table(out);
+    evaluate_rows(
+        grasps.size(),
+        [&](std::size_t i, GraspEvaluator& evaluator, EvalRow& row) {
+          make_marker_row(grasps[i], model.layout.fingers, columns, evaluator, row);
+        },
+        model, table, pipeline_options(args));
+    table.commit();
     return;
   }
 
@@ -404,15 +395,21 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
       }
     }
   }
+  check_layout(layout, args.trials_path);
   const std::size_t columns = layout.disturbance_labels.size();
-  GraspEvaluator evaluator(eval_options, std::move(loads.loads));
-  std::vector<EvalRow> rows = evaluate_marker_grasps(grasps, layout.fingers, evaluator);
-  for (std::size_t t = 0; t < rows.size(); ++t) {
-    rows[t].factors = trials.trials[t].factors;
-    if (layout.applied) rows[t].q_w_applied = rows[t].q_w[applied_load[t]];
-    rows[t].q_w.resize(columns);
-  }
-  emit(table_text(rows, layout, args.trials_path), out);
+  const std::size_t loads_count = loads.loads.size();  // the columns, then the extra applied ones
+  const EvalPipelineModel model{eval_options, std::move(loads.loads), layout};
+  PartialFile table(out);
+  evaluate_rows(
+      grasps.size(),
+      [&](std::size_t t, GraspEvaluator& evaluator, EvalRow& row) {
+        make_marker_row(grasps[t], model.layout.fingers, loads_count, evaluator, row);
+        row.factors = trials.trials[t].factors;
+        if (model.layout.applied) row.q_w_applied = row.q_w[applied_load[t]];
+        row.q_w.resize(columns);
+      },
+      model, table, pipeline_options(args));
+  table.commit();
 }
 
 void run_eval(const EvalArguments& args, const EvalOptions& options) {
@@ -530,10 +527,18 @@ void add_eval_command(CLI::App& app) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  eval->add_option("--threads", args->threads,
+                   "Threads (default: all cores, or OMP_NUM_THREADS); the table is the same for "
+                   "any number")
+      ->check(integer_in_range(0, kMaxThreads))
+      ->type_name("N")
+      ->capture_default_str();
   eval->add_flag("--no-facet-count", args->no_facet_count,
                  "Skip the merged facet count (n_facets = -1); the hull of a grasp in force "
                  "closure is then built only as far as Q_eps and Q_w need");
-  eval->add_option("--out", args->out, "Output CSV file, written atomically; - for stdout")
+  eval->add_option("--out", args->out,
+                   "Output CSV file, written atomically (as FILE.partial, renamed when complete); "
+                   "- for stdout")
       ->check(CLI::Validator(
           [](std::string& text) { return text.empty() ? std::string("empty file name") : ""; }, ""))
       ->type_name("FILE")

@@ -19,8 +19,8 @@ constexpr std::string_view kQwColumnPrefix = "q_w_";
 // the numbers in the same order.
 constexpr std::array<std::string_view, 7> kContactColumnSuffixes = {
     "x", "y", "z", "nx", "ny", "nz", "marker_distance"};
-// 17 significant digits are enough for any double to read back exactly.
-constexpr int kSignificantDigits = 17;
+// Longest text to_chars gives for a double in its shortest form ("-2.2250738585072014e-308").
+constexpr std::size_t kMaxDoubleChars = 32;
 
 // Adding +0.0 turns -0 into 0 (and changes nothing else), so that a normal along an axis
 // prints as 0 rather than -0.
@@ -31,15 +31,37 @@ std::array<double, kContactColumnSuffixes.size()> contact_values(const EvalConta
 }
 
 // RFC 4180: a field with a separator, a quote or a line break is quoted, quotes doubled.
-std::string csv_field(std::string_view text) {
-  if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
+void append_csv_field(std::string& out, std::string_view text) {
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
+    out += text;
+    return;
   }
-  quoted += '"';
-  return quoted;
+  out += '"';
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
+void append_metric(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+  } else if (std::isinf(value)) {
+    out += value > 0 ? "inf" : "-inf";
+  } else {
+    // Shortest form that reads back to the same double (to_chars without a precision), in the
+    // C locale's digits whatever the process locale.
+    std::array<char, kMaxDoubleChars> buffer;
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    out.append(buffer.data(), result.ptr);
+  }
+}
+
+void append_integer(std::string& out, long long value) {
+  std::array<char, 24> buffer;
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  out.append(buffer.data(), result.ptr);
 }
 
 }  // namespace
@@ -76,52 +98,80 @@ std::optional<std::string> duplicate_eval_column(const EvalTableLayout& layout) 
 }
 
 std::string format_metric(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  // to_chars in general format with a precision is specified as printf("%.*g"), without locale.
-  std::array<char, 64> buffer;
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                                    std::chars_format::general, kSignificantDigits);
-  return std::string(buffer.data(), result.ptr);
+  std::string text;
+  append_metric(text, value);
+  return text;
+}
+
+void check_eval_layout(const EvalTableLayout& layout) {
+  if (const auto column = duplicate_eval_column(layout))
+    throw std::invalid_argument("write_eval_table: column '" + *column + "' appears twice");
+}
+
+void check_eval_row(const EvalRow& row, const EvalTableLayout& layout) {
+  if (row.q_w.size() != layout.disturbance_labels.size())
+    throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
+                                std::to_string(row.q_w.size()) + " Q_w values, expected " +
+                                std::to_string(layout.disturbance_labels.size()));
+  if (row.factors.size() != layout.factor_names.size())
+    throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
+                                std::to_string(row.factors.size()) + " factors, expected " +
+                                std::to_string(layout.factor_names.size()));
+  if (row.contacts.size() != layout.fingers.size())
+    throw std::invalid_argument(
+        "write_eval_table: grasp '" + row.grasp + "' has " + std::to_string(row.contacts.size()) +
+        " contact column groups, expected " + std::to_string(layout.fingers.size()));
+}
+
+std::string eval_table_header(const EvalTableLayout& layout) {
+  check_eval_layout(layout);
+  std::string out;
+  const std::vector<std::string> columns = eval_table_columns(layout);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i) out += ',';
+    append_csv_field(out, columns[i]);
+  }
+  out += '\n';
+  return out;
+}
+
+void append_eval_row(std::string& out, const EvalRow& row, const EvalTableLayout& layout) {
+  check_eval_row(row, layout);
+  append_csv_field(out, row.grasp);
+  for (const std::string& value : row.factors) {
+    out += ',';
+    append_csv_field(out, value);
+  }
+  out += row.quality.force_closure ? ",1," : ",0,";
+  append_metric(out, row.quality.q_eps);
+  out += ',';
+  append_metric(out, row.quality.q_eps_signed);
+  out += ',';
+  append_integer(out, row.quality.n_facets);
+  for (double q : row.q_w) {
+    out += ',';
+    append_metric(out, q);
+  }
+  if (layout.applied) {
+    out += ',';
+    append_metric(out, row.q_w_applied);
+  }
+  for (const EvalContact& contact : row.contacts)
+    for (double v : contact_values(contact)) {
+      out += ',';
+      append_metric(out, v);
+    }
+  out += '\n';
 }
 
 void write_eval_table(std::ostream& out, std::span<const EvalRow> rows,
                       const EvalTableLayout& layout) {
   // Check everything first, so that a caller bug never leaves half a table behind.
-  if (const auto column = duplicate_eval_column(layout))
-    throw std::invalid_argument("write_eval_table: column '" + *column + "' appears twice");
-  const std::size_t disturbance_count = layout.disturbance_labels.size();
-  for (const EvalRow& row : rows) {
-    if (row.q_w.size() != disturbance_count)
-      throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
-                                  std::to_string(row.q_w.size()) + " Q_w values, expected " +
-                                  std::to_string(disturbance_count));
-    if (row.factors.size() != layout.factor_names.size())
-      throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
-                                  std::to_string(row.factors.size()) + " factors, expected " +
-                                  std::to_string(layout.factor_names.size()));
-    if (row.contacts.size() != layout.fingers.size())
-      throw std::invalid_argument(
-          "write_eval_table: grasp '" + row.grasp + "' has " + std::to_string(row.contacts.size()) +
-          " contact column groups, expected " + std::to_string(layout.fingers.size()));
-  }
-
-  const std::vector<std::string> columns = eval_table_columns(layout);
-  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << csv_field(columns[i]);
-  out << '\n';
-
-  for (const EvalRow& row : rows) {
-    out << csv_field(row.grasp);
-    for (const std::string& value : row.factors) out << ',' << csv_field(value);
-    out << ',' << (row.quality.force_closure ? 1 : 0) << ',' << format_metric(row.quality.q_eps)
-        << ',' << format_metric(row.quality.q_eps_signed) << ','
-        << std::to_string(row.quality.n_facets);
-    for (double q : row.q_w) out << ',' << format_metric(q);
-    if (layout.applied) out << ',' << format_metric(row.q_w_applied);
-    for (const EvalContact& contact : row.contacts)
-      for (double v : contact_values(contact)) out << ',' << format_metric(v);
-    out << '\n';
-  }
+  check_eval_layout(layout);
+  for (const EvalRow& row : rows) check_eval_row(row, layout);
+  std::string text = eval_table_header(layout);
+  for (const EvalRow& row : rows) append_eval_row(text, row, layout);
+  out << text;
 }
 
 void write_eval_table(std::ostream& out, std::span<const EvalRow> rows,

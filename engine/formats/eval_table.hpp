@@ -4,9 +4,9 @@
 //   grasp,force_closure,q_eps,q_eps_signed,n_facets,q_w_<D1>,...,q_w_<Dk>
 //        [,<F>_x,<F>_y,<F>_z,<F>_nx,<F>_ny,<F>_nz,<F>_marker_distance for every finger F]
 //
-// force_closure is 0 or 1, n_facets an integer, every other number is printed with 17
-// significant digits (printf "%.17g", so it reads back to the same double); +inf (a disturbance
-// the grasp cannot resist) is printed as `inf`. Q_w columns follow the order the disturbances
+// force_closure is 0 or 1, n_facets an integer, every other number is printed in the shortest
+// form that reads back to the same double (std::to_chars without a precision: 0.1, not
+// 0.10000000000000001; 1e+22); +inf (a disturbance the grasp cannot resist) is printed as `inf`. Q_w columns follow the order the disturbances
 // were given; each is named by its label: a disturbance's name from an object file, or its
 // 0-based position among all the disturbances for a numeric one (so a table of numeric
 // disturbances only has q_w_0..q_w_{k-1}). The contact columns, present only for grasps built from
@@ -69,9 +69,19 @@ std::vector<std::string> eval_table_columns(std::size_t disturbance_count);
 /// label or finger name that clashes with another column), or nullopt when all differ.
 std::optional<std::string> duplicate_eval_column(const EvalTableLayout& layout);
 
-/// A double as the table prints it: "%.17g" in the C locale; `inf`, `-inf` and `nan` for the
-/// non-finite values.
+/// A double as the table prints it: the shortest decimal text that reads back to the same
+/// double (C locale); `inf`, `-inf` and `nan` for the non-finite values.
 std::string format_metric(double value);
+
+/// The header line (with its '\n'). Throws std::invalid_argument if two columns would have the
+/// same name (duplicate_eval_column).
+std::string eval_table_header(const EvalTableLayout& layout);
+
+/// Appends one row (with its '\n') to `out`: the streaming form of write_eval_table, for rows
+/// formatted in parallel and written in order. Throws std::invalid_argument, appending nothing,
+/// if the row does not match the layout (one Q_w per label, one factor per factor name, one
+/// EvalContact per finger).
+void append_eval_row(std::string& out, const EvalRow& row, const EvalTableLayout& layout);
 
 /// Writes the header and one row per element of `rows`, in order.
 /// Grasp ids and column names containing a comma, quote or line break are quoted as RFC 4180 says.

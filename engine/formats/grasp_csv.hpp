@@ -11,9 +11,17 @@
 // - x,y,z: the contact point (mm, object frame); nx,ny,nz: the INWARD normal (into the object),
 //   any finite nonzero length, normalised on reading; mu: friction coefficient, finite and >= 0.
 // - Blank lines are allowed only at the end of the file. A file without contact rows is an error.
+// - A line may be at most kMaxGraspCsvLineBytes long (a header or row longer than that is an error,
+//   not an allocation of whatever size the file claims).
+//
+// The file is read as a stream (GraspCsvReader): memory does not grow with its length except for
+// 8-16 bytes per grasp that remember which grasp ids are finished (GraspIdRegistry).
 
 #include <filesystem>
+#include <cstdint>
 #include <iosfwd>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,6 +38,39 @@ struct GraspRecord {
 
 /// A normal shorter than this (before normalisation) has no direction: the row is rejected.
 inline constexpr double kMinNormalLength = 1e-12;
+
+/// Longest line the reader accepts (header or row), in bytes without the line break.
+inline constexpr std::size_t kMaxGraspCsvLineBytes = 1 << 20;
+
+/// Reads a grasps CSV as a stream of grasps, a block at a time, checking it as it goes: the
+/// first bad line in file order throws, with the file, line and field, however the file is cut
+/// into blocks. A grasp id that reappears after another grasp is found without keeping the ids:
+/// the reader keeps their hashes, and on a match it rereads its input from the start to find the
+/// earlier row (so the message names the line it started at). An input that cannot be read again
+/// (a pipe) trusts the 64-bit hash: two different ids are taken for one with a probability below
+/// n^2 / 2^65 for n grasps (3e-8 for a million).
+class GraspCsvReader {
+ public:
+  /// Reads and checks the header. `in` must outlive the reader; `source_name` is the file name
+  /// used in messages. Throws InputError for a bad header (or an empty file), and
+  /// std::invalid_argument if `default_mu` is not a finite number >= 0 (a caller bug).
+  GraspCsvReader(std::istream& in, std::string source_name, double default_mu);
+  ~GraspCsvReader();
+  GraspCsvReader(const GraspCsvReader&) = delete;
+  GraspCsvReader& operator=(const GraspCsvReader&) = delete;
+
+  /// Fills block[0, n) with the next n complete grasps in file order (n <= block.size()), reusing
+  /// the elements' storage, and returns n; 0 means the file is finished. Throws InputError on
+  /// bad input, and for a file whose header is followed by no contact rows at all.
+  std::size_t read(std::span<GraspRecord> block);
+
+  /// Grasps returned so far.
+  std::uint64_t grasps_read() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// Reads the grasps CSV at `path`. Contacts without a `mu` column get `default_mu`.
 /// Returns the grasps in file order (at least one, each with at least one contact).

@@ -212,7 +212,8 @@ TEST_F(EvalCli, MissingColumn) {
 }
 
 TEST_F(EvalCli, UnknownColumn) {
-  expect_data_error("grasp,x,y,z,nx,ny,nz,force\ng,40,0,0,-1,0,0,1\n", ":1: field 'force': ");
+  expect_data_error("grasp,x,y,z,nx,ny,nz,force\ng,40,0,0,-1,0,0,1\n",
+                    ":1: field 'column 8': 'force' is an unknown column");
 }
 
 TEST_F(EvalCli, NonNumericField) {

@@ -4,6 +4,7 @@
 #include "engine/formats/eval_table.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -71,15 +72,18 @@ TEST(EvalTable, WritesOneRowPerGraspInOrder) {
   EXPECT_EQ(text,
             "grasp,force_closure,q_eps,q_eps_signed,n_facets,q_w_0,q_w_1\n"
             "b_first,1,0.5,0.5,12,1,inf\n"
-            "a_second,0,0,-0.25,0,3.9239999999999999,0\n");
+            "a_second,0,0,-0.25,0,3.924,0\n");
 }
 
-TEST(EvalTable, PrintsSeventeenSignificantDigits) {
-  EXPECT_EQ(format_metric(0.1), "0.10000000000000001");
-  EXPECT_EQ(format_metric(1.0 / 3.0), "0.33333333333333331");
-  EXPECT_EQ(format_metric(-2.5e-300), printf_17g(-2.5e-300));
+TEST(EvalTable, PrintsTheShortestTextThatReadsBack) {
+  EXPECT_EQ(format_metric(0.1), "0.1");
+  EXPECT_EQ(format_metric(1.0 / 3.0), "0.3333333333333333");
+  EXPECT_EQ(format_metric(-2.5e-300), "-2.5e-300");
   EXPECT_EQ(format_metric(1e22), "1e+22");
   EXPECT_EQ(format_metric(0.0), "0");
+  EXPECT_EQ(format_metric(100.0), "100");
+  EXPECT_EQ(format_metric(4.9406564584124654e-324), "5e-324");  // the smallest subnormal
+  EXPECT_EQ(format_metric(1.7976931348623157e308), "1.7976931348623157e+308");
 }
 
 TEST(EvalTable, PrintsNonFiniteValuesByName) {
@@ -89,16 +93,18 @@ TEST(EvalTable, PrintsNonFiniteValuesByName) {
   EXPECT_EQ(format_metric(-std::nan("")), "nan");
 }
 
-// Random doubles over many magnitudes: the text equals printf's %.17g and reads back exactly.
-TEST(EvalTable, NumbersMatchPrintfAndRoundTrip) {
+// Random doubles over many magnitudes: the text reads back to the same bits, and is never longer
+// than printf's %.17g (which also reads back exactly).
+TEST(EvalTable, NumbersRoundTripBitForBit) {
   std::mt19937_64 rng(kSeed);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-300, 300);
   for (int i = 0; i < kRandomValues; ++i) {
     const double value = std::ldexp(mantissa(rng), exponent(rng));
     const std::string text = format_metric(value);
-    EXPECT_EQ(text, printf_17g(value));
-    EXPECT_EQ(std::strtod(text.c_str(), nullptr), value) << text;
+    EXPECT_LE(text.size(), printf_17g(value).size()) << text;
+    const double back = std::strtod(text.c_str(), nullptr);
+    EXPECT_EQ(std::memcmp(&back, &value, sizeof value), 0) << text;
   }
 }
 
@@ -168,7 +174,7 @@ TEST(EvalTable, WritesContactColumnsInFingerOrderWithoutNegativeZero) {
     header += (header.empty() ? "" : ",") + c;
   EXPECT_EQ(out.str(), header + "\n" +
                            "g,1,0.5,0.5,12,2,inf,-40,0,0,1,0,0,4,"
-                           "0.10000000000000001,40,0,0,-1,0,0.25\n");
+                           "0.1,40,0,0,-1,0,0.25\n");
 }
 
 TEST(EvalTable, FindsDuplicateColumns) {

@@ -173,12 +173,13 @@ TEST(GraspCsvErrors, MissingColumn) {
 }
 
 TEST(GraspCsvErrors, UnknownColumn) {
-  expect_input_error("grasp,x,y,z,nx,ny,nz,weight\ng,1,2,3,0,0,1,5\n", 1, "weight",
-                     "unknown column");
+  expect_input_error("grasp,x,y,z,nx,ny,nz,weight\ng,1,2,3,0,0,1,5\n", 1, "column 8",
+                     "'weight' is an unknown column");
 }
 
 TEST(GraspCsvErrors, HeaderNamesAreCaseSensitive) {
-  expect_input_error("Grasp,x,y,z,nx,ny,nz\ng,1,2,3,0,0,1\n", 1, "Grasp", "unknown column");
+  expect_input_error("Grasp,x,y,z,nx,ny,nz\ng,1,2,3,0,0,1\n", 1, "column 1",
+                     "'Grasp' is an unknown column");
 }
 
 TEST(GraspCsvErrors, DuplicateColumn) {
