@@ -78,6 +78,7 @@ find_package(CLI11 REQUIRED)
 
 # The layers, bottom up (docs/architecture.md): each links only what is listed before it.
 add_subdirectory(io)        # durable output files
+add_subdirectory(parallel)  # what the OpenMP loops share (errors out of parallel regions)
 add_subdirectory(kernels)   # hulls and metrics: no I/O
 add_subdirectory(engine)    # objects, markers, grasp evaluation, input formats
 add_subdirectory(table)     # in-memory column tables and their schema

@@ -13,6 +13,7 @@
 #include "cli/results_file.hpp"
 #include "cli/run_cli.hpp"
 #include "io/durable_file.hpp"
+#include "io/output_set.hpp"
 #include "io/output_target.hpp"
 #include "parquet/parquet_reader.hpp"
 #include "stats/summary_stats.hpp"
@@ -150,8 +151,17 @@ void run_summarize(const SummarizeArguments& args) {
   // Everything is computed: write the files, then print (so a failed write shows no table).
   if (!args.out.empty()) {
     const std::vector<KeyValue> provenance = summary_provenance(summary, args.results_path);
-    write_table(*out, summary_output_table(summary), provenance);
-    if (summary.compare) write_table(*compare_out, comparison_output_table(summary), provenance);
+    if (summary.compare) {
+      // Two tables: both or neither (io/output_set.hpp).
+      OutputSet outputs;
+      const OutputTarget table_at = outputs.stage(*out);
+      const OutputTarget compare_at = outputs.stage(*compare_out);
+      write_table(table_at, summary_output_table(summary), provenance);
+      write_table(compare_at, comparison_output_table(summary), provenance);
+      outputs.commit();
+    } else {
+      write_table(*out, summary_output_table(summary), provenance);
+    }
   }
   if (out && out->kind == OutputKind::standard_output) return;  // the CSV went there instead
   std::cout << format_summary_text(summary, args.results_path) << std::flush;

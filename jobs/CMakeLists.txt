@@ -10,4 +10,5 @@ target_include_directories(gwsweep_jobs SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 # The results' metadata records the version (gwsweep.version, study_schema.cpp).
 target_compile_definitions(gwsweep_jobs PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine gwsweep_parquet gwsweep_stats gwsweep_table gwsweep_io
+  gwsweep_parallel
   PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)

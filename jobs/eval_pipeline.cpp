@@ -6,6 +6,8 @@
 #include <exception>
 #include <string>
 
+#include "parallel/first_error.hpp"
+
 namespace gwsweep {
 namespace {
 
@@ -28,28 +30,6 @@ std::vector<Worker> make_workers(const EvalPipelineModel& model, int team) {
   for (int t = 0; t < team; ++t) workers.emplace_back(model);
   return workers;
 }
-
-// The first exception of a parallel loop by position, so that the error reported does not
-// depend on which thread met its error first. Exceptions never leave an OpenMP region
-// (that would terminate the program): they are kept here and rethrown after it.
-class FirstError {
- public:
-  void keep(std::size_t position) {
-#pragma omp critical(gwsweep_eval_pipeline_error)
-    if (!error_ || position < position_) {
-      error_ = std::current_exception();
-      position_ = position;
-    }
-  }
-  bool any() const { return static_cast<bool>(error_); }
-  void rethrow_if_any() const {
-    if (error_) std::rethrow_exception(error_);
-  }
-
- private:
-  std::exception_ptr error_;
-  std::size_t position_ = 0;
-};
 
 // One block of grasps read from the file and the formatted rows of its chunks.
 struct Block {

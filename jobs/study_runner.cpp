@@ -22,6 +22,7 @@
 #include "parquet/parquet_writer.hpp"
 #include "jobs/study_sample.hpp"
 #include "jobs/study_schema.hpp"
+#include "parallel/first_error.hpp"
 
 namespace gwsweep {
 namespace {
@@ -287,26 +288,28 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     const auto count = static_cast<std::int64_t>(compute.end - compute.begin);
     std::vector<SampleRecord>& out = records[buffer];
     bool stop = false;
-    std::exception_ptr write_error;
+    FirstError write_error, compute_error;  // exceptions never leave the parallel region
     // The parallel loop: each sample is a pure function of (spec, index), written to its slot.
 #pragma omp parallel num_threads(threads)
     {
 #pragma omp single nowait
       if (pending) {
-        try {
+        run_keeping_errors(write_error, 0, [&] {
           stop = write_chunk(records[pending->buffer], pending->begin, pending->end);
-        } catch (...) {
-          write_error = std::current_exception();
-        }
+        });
       }
 #pragma omp for schedule(dynamic, 16) nowait
       for (std::int64_t i = 0; i < count; ++i) {
-        compute_sample(spec, compute.begin + static_cast<std::uint64_t>(i),
-                       evaluators[static_cast<std::size_t>(omp_get_thread_num())],
-                       out[static_cast<std::size_t>(i)]);
+        if (compute_error.any()) continue;
+        run_keeping_errors(compute_error, static_cast<std::size_t>(i), [&] {
+          compute_sample(spec, compute.begin + static_cast<std::uint64_t>(i),
+                         evaluators[static_cast<std::size_t>(omp_get_thread_num())],
+                         out[static_cast<std::size_t>(i)]);
+        });
       }
     }
-    if (write_error) std::rethrow_exception(write_error);
+    write_error.rethrow_if_any();
+    compute_error.rethrow_if_any();
     if (stop && streamed) {
       throw std::runtime_error(target.named + ": interrupted after " +
                                std::to_string(pending->end) + " of " + std::to_string(total) +

@@ -9,4 +9,5 @@ target_include_directories(gwsweep_stats SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR}
 # summary_table writes its summaries as Parquet (through gwsweep_parquet); analysis_spec reads
 # the [analysis] section of a study with the engine's TOML field checks.
 target_link_libraries(gwsweep_stats PUBLIC gwsweep_table gwsweep_parquet gwsweep_io gwsweep_engine
+  gwsweep_parallel
   PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)

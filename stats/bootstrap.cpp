@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "parallel/first_error.hpp"
 #include "stats/index_stream.hpp"
 #include "stats/quantile.hpp"
 
@@ -64,10 +65,15 @@ std::vector<double> parallel_replicates(std::size_t resamples, int threads, Repl
   std::vector<double> out(resamples);
   const int team = threads > 0 ? threads : omp_get_max_threads();
   const auto count = static_cast<std::int64_t>(resamples);
+  FirstError error;  // exceptions never leave the parallel region
 #pragma omp parallel for num_threads(team) schedule(static)
   for (std::int64_t b = 0; b < count; ++b) {
-    out[static_cast<std::size_t>(b)] = replicate(static_cast<std::uint32_t>(b));
+    if (error.any()) continue;
+    run_keeping_errors(error, static_cast<std::size_t>(b), [&] {
+      out[static_cast<std::size_t>(b)] = replicate(static_cast<std::uint32_t>(b));
+    });
   }
+  error.rethrow_if_any();
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <string>
 
+#include "parallel/first_error.hpp"
 #include "stats/index_stream.hpp"
 #include "stats/quantile.hpp"
 
@@ -224,25 +225,34 @@ void bootstrap_differences(const TrialSet& a, const TrialSet& b, const CompareOp
   const auto na = static_cast<std::uint32_t>(a.trials());
   const auto nb = static_cast<std::uint32_t>(b.trials());
   const auto count = static_cast<std::int64_t>(resamples);
+  FirstError error;  // exceptions never leave the parallel region
 #pragma omp parallel num_threads(team_size(options.threads))
   {
-    std::vector<std::uint32_t> weight_a(na), weight_b(nb);
+    std::vector<std::uint32_t> weight_a, weight_b;
+    run_keeping_errors(error, 0, [&] {
+      weight_a.resize(na);
+      weight_b.resize(nb);
+    });
 #pragma omp for schedule(static)
     for (std::int64_t r = 0; r < count; ++r) {
-      const auto resample = static_cast<std::uint64_t>(r);
-      std::fill(weight_a.begin(), weight_a.end(), 0u);
-      std::fill(weight_b.begin(), weight_b.end(), 0u);
-      IndexStream draws_a(options.seed, kBootstrapKey, resample, 0, 0, na);
-      for (std::uint32_t i = 0; i < na; ++i) ++weight_a[draws_a.next()];
-      IndexStream draws_b(options.seed, kBootstrapKey, resample, 1, 0, nb);
-      for (std::uint32_t i = 0; i < nb; ++i) ++weight_b[draws_b.next()];
-      const std::optional<double> d = difference_of(a(weight_a.data()), b(weight_b.data()));
-      if (d) {
-        out[std::size_t(r)] = *d;
-        defined[std::size_t(r)] = 1;
-      }
+      if (error.any()) continue;
+      run_keeping_errors(error, static_cast<std::size_t>(r), [&] {
+        const auto resample = static_cast<std::uint64_t>(r);
+        std::fill(weight_a.begin(), weight_a.end(), 0u);
+        std::fill(weight_b.begin(), weight_b.end(), 0u);
+        IndexStream draws_a(options.seed, kBootstrapKey, resample, 0, 0, na);
+        for (std::uint32_t i = 0; i < na; ++i) ++weight_a[draws_a.next()];
+        IndexStream draws_b(options.seed, kBootstrapKey, resample, 1, 0, nb);
+        for (std::uint32_t i = 0; i < nb; ++i) ++weight_b[draws_b.next()];
+        const std::optional<double> d = difference_of(a(weight_a.data()), b(weight_b.data()));
+        if (d) {
+          out[std::size_t(r)] = *d;
+          defined[std::size_t(r)] = 1;
+        }
+      });
     }
   }
+  error.rethrow_if_any();
 }
 
 struct PermutationCounts {
@@ -275,49 +285,59 @@ PermutationCounts exact_permutations(const TrialSet& pooled, std::size_t k, std:
   PermutationCounts counts;
   std::uint64_t evaluated = 0, defined = 0, extreme = 0;
   const auto chunk_count = static_cast<std::int64_t>(chunks);
+  FirstError error;  // exceptions never leave the parallel region
 #pragma omp parallel num_threads(team) reduction(+ : evaluated, defined, extreme)
   {
-    std::vector<std::uint32_t> in_a(n), in_b(n);
-    std::vector<std::size_t> chosen(k);
+    std::vector<std::uint32_t> in_a, in_b;
+    std::vector<std::size_t> chosen;
+    run_keeping_errors(error, 0, [&] {
+      in_a.resize(n);
+      in_b.resize(n);
+      chosen.resize(k);
+    });
     PermutationCounts local;
 #pragma omp for schedule(static)
     for (std::int64_t c = 0; c < chunk_count; ++c) {
-      const std::uint64_t begin = total * std::uint64_t(c) / chunks;
-      const std::uint64_t end = total * std::uint64_t(c + 1) / chunks;
-      if (begin == end) continue;
-      // Unrank `begin`: position i takes the smallest v whose block of C(n - 1 - v, k - 1 - i)
-      // combinations holds the remaining rank.
-      std::uint64_t rank = begin;
-      std::size_t v = 0;
-      for (std::size_t i = 0; i < k; ++i) {
-        const std::uint64_t r = k - 1 - i;
-        std::uint64_t m = n - 1 - v;
-        unsigned __int128 block = binomial_capped(m, r, total);
-        while (rank >= block) {
-          rank -= static_cast<std::uint64_t>(block);
-          // C(m - 1, r) = C(m, r) (m - r) / m
-          block = block * (m - r) / m;
-          --m;
-          ++v;
+      if (error.any()) continue;
+      run_keeping_errors(error, static_cast<std::size_t>(c), [&] {
+        const std::uint64_t begin = total * std::uint64_t(c) / chunks;
+        const std::uint64_t end = total * std::uint64_t(c + 1) / chunks;
+        if (begin == end) return;
+        // Unrank `begin`: position i takes the smallest v whose block of C(n - 1 - v, k - 1 - i)
+        // combinations holds the remaining rank.
+        std::uint64_t rank = begin;
+        std::size_t v = 0;
+        for (std::size_t i = 0; i < k; ++i) {
+          const std::uint64_t r = k - 1 - i;
+          std::uint64_t m = n - 1 - v;
+          unsigned __int128 block = binomial_capped(m, r, total);
+          while (rank >= block) {
+            rank -= static_cast<std::uint64_t>(block);
+            // C(m - 1, r) = C(m, r) (m - r) / m
+            block = block * (m - r) / m;
+            --m;
+            ++v;
+          }
+          chosen[i] = v++;
         }
-        chosen[i] = v++;
-      }
-      for (std::uint64_t assignment = begin; assignment < end; ++assignment) {
-        std::fill(in_a.begin(), in_a.end(), 0u);
-        for (std::size_t t : chosen) in_a[t] = 1;
-        count_assignment(pooled, in_a, in_b, threshold, local);
-        // Next combination in lexicographic order.
-        std::size_t i = k;
-        while (i > 0 && chosen[i - 1] == n - k + (i - 1)) --i;
-        if (i == 0) break;
-        ++chosen[i - 1];
-        for (std::size_t j = i; j < k; ++j) chosen[j] = chosen[j - 1] + 1;
-      }
+        for (std::uint64_t assignment = begin; assignment < end; ++assignment) {
+          std::fill(in_a.begin(), in_a.end(), 0u);
+          for (std::size_t t : chosen) in_a[t] = 1;
+          count_assignment(pooled, in_a, in_b, threshold, local);
+          // Next combination in lexicographic order.
+          std::size_t i = k;
+          while (i > 0 && chosen[i - 1] == n - k + (i - 1)) --i;
+          if (i == 0) break;
+          ++chosen[i - 1];
+          for (std::size_t j = i; j < k; ++j) chosen[j] = chosen[j - 1] + 1;
+        }
+      });
     }
     evaluated += local.evaluated;
     defined += local.defined;
     extreme += local.extreme;
   }
+  error.rethrow_if_any();
   counts.evaluated = evaluated;
   counts.defined = defined;
   counts.extreme = extreme;
@@ -333,26 +353,36 @@ PermutationCounts random_permutations(const TrialSet& pooled, std::size_t trials
   const std::size_t k = draw_a ? trials_a : n - trials_a;
   std::uint64_t evaluated = 0, defined = 0, extreme = 0;
   const auto count = static_cast<std::int64_t>(options.permutations);
+  FirstError error;  // exceptions never leave the parallel region
 #pragma omp parallel num_threads(team_size(options.threads)) reduction(+ : evaluated, defined, extreme)
   {
-    std::vector<std::uint32_t> in_a(n), in_b(n), order(n);
+    std::vector<std::uint32_t> in_a, in_b, order;
+    run_keeping_errors(error, 0, [&] {
+      in_a.resize(n);
+      in_b.resize(n);
+      order.resize(n);
+    });
     PermutationCounts local;
 #pragma omp for schedule(static)
     for (std::int64_t p = 0; p < count; ++p) {
-      std::iota(order.begin(), order.end(), 0u);
-      BoundedDraws draws(options.seed, static_cast<std::uint64_t>(p));
-      for (std::size_t i = 0; i < k; ++i) {
-        const std::size_t j = i + std::size_t(draws.next(n - i));
-        std::swap(order[i], order[j]);
-      }
-      std::fill(in_a.begin(), in_a.end(), draw_a ? 0u : 1u);
-      for (std::size_t i = 0; i < k; ++i) in_a[order[i]] = draw_a ? 1u : 0u;
-      count_assignment(pooled, in_a, in_b, threshold, local);
+      if (error.any()) continue;
+      run_keeping_errors(error, static_cast<std::size_t>(p), [&] {
+        std::iota(order.begin(), order.end(), 0u);
+        BoundedDraws draws(options.seed, static_cast<std::uint64_t>(p));
+        for (std::size_t i = 0; i < k; ++i) {
+          const std::size_t j = i + std::size_t(draws.next(n - i));
+          std::swap(order[i], order[j]);
+        }
+        std::fill(in_a.begin(), in_a.end(), draw_a ? 0u : 1u);
+        for (std::size_t i = 0; i < k; ++i) in_a[order[i]] = draw_a ? 1u : 0u;
+        count_assignment(pooled, in_a, in_b, threshold, local);
+      });
     }
     evaluated += local.evaluated;
     defined += local.defined;
     extreme += local.extreme;
   }
+  error.rethrow_if_any();
   return {evaluated, defined, extreme};
 }
 

@@ -24,6 +24,7 @@ function(gwsweep_add_test_dir dir)
 endfunction()
 
 gwsweep_add_test_dir(io gwsweep_io)
+gwsweep_add_test_dir(parallel gwsweep_parallel OpenMP::OpenMP_CXX)
 gwsweep_add_test_dir(kernels gwsweep_kernels)
 gwsweep_add_test_dir(engine gwsweep_engine)
 gwsweep_add_test_dir(table gwsweep_table)
