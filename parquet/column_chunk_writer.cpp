@@ -1,5 +1,7 @@
 #include "parquet/column_chunk_writer.hpp"
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstring>
@@ -51,6 +53,8 @@ class PageSequence {
     header.num_values = body_values_;
     header.uncompressed_page_size = static_cast<std::int32_t>(body_.size());
     header.compressed_page_size = static_cast<std::int32_t>(stored.size());
+    header.crc = static_cast<std::uint32_t>(crc32_z(
+        crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(stored.data()), stored.size()));
     const std::size_t header_start = chunk_.size();
     parquet_format::append_page_header(chunk_, header);
     const auto header_size = static_cast<std::int64_t>(chunk_.size() - header_start);

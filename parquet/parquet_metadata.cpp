@@ -1,6 +1,7 @@
 #include "parquet/parquet_metadata.hpp"
 
 #include <limits>
+#include <stdexcept>
 
 #include "parquet/thrift_compact.hpp"
 
@@ -97,7 +98,23 @@ void encode_row_group(CompactEncoder& e, const RowGroupMetaData& g) {
 
 }  // namespace
 
-// PageHeader: 1 type, 2 uncompressed_page_size, 3 compressed_page_size, 5 data_page_header.
+void append_row_group(std::string& out, const RowGroupMetaData& group) {
+  CompactEncoder e(out);
+  encode_row_group(e, group);
+}
+
+void append_footer_tail(std::string& out, std::size_t footer_size) {
+  if (footer_size > std::numeric_limits<std::uint32_t>::max()) {
+    throw std::runtime_error("parquet: footer of " + std::to_string(footer_size) +
+                             " bytes does not fit the format's 32-bit footer length (use larger "
+                             "row groups)");
+  }
+  const auto length = static_cast<std::uint32_t>(footer_size);
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((length >> (8 * i)) & 0xFF));
+  out.append(kMagic, kMagicSize);
+}
+
+// PageHeader: 1 type, 2 uncompressed_page_size, 3 compressed_page_size, 4 crc, 5 data_page_header.
 // DataPageHeader: 1 num_values, 2 encoding, 3 definition_level_encoding,
 // 4 repetition_level_encoding.
 void append_page_header(std::string& out, const DataPageHeader& header) {
@@ -106,6 +123,7 @@ void append_page_header(std::string& out, const DataPageHeader& header) {
   e.i32_field(1, kPageTypeDataPage);
   e.i32_field(2, header.uncompressed_page_size);
   e.i32_field(3, header.compressed_page_size);
+  if (header.crc) e.i32_field(4, static_cast<std::int32_t>(*header.crc));  // same bits
   e.begin_struct_field(5);
   e.i32_field(1, header.num_values);
   e.i32_field(2, as_i32(Encoding::plain));

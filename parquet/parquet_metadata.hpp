@@ -36,6 +36,10 @@ struct DataPageHeader {
   std::int32_t num_values = 0;
   std::int32_t uncompressed_page_size = 0;  ///< bytes of the page body before compression
   std::int32_t compressed_page_size = 0;    ///< bytes of the page body as stored
+  /// CRC-32 (zlib's crc32, the polynomial of gzip) of the page body as stored, i.e. after
+  /// compression, header excluded: what parquet.thrift asks of PageHeader.crc. Written as the
+  /// i32 with the same bits.
+  std::optional<std::uint32_t> crc = std::nullopt;
 };
 
 /// ColumnChunk with its ColumnMetaData, for a single-level (flat) column.
@@ -70,6 +74,15 @@ struct FileMetaData {
 /// Appends the Thrift compact PageHeader (type DATA_PAGE, PLAIN values, RLE level encodings that
 /// are never used because REQUIRED flat columns have no levels).
 void append_page_header(std::string& out, const DataPageHeader& header);
+
+/// Appends one RowGroup struct, exactly as append_file_metadata() writes it inside the footer
+/// (the checkpoint journal stores row groups one by one in this form).
+void append_row_group(std::string& out, const RowGroupMetaData& group);
+
+/// Appends the footer's tail: the 4-byte little-endian length of a footer of `footer_size`
+/// bytes, then "PAR1". Throws std::length_error when the length does not fit the 32 bits the
+/// format gives it (a footer of 4 GiB or more: far too many row groups).
+void append_footer_tail(std::string& out, std::size_t footer_size);
 
 /// Appends the Thrift compact FileMetaData: version 1, the schema, row groups, key-value
 /// metadata, created_by and one TYPE_ORDER column order per column (without column_orders,

@@ -167,7 +167,7 @@ ColumnChunkMetaData decode_column_chunk(CompactDecoder& d) {
   return c;
 }
 
-RowGroupMetaData decode_row_group(CompactDecoder& d) {
+RowGroupMetaData decode_row_group_struct(CompactDecoder& d) {
   RowGroupMetaData g;
   d.begin_struct();
   for (ThriftField f; d.next_field(f);) {
@@ -238,7 +238,8 @@ DecodedFileMetaData decode_file_metadata(std::string_view bytes) {
         break;
       case 4: {
         const ThriftList groups = read_list_of(d, f, CompactType::struct_);
-        for (std::size_t i = 0; i < groups.size; ++i) m.row_groups.push_back(decode_row_group(d));
+        for (std::size_t i = 0; i < groups.size; ++i)
+          m.row_groups.push_back(decode_row_group_struct(d));
         break;
       }
       case 5: {
@@ -260,6 +261,16 @@ DecodedFileMetaData decode_file_metadata(std::string_view bytes) {
   return m;
 }
 
+RowGroupMetaData decode_row_group(std::string_view bytes) {
+  CompactDecoder d(bytes);
+  RowGroupMetaData group = decode_row_group_struct(d);
+  if (d.position() != bytes.size()) {
+    throw std::runtime_error("parquet: " + std::to_string(bytes.size() - d.position()) +
+                             " bytes after the row group");
+  }
+  return group;
+}
+
 DecodedPageHeader decode_page_header(std::string_view bytes) {
   DecodedPageHeader h;
   CompactDecoder d(bytes);
@@ -274,6 +285,9 @@ DecodedPageHeader decode_page_header(std::string_view bytes) {
         break;
       case 3:
         h.compressed_page_size = d.read_i32(f);
+        break;
+      case 4:
+        h.crc = static_cast<std::uint32_t>(d.read_i32(f));  // an i32 holding the CRC's bits
         break;
       case 5:
         d.begin_struct_field(f);

@@ -40,13 +40,18 @@ struct DecodedPageHeader {
   std::int32_t compressed_page_size = 0;
   std::optional<std::int32_t> num_values;
   std::optional<std::int32_t> encoding;
-  std::size_t header_size = 0;  ///< bytes the header itself took
+  std::optional<std::uint32_t> crc;  ///< the page body's CRC-32, when the writer stored one
+  std::size_t header_size = 0;       ///< bytes the header itself took
 };
 
 /// Decodes a footer (the bytes between the last column chunk and the length word). Throws
 /// std::runtime_error on malformed bytes, and on columns we cannot represent: a codec other than
 /// UNCOMPRESSED or ZSTD, a physical type other than our five, or a nested path.
 DecodedFileMetaData decode_file_metadata(std::string_view bytes);
+
+/// Decodes one RowGroup struct (as append_row_group() writes it) that fills all of `bytes`.
+/// Throws std::runtime_error if malformed or followed by other bytes.
+RowGroupMetaData decode_row_group(std::string_view bytes);
 
 /// Decodes the page header at the start of `bytes`. Throws std::runtime_error if malformed.
 DecodedPageHeader decode_page_header(std::string_view bytes);

@@ -1,9 +1,13 @@
 #include "parquet/parquet_reader.hpp"
 
+#include <zlib.h>
 #include <zstd.h>
 
 #include <bit>
+#include <cstdio>
 #include <cstring>
+#include <limits>
+#include <new>
 #include <stdexcept>
 #include <string_view>
 #include <unordered_map>
@@ -31,6 +35,45 @@ std::uint32_t load_u32_le(const char* p) {
   std::uint32_t value = 0;
   std::memcpy(&value, p, 4);
   return value;
+}
+
+std::string hex32(std::uint32_t value) {
+  char text[11];
+  std::snprintf(text, sizeof text, "0x%08x", value);
+  return text;
+}
+
+// The largest page body (uncompressed) gwsweep writes: one string of the table's 1 GiB maximum
+// with its 4-byte length (fixed-width pages stop at page_bytes, at most 512 MiB). A larger claim
+// is not one of our files, and is refused before anything is allocated for it.
+constexpr std::int64_t kMaxPageBodyBytes = (std::int64_t{1} << 30) + 4;
+
+// Refuses an uncompressed page size that cannot hold `count` PLAIN values of the column's type:
+// checked before decompressing, so a lying header never sizes an allocation.
+void check_page_size(const ColumnValues& values, std::int32_t count, std::int32_t size) {
+  const auto n = static_cast<std::int64_t>(count);
+  if (size > kMaxPageBodyBytes) {
+    throw std::runtime_error("uncompressed page of " + std::to_string(size) +
+                             " bytes exceeds the reader's limit of " +
+                             std::to_string(kMaxPageBodyBytes));
+  }
+  std::visit(
+      [&](const auto& v) {
+        using T = typename std::decay_t<decltype(v)>::value_type;
+        bool fits = false;
+        if constexpr (std::is_same_v<T, bool>) {
+          fits = size == (n + 7) / 8;
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          fits = size >= 4 * n;  // each value has a 4-byte length
+        } else {
+          fits = size == n * static_cast<std::int64_t>(sizeof(T));
+        }
+        if (!fits) {
+          throw std::runtime_error("uncompressed page of " + std::to_string(size) +
+                                   " bytes cannot hold " + std::to_string(count) + " values");
+        }
+      },
+      values);
 }
 
 // The ColumnSpec of one leaf, or a runtime_error saying why we cannot read it.
@@ -137,9 +180,14 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
       std::memcmp(tail + 4, parquet_format::kMagic, 4) != 0) {
     fail("not a Parquet file (no PAR1 magic)");
   }
+  // Every size and offset below comes from the file: each is checked against the file (or the
+  // structure around it) before anything is allocated or read for it.
   const std::uint64_t footer_size = load_u32_le(tail);
-  if (footer_size > file_size_ - parquet_format::kMagicSize - kTailSize) {
-    fail("footer length " + std::to_string(footer_size) + " exceeds the file");
+  const std::uint64_t footer_room = file_size_ - parquet_format::kMagicSize - kTailSize;
+  if (footer_size == 0) fail("footer length is 0");
+  if (footer_size > footer_room) {
+    fail("footer length " + std::to_string(footer_size) + " exceeds the " +
+         std::to_string(footer_room) + " bytes between the magic numbers");
   }
   const std::uint64_t footer_start = file_size_ - kTailSize - footer_size;
   std::string footer(footer_size, '\0');
@@ -162,7 +210,8 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
     }
     validate_schema(schema_);
   } catch (const std::exception& e) {
-    fail(e.what());
+    fail("footer (" + std::to_string(footer_size) + " bytes at offset " +
+         std::to_string(footer_start) + "): " + e.what());
   }
 
   // Units and descriptions travel as key-value metadata (see schema_key_value_metadata()).
@@ -178,29 +227,54 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
   }
 
   // Row groups must match the schema and lie within the data section.
-  std::int64_t rows = 0;
+  std::uint64_t rows = 0;
   for (std::size_t g = 0; g < metadata.row_groups.size(); ++g) {
     const parquet_format::RowGroupMetaData& group = metadata.row_groups[g];
     const std::string where = "row group " + std::to_string(g);
-    if (group.num_rows < 0) fail(where + ": negative row count");
-    if (group.columns.size() != schema_.size()) fail(where + ": column count differs from schema");
+    if (group.num_rows < 0) fail(where + ": negative row count " + std::to_string(group.num_rows));
+    // Checked: four groups of 2^62 rows must not wrap around to a plausible total.
+    if (__builtin_add_overflow(rows, static_cast<std::uint64_t>(group.num_rows), &rows) ||
+        rows > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      fail(where + ": the row counts add up to more than 2^63 - 1");
+    }
+    if (group.columns.size() != schema_.size()) {
+      fail(where + ": " + std::to_string(group.columns.size()) + " column chunks for " +
+           std::to_string(schema_.size()) + " columns");
+    }
     for (std::size_t c = 0; c < schema_.size(); ++c) {
       const ColumnChunkMetaData& chunk = group.columns[c];
+      const std::string column = where + ", column '" + schema_[c].name + "'";
       if (chunk.path != schema_[c].name || chunk.type != schema_[c].type) {
         fail(where + ": chunk " + std::to_string(c) + " does not match column '" + schema_[c].name +
              "'");
       }
-      if (chunk.num_values != group.num_rows) fail(where + ": value count differs from rows");
+      if (chunk.num_values != group.num_rows) {
+        fail(column + ": " + std::to_string(chunk.num_values) + " values for " +
+             std::to_string(group.num_rows) + " rows");
+      }
+      // The offset first, so that the size check below cannot underflow.
       if (chunk.data_page_offset < static_cast<std::int64_t>(parquet_format::kMagicSize) ||
-          chunk.total_compressed_size < 0 ||
+          static_cast<std::uint64_t>(chunk.data_page_offset) > footer_start) {
+        fail(column + ": chunk offset " + std::to_string(chunk.data_page_offset) +
+             " lies outside the data (bytes 4 to " + std::to_string(footer_start) + ")");
+      }
+      if (chunk.total_compressed_size < 0 ||
           static_cast<std::uint64_t>(chunk.total_compressed_size) >
               footer_start - static_cast<std::uint64_t>(chunk.data_page_offset)) {
-        fail(where + ", column '" + schema_[c].name + "': chunk lies outside the data");
+        fail(column + ": chunk of " + std::to_string(chunk.total_compressed_size) +
+             " bytes at offset " + std::to_string(chunk.data_page_offset) +
+             " runs past the data (the footer starts at " + std::to_string(footer_start) + ")");
+      }
+      if (chunk.total_uncompressed_size < 0) {
+        fail(column + ": negative uncompressed size " +
+             std::to_string(chunk.total_uncompressed_size));
       }
     }
-    rows += group.num_rows;
   }
-  if (rows != metadata.num_rows || rows < 0) fail("row groups do not add up to num_rows");
+  if (metadata.num_rows < 0 || rows != static_cast<std::uint64_t>(metadata.num_rows)) {
+    fail("the row groups hold " + std::to_string(rows) + " rows, the footer's num_rows is " +
+         std::to_string(metadata.num_rows));
+  }
   num_rows_ = static_cast<std::uint64_t>(rows);
   row_groups_ = std::move(metadata.row_groups);
   key_value_metadata_ = std::move(metadata.key_value_metadata);
@@ -219,6 +293,9 @@ void ParquetReader::read_row_group(std::size_t index, RowBatch& batch) {
     }
     try {
       read_column_chunk(group.columns[c], group.num_rows, values);
+    } catch (const std::bad_alloc&) {
+      fail("row group " + std::to_string(index) + ", column '" + schema_[c].name +
+           "': not enough memory for its " + std::to_string(group.num_rows) + " values");
     } catch (const std::exception& e) {
       fail("row group " + std::to_string(index) + ", column '" + schema_[c].name +
            "': " + e.what());
@@ -254,45 +331,79 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, std::int
   const std::string_view data(chunk_buffer_);
   std::size_t pos = 0;
   std::int64_t values_read = 0;
-  while (pos < data.size()) {
-    const DecodedPageHeader header = parquet_format::decode_page_header(data.substr(pos));
+  for (std::size_t page = 0; pos < data.size(); ++page) {
+    const std::string where =
+        "page " + std::to_string(page) + " (offset " +
+        std::to_string(chunk.data_page_offset + static_cast<std::int64_t>(pos)) + "): ";
+    const auto page_error = [&](const std::string& what) {
+      return std::runtime_error(where + what);
+    };
+    DecodedPageHeader header;
+    try {
+      header = parquet_format::decode_page_header(data.substr(pos));
+    } catch (const std::runtime_error& e) {
+      throw page_error(std::string("header: ") + e.what());
+    }
     if (header.type != kPageTypeData) {
-      throw std::runtime_error("page type " + std::to_string(header.type) +
-                               " (only v1 data pages, no dictionary, are supported)");
+      throw page_error("page type " + std::to_string(header.type) +
+                       " (only v1 data pages, no dictionary, are supported)");
     }
     if (header.encoding.value_or(-1) != kEncodingPlain) {
-      throw std::runtime_error("encoding " + std::to_string(header.encoding.value_or(-1)) +
-                               " (only PLAIN is supported)");
+      throw page_error("encoding " + std::to_string(header.encoding.value_or(-1)) +
+                       " (only PLAIN is supported)");
     }
     const std::int32_t count = header.num_values.value_or(-1);
-    if (count < 0 || header.compressed_page_size < 0 || header.uncompressed_page_size < 0 ||
-        count > rows - values_read) {
-      throw std::runtime_error("bad page header");
+    if (count < 0) throw page_error("missing or negative num_values");
+    if (count > rows - values_read) {
+      throw page_error(std::to_string(count) + " values, but only " +
+                       std::to_string(rows - values_read) + " rows of the row group are left");
+    }
+    if (header.compressed_page_size < 0 || header.uncompressed_page_size < 0) {
+      throw page_error("negative page size");
+    }
+    try {
+      check_page_size(values, count, header.uncompressed_page_size);
+    } catch (const std::runtime_error& e) {
+      throw page_error(e.what());
     }
     pos += header.header_size;
     if (static_cast<std::size_t>(header.compressed_page_size) > data.size() - pos) {
-      throw std::runtime_error("page runs past the chunk");
+      throw page_error("body of " + std::to_string(header.compressed_page_size) +
+                       " bytes runs past the chunk (" + std::to_string(data.size() - pos) +
+                       " bytes left)");
     }
     std::string_view body = data.substr(pos, static_cast<std::size_t>(header.compressed_page_size));
     pos += body.size();
-    if (chunk.codec == parquet_format::Codec::zstd) {
-      // Check the frame's own size field before allocating: a corrupt header must not make us
-      // reserve gigabytes.
-      if (ZSTD_getFrameContentSize(body.data(), body.size()) !=
-          static_cast<unsigned long long>(header.uncompressed_page_size)) {
-        throw std::runtime_error("zstd frame size differs from the page header");
+    if (header.crc) {
+      const auto crc = static_cast<std::uint32_t>(crc32_z(
+          crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(body.data()), body.size()));
+      if (crc != *header.crc) {
+        throw page_error("CRC mismatch (stored " + hex32(*header.crc) + ", computed " + hex32(crc) +
+                         "): the page is damaged");
       }
-      page_buffer_.resize(static_cast<std::size_t>(header.uncompressed_page_size));
-      const std::size_t size =
-          ZSTD_decompress(page_buffer_.data(), page_buffer_.size(), body.data(), body.size());
-      if (ZSTD_isError(size) || size != page_buffer_.size()) {
-        throw std::runtime_error("zstd page does not decompress to its stated size");
-      }
-      body = page_buffer_;
-    } else if (body.size() != static_cast<std::size_t>(header.uncompressed_page_size)) {
-      throw std::runtime_error("uncompressed page sizes disagree");
     }
-    decode_plain(body, count, values);
+    try {
+      if (chunk.codec == parquet_format::Codec::zstd) {
+        // Check the frame's own size field before allocating: a corrupt header must not make us
+        // reserve gigabytes.
+        if (ZSTD_getFrameContentSize(body.data(), body.size()) !=
+            static_cast<unsigned long long>(header.uncompressed_page_size)) {
+          throw std::runtime_error("zstd frame size differs from the page header");
+        }
+        page_buffer_.resize(static_cast<std::size_t>(header.uncompressed_page_size));
+        const std::size_t size =
+            ZSTD_decompress(page_buffer_.data(), page_buffer_.size(), body.data(), body.size());
+        if (ZSTD_isError(size) || size != page_buffer_.size()) {
+          throw std::runtime_error("zstd page does not decompress to its stated size");
+        }
+        body = page_buffer_;
+      } else if (body.size() != static_cast<std::size_t>(header.uncompressed_page_size)) {
+        throw std::runtime_error("uncompressed page sizes disagree");
+      }
+      decode_plain(body, count, values);
+    } catch (const std::runtime_error& e) {
+      throw page_error(e.what());
+    }
     values_read += count;
   }
   if (values_read != rows) {

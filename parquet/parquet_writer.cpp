@@ -26,10 +26,6 @@ void validate_options(const ParquetWriterOptions& options) {
   }
 }
 
-void append_u32_le(std::string& out, std::uint32_t value) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
-}
-
 }  // namespace
 
 std::string parquet_created_by() { return std::string("gwsweep version ") + GWSWEEP_VERSION; }
@@ -71,8 +67,11 @@ void ParquetWriter::resume(const std::string& path, TableSchema schema,
   start(OutputTarget{OutputKind::regular_file, path, path}, std::move(schema), options,
         std::move(key_value_metadata), &checkpoint_bytes);
   row_groups_ = std::move(row_groups);
-  for (const parquet_format::RowGroupMetaData& group : row_groups_) {
-    rows_flushed_ += static_cast<std::uint64_t>(group.num_rows);
+  for (std::size_t g = 0; g < row_groups_.size(); ++g) {
+    rows_flushed_ += static_cast<std::uint64_t>(row_groups_[g].num_rows);
+    // A decoded ordinal is 0 where the footer left it out (past the i16 range): restore the
+    // position, so the footer written at the end is the uninterrupted writer's.
+    row_groups_[g].ordinal = static_cast<std::int32_t>(g);
   }
 }
 
@@ -188,11 +187,13 @@ void ParquetWriter::suspend() {
   compressor_.reset();
 }
 
-parquet_format::FileMetaData ParquetWriter::file_metadata() const {
+parquet_format::FileMetaData ParquetWriter::file_metadata(bool with_row_groups) const {
   parquet_format::FileMetaData metadata;
   metadata.schema = &schema_;
-  metadata.num_rows = static_cast<std::int64_t>(rows_flushed_);
-  metadata.row_groups = row_groups_;
+  if (with_row_groups) {
+    metadata.num_rows = static_cast<std::int64_t>(rows_flushed_);
+    metadata.row_groups = row_groups_;
+  }
   metadata.key_value_metadata = key_value_metadata_;
   metadata.created_by = parquet_created_by();
   return metadata;
@@ -202,6 +203,13 @@ std::string ParquetWriter::checkpoint_footer() const {
   require_open("checkpoint_footer()");
   std::string footer;
   parquet_format::append_file_metadata(footer, file_metadata());
+  return footer;
+}
+
+std::string ParquetWriter::footer_without_row_groups() const {
+  require_open("footer_without_row_groups()");
+  std::string footer;
+  parquet_format::append_file_metadata(footer, file_metadata(/*with_row_groups=*/false));
   return footer;
 }
 
@@ -219,8 +227,7 @@ void ParquetWriter::finish_file() {
   flush_row_group();
   std::string footer;
   parquet_format::append_file_metadata(footer, file_metadata());
-  append_u32_le(footer, static_cast<std::uint32_t>(footer.size()));
-  footer.append(parquet_format::kMagic, parquet_format::kMagicSize);
+  parquet_format::append_footer_tail(footer, footer.size());
   file_.write(footer);
   file_.commit();
   columns_.clear();

@@ -13,9 +13,10 @@
 // exists only when complete.
 //
 // Checkpoints and resume: checkpoint() writes the buffered rows as a row group and fsyncs; then
-// checkpoint_footer() gives the footer (FileMetaData) of everything written so far. A caller that
-// stores it, with partial_path()'s size at that moment (checkpoint_bytes()), can later continue
-// with resume(): the partial file is cut back to that size (dropping a torn row group a killed
+// last_row_group() gives that group's metadata (checkpoint_footer(): the whole footer so far). A
+// caller that stores the row groups, with partial_path()'s size at that moment
+// (checkpoint_bytes()), can later continue with resume() (checkpoint_journal.hpp stores them
+// one record per row group): the partial file is cut back to that size (dropping a torn row group a killed
 // process may have left) and appending goes on as if the writer had never stopped, so the final
 // file is byte for byte the one an uninterrupted writer would have made. suspend() checkpoints
 // and closes the writer keeping the partial file, for a clean stop.
@@ -100,8 +101,15 @@ class ParquetWriter {
               std::uint64_t checkpoint_bytes);
 
   /// The Thrift compact FileMetaData of the row groups written so far (not of buffered rows): the
-  /// footer the file would get if it ended here. Precondition: open.
+  /// footer the file would get if it ended here. Precondition: open. Its size grows with the row
+  /// groups: a checkpoint after every row group should store last_row_group() instead (see
+  /// checkpoint_journal.hpp) and the footer_without_row_groups() once.
   std::string checkpoint_footer() const;
+  /// The FileMetaData without row groups (schema, key-value metadata, created_by): what, with
+  /// the row groups, makes checkpoint_footer(). Precondition: open.
+  std::string footer_without_row_groups() const;
+  /// The metadata of the row group written last. Precondition: num_row_groups() > 0.
+  const parquet_format::RowGroupMetaData& last_row_group() const { return row_groups_.back(); }
   /// Bytes of the partial file written so far (its size after a checkpoint).
   std::uint64_t checkpoint_bytes() const { return file_.size(); }
 
@@ -132,7 +140,7 @@ class ParquetWriter {
   void finish_file();
   void start(const OutputTarget& target, TableSchema schema, ParquetWriterOptions options,
              std::vector<KeyValue> key_value_metadata, const std::uint64_t* checkpoint_bytes);
-  parquet_format::FileMetaData file_metadata() const;
+  parquet_format::FileMetaData file_metadata(bool with_row_groups = true) const;
   void abandon() noexcept;  // after a write error: remove the partial file, close the writer
 
   TableSchema schema_;

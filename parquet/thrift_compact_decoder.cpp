@@ -28,6 +28,8 @@ std::uint64_t CompactDecoder::read_varint() {
   std::uint64_t value = 0;
   for (int shift = 0; shift < 64; shift += 7) {
     const std::uint8_t byte = read_byte();
+    // The tenth byte holds bit 63 only: anything more would be silently shifted out.
+    if (shift == 63 && (byte & 0x7E) != 0) fail("varint does not fit 64 bits");
     value |= static_cast<std::uint64_t>(byte & 0x7F) << shift;
     if ((byte & 0x80) == 0) return value;
   }
@@ -118,14 +120,21 @@ ThriftList CompactDecoder::read_list(const ThriftField& field) {
   if (field.type != CompactType::list && field.type != CompactType::set) {
     expect_type(field, CompactType::list);
   }
+  return read_list_header();
+}
+
+ThriftList CompactDecoder::read_list_header() {
   const std::uint8_t header = read_byte();
   ThriftList list;
   list.element_type = static_cast<CompactType>(header & 0x0F);
-  list.size = header >> 4;
-  if (list.size == 15) list.size = read_varint();
+  const std::uint64_t size = header >> 4 == 15 ? read_varint() : header >> 4;
   // Every element takes at least one byte (bools included), so a larger count is corrupt;
   // checking here keeps callers from reserving absurd amounts of memory.
-  if (list.size > in_.size() - pos_) fail("list of " + std::to_string(list.size) + " elements");
+  if (size > in_.size() - pos_) {
+    fail("list of " + std::to_string(size) + " elements in " + std::to_string(in_.size() - pos_) +
+         " bytes");
+  }
+  list.size = static_cast<std::size_t>(size);
   return list;
 }
 
@@ -181,17 +190,15 @@ void CompactDecoder::skip_value(CompactType type, int depth) {
       return;
     case CompactType::list:
     case CompactType::set: {
-      const std::uint8_t header = read_byte();
-      std::uint64_t size = header >> 4;
-      if (size == 15) size = read_varint();
-      for (std::uint64_t i = 0; i < size; ++i) {
-        skip_element(static_cast<CompactType>(header & 0x0F), depth + 1);
-      }
+      const ThriftList list = read_list_header();
+      for (std::size_t i = 0; i < list.size; ++i) skip_element(list.element_type, depth + 1);
       return;
     }
     case CompactType::map: {
       const std::uint64_t size = read_varint();
       if (size == 0) return;
+      // A key and a value take at least a byte each.
+      if (size > (in_.size() - pos_) / 2) fail("map of " + std::to_string(size) + " entries");
       const std::uint8_t types = read_byte();
       for (std::uint64_t i = 0; i < size; ++i) {
         skip_element(static_cast<CompactType>(types >> 4), depth + 1);

@@ -76,6 +76,7 @@ class CompactDecoder {
   void expect_type(const ThriftField& field, CompactType type) const;
   std::uint8_t read_byte();
   std::uint64_t read_varint();
+  ThriftList read_list_header();
   std::string_view read_bytes(std::size_t n);
 
   std::string_view in_;

@@ -1,10 +1,11 @@
-// Column chunks byte for byte: PLAIN layout, page splitting, and the statistics bytes, including
-// the infinite bounds and nan_count that DuckDB does not report.
+// Column chunks byte for byte: PLAIN layout, page splitting, page CRCs, and the statistics bytes,
+// including the infinite bounds and nan_count that DuckDB does not report.
 
 #include "parquet/column_chunk_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstring>
@@ -32,11 +33,18 @@ std::string plain(const std::vector<T>& values) {
   return out;
 }
 
-std::string page_header(std::int32_t values, std::int32_t size) {
+// One uncompressed page as the writer lays it out: its header, with the CRC-32 of `body` (the
+// page's bytes as stored), then `body`.
+std::string page_of(std::int32_t values, const std::string& body) {
+  const auto size = static_cast<std::int32_t>(body.size());
   std::string out;
   parquet_format::append_page_header(
-      out, {.num_values = values, .uncompressed_page_size = size, .compressed_page_size = size});
-  return out;
+      out, {.num_values = values,
+            .uncompressed_page_size = size,
+            .compressed_page_size = size,
+            .crc = static_cast<std::uint32_t>(
+                crc32_z(0, reinterpret_cast<const Bytef*>(body.data()), body.size()))});
+  return out + body;
 }
 
 // Writes one chunk of `values` (uncompressed) and returns its metadata and bytes.
@@ -72,7 +80,8 @@ TEST(ColumnChunkWriter, DoublesOnePage) {
   const std::vector<double> values = {1.5, -inf, 2.0, inf, -0.0};
   const Chunk chunk = write_chunk(double_column("x", "", ""), values, 1 << 20);
   const std::string body = plain(values);
-  EXPECT_EQ(chunk.bytes, page_header(5, 40) + body);
+  ASSERT_EQ(body.size(), 40u);
+  EXPECT_EQ(chunk.bytes, page_of(5, body));
   EXPECT_EQ(chunk.meta.data_page_offset, 4);
   EXPECT_EQ(chunk.meta.num_values, 5);
   EXPECT_EQ(chunk.meta.total_uncompressed_size, static_cast<std::int64_t>(chunk.bytes.size()));
@@ -91,8 +100,8 @@ TEST(ColumnChunkWriter, SplitsFixedWidthPagesByCount) {
   const auto part = [&](std::size_t begin, std::size_t end) {
     return plain(std::vector<std::int64_t>(values.begin() + begin, values.begin() + end));
   };
-  EXPECT_EQ(chunk.bytes, page_header(128, 1024) + part(0, 128) + page_header(128, 1024) +
-                             part(128, 256) + page_header(44, 352) + part(256, 300));
+  EXPECT_EQ(chunk.bytes, page_of(128, part(0, 128)) + page_of(128, part(128, 256)) +
+                             page_of(44, part(256, 300)));
   EXPECT_EQ(chunk.meta.statistics.min_value, plain(std::vector<std::int64_t>{-7}));
   EXPECT_EQ(chunk.meta.statistics.max_value, plain(std::vector<std::int64_t>{292}));
   EXPECT_FALSE(chunk.meta.statistics.nan_count.has_value());
@@ -102,7 +111,7 @@ TEST(ColumnChunkWriter, SplitsFixedWidthPagesByCount) {
 TEST(ColumnChunkWriter, BooleansAreBitPacked) {
   const std::vector<bool> values = {true, false, true, true, false, false, false, false, true};
   const Chunk chunk = write_chunk(bool_column("b", ""), values, 1 << 20);
-  EXPECT_EQ(chunk.bytes, page_header(9, 2) + std::string("\x0D\x01", 2));
+  EXPECT_EQ(chunk.bytes, page_of(9, std::string("\x0D\x01", 2)));
   EXPECT_EQ(chunk.meta.statistics.min_value, std::string(1, '\0'));
   EXPECT_EQ(chunk.meta.statistics.max_value, std::string(1, '\1'));
 }
@@ -114,7 +123,8 @@ TEST(ColumnChunkWriter, ByteArraysAreLengthPrefixed) {
   const Chunk chunk = write_chunk(string_column("s", ""), values, 1 << 20);
   const std::string body = std::string("\x01\0\0\0z", 5) + std::string("\0\0\0\0", 4) +
                            std::string("\x02\0\0\0\xC3\xA9", 6) + std::string("\x02\0\0\0ab", 6);
-  EXPECT_EQ(chunk.bytes, page_header(4, 21) + body);
+  ASSERT_EQ(body.size(), 21u);
+  EXPECT_EQ(chunk.bytes, page_of(4, body));
   EXPECT_EQ(chunk.meta.statistics.min_value, "");
   EXPECT_EQ(chunk.meta.statistics.max_value, "\xC3\xA9");
 }
@@ -125,8 +135,7 @@ TEST(ColumnChunkWriter, SplitsByteArrayPagesBySize) {
   const Chunk chunk = write_chunk(string_column("s", ""), values, 1024);
   const auto page = [&](const std::string& v) {
     const auto size = static_cast<std::uint32_t>(v.size());
-    return page_header(1, static_cast<std::int32_t>(4 + v.size())) +
-           std::string(reinterpret_cast<const char*>(&size), 4) + v;
+    return page_of(1, std::string(reinterpret_cast<const char*>(&size), 4) + v);
   };
   EXPECT_EQ(chunk.bytes, page(values[0]) + page(values[1]) + page(values[2]));
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 
 namespace gwsweep::parquet_format {
@@ -130,6 +131,43 @@ TEST(ParquetMetadata, StringColumnSchemaElement) {
   EXPECT_NE(out.find(leaf), std::string::npos);
   // No rows: num_rows 0 and an empty row-group list, no key-value list.
   EXPECT_NE(out.find(bytes({0x16, 0x00, 0x19, 0x0C, 0x28, 0x01, 'c'})), std::string::npos);
+}
+
+// PageHeader.crc is field 4, an i32 holding the CRC's bits (here 0xCBF43926, the standard CRC-32
+// of "123456789": as an i32, -873187034).
+TEST(ParquetMetadata, DataPageHeaderWithCrc) {
+  std::string out;
+  append_page_header(out, {.num_values = 10,
+                           .uncompressed_page_size = 100,
+                           .compressed_page_size = 50,
+                           .crc = 0xCBF43926u});
+  EXPECT_EQ(out, bytes({
+                     0x15, 0x00,                          // 1 type
+                     0x15, 0xC8, 0x01,                    // 2 uncompressed_page_size
+                     0x15, 0x64,                          // 3 compressed_page_size
+                     0x15, 0xB3, 0x9B, 0xDE, 0xC0, 0x06,  // 4 crc: zigzag 1746374067
+                     0x1C,                                // 5 data_page_header (delta 1)
+                     0x15, 0x14, 0x15, 0x00, 0x15, 0x06, 0x15, 0x06, 0x00,  //   as above
+                     0x00,
+                 }));
+}
+
+// The footer length is a u32: a footer of 4 GiB or more cannot be written.
+TEST(ParquetMetadata, FooterTailRefusesALengthOver32Bits) {
+  std::string out;
+  append_footer_tail(out, 0xFFFFFFFFu);
+  EXPECT_EQ(out, bytes({0xFF, 0xFF, 0xFF, 0xFF, 'P', 'A', 'R', '1'}));
+  out.clear();
+  append_footer_tail(out, 300);
+  EXPECT_EQ(out, bytes({0x2C, 0x01, 0x00, 0x00, 'P', 'A', 'R', '1'}));
+  try {
+    append_footer_tail(out, std::size_t{1} << 32);
+    ADD_FAILURE() << "a 4 GiB footer length was written";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("does not fit the format's 32-bit footer length"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
