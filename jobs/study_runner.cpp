@@ -12,12 +12,12 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "engine/evaluation/grasp_evaluation.hpp"
 #include "io/durable_file.hpp"
 #include "io/output_target.hpp"
+#include "parquet/checkpoint_journal.hpp"
 #include "parquet/parquet_metadata_decoder.hpp"
 #include "parquet/parquet_writer.hpp"
 #include "jobs/study_sample.hpp"
@@ -25,8 +25,6 @@
 
 namespace gwsweep {
 namespace {
-
-constexpr const char* kCheckpointMagic = "gwsweep-checkpoint 1";
 
 // Set by the signal handler, read between chunks.
 std::atomic<bool> g_stop_requested{false};
@@ -62,26 +60,31 @@ class StopSignals {
   struct sigaction old_term_ {};
 };
 
-// What the checkpoint file holds.
-struct Checkpoint {
-  std::uint64_t partial_bytes = 0;
-  std::uint64_t row_group_rows = 0;
-  std::string footer;
-};
-
-// Writes the checkpoint atomically. `kill_before_rename` is the test hook: the temporary is
-// written as write_file_atomically would, then the process dies before the rename.
-void write_checkpoint(const std::string& path, const Checkpoint& c, bool kill_before_rename) {
-  std::string text = std::string(kCheckpointMagic) + "\npartial_bytes " +
-                     std::to_string(c.partial_bytes) + "\nrow_group_rows " +
-                     std::to_string(c.row_group_rows) + "\nfooter_bytes " +
-                     std::to_string(c.footer.size()) + "\n";
-  text += c.footer;
-  if (kill_before_rename) {
-    std::ofstream(path + ".tmp." + std::to_string(::getpid()) + ".0", std::ios::binary) << text;
+// Records a checkpoint: the row group the writer has just made durable (checkpoint()), as one
+// journal record, so a checkpoint costs the same whatever the number of row groups before it.
+// The first checkpoint creates the journal (header and first record, atomically). The test hook
+// `kill_in_it` dies inside the checkpoint: for the first, with the journal's temporary written
+// and not yet renamed; for a later one, with half its record appended (a torn record).
+void write_checkpoint(CheckpointJournal& journal, const std::string& path,
+                      const ParquetWriter& writer, std::uint64_t row_group_rows, bool kill_in_it) {
+  const std::string record =
+      checkpoint_journal::encode_row_group(writer.last_row_group(), writer.checkpoint_bytes());
+  if (journal.is_open()) {
+    if (kill_in_it) {
+      journal.append(std::string_view(record).substr(0, record.size() / 2));
+      std::raise(SIGKILL);
+    }
+    journal.append(record);
+    return;
+  }
+  const std::string start =
+      checkpoint_journal::encode_start({row_group_rows, writer.footer_without_row_groups()});
+  if (kill_in_it) {
+    std::ofstream(path + ".tmp." + std::to_string(::getpid()) + ".0", std::ios::binary)
+        << start << record;
     std::raise(SIGKILL);
   }
-  write_file_atomically(path, text);
+  journal.create(path, start, record);
 }
 
 // Removes "<checkpoint>.tmp.*" files that killed writers left (only called while holding the
@@ -98,30 +101,6 @@ void remove_stale_checkpoint_temporaries(const std::string& checkpoint_path) {
       std::filesystem::remove(entry.path(), error);
     }
   }
-}
-
-Checkpoint read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the checkpoint file (nothing to resume)");
-  std::ostringstream all;
-  all << in.rdbuf();
-  const std::string text = all.str();
-  std::istringstream header(text);
-  std::string magic;
-  std::getline(header, magic);
-  Checkpoint c;
-  std::string k1, k2, k3;
-  std::uint64_t footer_bytes = 0;
-  header >> k1 >> c.partial_bytes >> k2 >> c.row_group_rows >> k3 >> footer_bytes;
-  header.get();  // the newline before the footer
-  const auto start = header.tellg();
-  if (magic != kCheckpointMagic || !header || k1 != "partial_bytes" || k2 != "row_group_rows" ||
-      k3 != "footer_bytes" || start < 0 ||
-      text.size() != static_cast<std::size_t>(start) + footer_bytes) {
-    throw std::runtime_error(path + ": not a gwsweep checkpoint file (or damaged)");
-  }
-  c.footer = text.substr(static_cast<std::size_t>(start));
-  return c;
 }
 
 // A progress line on stderr, redrawn at most every 0.5 s.
@@ -193,11 +172,12 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     }
     resume = false;  // killed before the first checkpoint: nothing kept, start from sample 0
   }
+  CheckpointJournal journal;
   if (resume) {
-    const Checkpoint c = read_checkpoint(checkpoint_path);
+    CheckpointJournalContents c = read_checkpoint_journal(checkpoint_path);
     parquet_format::DecodedFileMetaData decoded;
     try {
-      decoded = parquet_format::decode_file_metadata(c.footer);
+      decoded = parquet_format::decode_file_metadata(c.header.footer);
     } catch (const std::runtime_error& e) {
       throw std::runtime_error(checkpoint_path + ": damaged checkpoint footer: " + e.what());
     }
@@ -206,8 +186,8 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     std::vector<KeyValue> expected = schema_key_value_metadata(schema);
     expected.insert(expected.end(), metadata.begin(), metadata.end());
     std::string differs;
-    if (c.row_group_rows != options.row_group_rows) {
-      differs = "--row-group-rows: it was written with " + std::to_string(c.row_group_rows) +
+    if (c.header.row_group_rows != options.row_group_rows) {
+      differs = "--row-group-rows: it was written with " + std::to_string(c.header.row_group_rows) +
                 ", this run has " + std::to_string(options.row_group_rows);
     } else if (decoded.schema.size() != schema.size() + 1 ||
                decoded.key_value_metadata.size() != expected.size()) {
@@ -224,8 +204,18 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
                                ": was written by a different study (it differs in " + differs +
                                "); run without --resume to start over");
     }
-    writer.resume(target.path, schema, writer_options, metadata, std::move(decoded.row_groups),
+    for (std::size_t g = 0; g < c.row_groups.size(); ++g) {
+      // Checkpoints are taken at row-group boundaries only: every group recorded is full.
+      if (c.row_groups[g].num_rows != static_cast<std::int64_t>(options.row_group_rows)) {
+        throw std::runtime_error(checkpoint_path + ": checkpoint record " + std::to_string(g + 1) +
+                                 " has " + std::to_string(c.row_groups[g].num_rows) +
+                                 " rows, not " + std::to_string(options.row_group_rows));
+      }
+    }
+    writer.resume(target.path, schema, writer_options, metadata, std::move(c.row_groups),
                   c.partial_bytes);
+    // Only now, holding the partial file's lock: a torn last record goes before new ones follow.
+    journal.reopen(checkpoint_path, c.valid_bytes);
     outcome.resumed_from = writer.num_rows();
   } else {
     writer.open(target, schema, writer_options, metadata);
@@ -262,10 +252,8 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     if (streamed) return g_stop_requested.load();
     writer.checkpoint();
     ++checkpoints_written;
-    write_checkpoint(
-        checkpoint_path,
-        {writer.checkpoint_bytes(), options.row_group_rows, writer.checkpoint_footer()},
-        checkpoints_written == options.test_kill_in_checkpoint);
+    write_checkpoint(journal, checkpoint_path, writer, options.row_group_rows,
+                     checkpoints_written == options.test_kill_in_checkpoint);
     return g_stop_requested.load();
   };
 
@@ -326,6 +314,7 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     buffer ^= 1;
   }
   writer.close();
+  journal.close();
   if (!streamed) std::filesystem::remove(checkpoint_path);
   progress.update(next, true);
   outcome.completed = true;

@@ -10,18 +10,21 @@
 // the number of samples.
 //
 // Checkpoints and resume: after each complete row group the writer checkpoints (fsync) and the
-// runner writes the checkpoint file "<out>.partial.checkpoint" (atomically: temporary + rename)
-// holding the partial file's size and the footer of the row groups so far
-// (ParquetWriter::checkpoint_footer). --resume reads it, checks that the study, seed and
-// row-group size are those of the partial file, cuts the partial file back to the recorded size
-// (a torn row group after a kill -9 goes) and continues from the next sample. Because every
-// sample's numbers depend only on (seed, index) and row groups always hold row_group_rows rows,
-// the finished file is byte for byte the file an uninterrupted run writes.
+// runner appends that row group's record to the checkpoint journal "<out>.partial.checkpoint"
+// (parquet/checkpoint_journal.hpp: created with the first checkpoint, then one fdatasync'ed
+// record per row group, so a checkpoint costs the same however many came before). --resume
+// reads it, checks that the study, seed and row-group size are those of the partial file, takes
+// the longest prefix of valid records (a record torn by a kill is ignored and cut off), cuts the
+// partial file back to the size the last valid record gives (a torn row group goes) and
+// continues from the next sample. Because every sample's numbers depend only on (seed, index)
+// and row groups always hold row_group_rows rows, the finished file is byte for byte the file
+// an uninterrupted run writes.
 //
 // Resume from any kill: without a checkpoint (killed before the first row group was complete)
 // --resume starts from sample 0; when the final file exists and nothing is partial, it reports
 // the run complete and does nothing. Temporary checkpoint files a kill left behind
-// ("<out>.partial.checkpoint.tmp.PID.N") are removed once the run holds the partial file.
+// ("<out>.partial.checkpoint.tmp.PID.N", from creating the journal) are removed once the run
+// holds the partial file.
 //
 // Signals: while run_study runs, the first SIGINT or SIGTERM asks it to stop; it finishes the
 // current row group, checkpoints, keeps the partial file, and returns completed = false (the
@@ -51,8 +54,9 @@ struct RunOptions {
   /// Test hook (the resume tests): the process kills itself with SIGKILL once this many rows
   /// have been handed to the writer (0: never). Set from GWSWEEP_TEST_KILL_AFTER_ROWS by the CLI.
   std::uint64_t test_kill_after_rows = 0;
-  /// Test hook: SIGKILL while writing checkpoint number K (1-based), after its temporary file
-  /// is on disk and before it is renamed into place (0: never). GWSWEEP_TEST_KILL_IN_CHECKPOINT.
+  /// Test hook: SIGKILL while writing checkpoint number K (1-based) (0: never); for K = 1 after
+  /// the new journal's temporary file is on disk and before it is renamed into place, for K > 1
+  /// after half of the K-th record is appended (a torn record). GWSWEEP_TEST_KILL_IN_CHECKPOINT.
   std::uint64_t test_kill_in_checkpoint = 0;
 };
 

@@ -210,8 +210,9 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
     }
     validate_schema(schema_);
   } catch (const std::exception& e) {
-    fail("footer (" + std::to_string(footer_size) + " bytes at offset " +
-         std::to_string(footer_start) + "): " + e.what());
+    // The reason first: for a foreign file it is what the user needs ("unsupported codec").
+    fail(std::string(e.what()) + " (in the footer: " + std::to_string(footer_size) +
+         " bytes at offset " + std::to_string(footer_start) + ")");
   }
 
   // Units and descriptions travel as key-value metadata (see schema_key_value_metadata()).

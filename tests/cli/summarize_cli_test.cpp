@@ -5,6 +5,7 @@
 // `gwsweep: error: ...` that says what is wrong, and write no output file.
 
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include "parquet/parquet_metadata_decoder.hpp"
 #include "parquet/parquet_reader.hpp"
 #include "parquet/parquet_writer.hpp"
 #include "tests/support/file_bytes.hpp"
@@ -415,6 +417,24 @@ TEST_F(SummarizeCli, FilesThatAreNotGwsweepsAreRefused) {
   ASSERT_EQ(node.status, 0) << command << "\n" << node.err;
   ASSERT_TRUE(fs::exists(duck));
   expect_error(quoted(duck.string()), kExitInputData, "duck\\.parquet: parquet: unsupported");
+}
+
+// 16 bytes of 0xff inside a data page: random doubles barely compress, so such damage used to
+// reach the values and give a mean of -4.7e228 with exit status 0. Now the page's CRC refuses
+// it, naming the row group, column and page.
+TEST_F(SummarizeCli, ADamagedPageIsAnErrorNotAMean) {
+  std::string bytes = file_bytes(results_);
+  const std::int64_t chunk =
+      ParquetReader(results_.string()).row_group(0).columns[5].data_page_offset;
+  const parquet_format::DecodedPageHeader header = parquet_format::decode_page_header(
+      std::string_view(bytes).substr(static_cast<std::size_t>(chunk)));
+  ASSERT_GT(header.compressed_page_size, 64);
+  std::memset(bytes.data() + chunk + static_cast<std::int64_t>(header.header_size) + 32, 0xFF, 16);
+  const fs::path damaged = dir_ / "damaged.parquet";
+  std::ofstream(damaged, std::ios::binary) << bytes;
+  expect_error(quoted(damaged.string()) + " --metrics q_eps", kExitInputData,
+               "damaged\\.parquet: row group 0, column 'q_eps': page 0 \\(offset " +
+                   std::to_string(chunk) + "\\): CRC mismatch");
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "engine/evaluation/grasp_evaluation.hpp"
+#include "parquet/checkpoint_journal.hpp"
 #include "parquet/parquet_reader.hpp"
 #include "io/durable_file.hpp"
 #include "jobs/study_sample.hpp"
@@ -439,6 +440,64 @@ TEST(StudyRunner, ADifferentRowGroupSizeNamesBothValues) {
         std::string::npos)
         << e.what();
   }
+}
+
+// Runs `study` (80 samples) into `out` with row groups of 16, killed by the test hook once
+// `rows` rows reached the writer: "79" leaves four checkpoints (four journal records), "17" one.
+void run_killed_after_rows(const ScratchDir& dir, const std::string& study, const std::string& out,
+                           const std::string& rows) {
+  const std::vector<std::string> args = {
+      "run", study, "--out", out, "--threads", "1", "--quiet", "--row-group-rows", "16"};
+  const int status = wait_exit(
+      spawn_gwsweep(args, dir.file("child.log"), {{"GWSWEEP_TEST_KILL_AFTER_ROWS", rows}}));
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      << file_bytes(dir.file("child.log"));
+}
+
+// The journal's last record torn (cut short, damaged) or followed by half a record: resume takes
+// the valid records before the damage and still writes the uninterrupted file.
+TEST(StudyRunner, ResumeIgnoresATornJournalRecord) {
+  ScratchDir dir;
+  const std::string study = write_study(dir, 40);  // 80 samples
+  const StudySpec spec = load_study_spec(study);
+  run_in_process(spec, dir.file("reference.parquet"), 1, 16);
+  const std::string reference = file_bytes(dir.file("reference.parquet"));
+  for (int variant = 0; variant < 3; ++variant) {
+    SCOPED_TRACE("variant " + std::to_string(variant));
+    const std::string out = dir.file("torn" + std::to_string(variant) + ".parquet");
+    run_killed_after_rows(dir, study, out, "79");
+    const std::string journal = checkpoint_path_for(out);
+    std::string bytes = file_bytes(journal);
+    ASSERT_GT(bytes.size(), 100u);
+    if (variant == 0) bytes.resize(bytes.size() - 5);  // the last record cut short
+    if (variant == 1) bytes.back() = static_cast<char>(bytes.back() ^ 0x01);  // its CRC fails
+    if (variant == 2) bytes += std::string("\x40\x00\x00\x00\x01\x02\x03\x04half", 12);
+    std::ofstream(journal, std::ios::binary | std::ios::trunc) << bytes;
+    const RunOutcome resumed = run_in_process(spec, out, 1, 16, /*resume=*/true);
+    EXPECT_TRUE(resumed.completed);
+    EXPECT_EQ(resumed.resumed_from, variant == 2 ? 64u : 48u);
+    EXPECT_EQ(file_bytes(out), reference);
+    EXPECT_FALSE(fs::exists(journal));
+  }
+}
+
+// A checkpoint appends one record to the journal and rewrites nothing: the journal after four
+// checkpoints begins with the journal after one. (The checkpoint file used to be rewritten
+// whole, footer and all, at every row group.)
+TEST(StudyRunner, CheckpointsAppendToTheJournal) {
+  ScratchDir dir;
+  const std::string study = write_study(dir, 40);
+  run_killed_after_rows(dir, study, dir.file("one.parquet"), "17");
+  run_killed_after_rows(dir, study, dir.file("four.parquet"), "79");
+  const std::string one = file_bytes(checkpoint_path_for(dir.file("one.parquet")));
+  const std::string four = file_bytes(checkpoint_path_for(dir.file("four.parquet")));
+  ASSERT_FALSE(one.empty());
+  ASSERT_GT(four.size(), one.size());
+  EXPECT_EQ(four.compare(0, one.size(), one), 0) << "an earlier record was rewritten";
+  const CheckpointJournalContents c =
+      read_checkpoint_journal(checkpoint_path_for(dir.file("four.parquet")));
+  EXPECT_EQ(c.row_groups.size(), 4u);
+  EXPECT_EQ(c.ignored_bytes, 0u);
 }
 
 }  // namespace

@@ -199,9 +199,10 @@ TEST_F(ParquetReaderHostile, FooterLengthWordIsChecked) {
                   "footer length 4294967295 exceeds the");
   // A truncated footer whose length word matches what is left: the Thrift runs out.
   const std::string half = footer.substr(0, footer.size() / 2);
-  EXPECT_CONTAINS(error_reading(with_footer(data, half)),
-                  "footer (" + std::to_string(half.size()) + " bytes at offset " +
-                      std::to_string(valid_.footer_start) + "): thrift: ");
+  const std::string cut = error_reading(with_footer(data, half));
+  EXPECT_CONTAINS(cut, ": thrift: ");
+  EXPECT_CONTAINS(cut, "(in the footer: " + std::to_string(half.size()) + " bytes at offset " +
+                           std::to_string(valid_.footer_start) + ")");
 }
 
 TEST_F(ParquetReaderHostile, ThriftBombsInTheFooterFailCleanly) {
