@@ -137,6 +137,18 @@ std::string checkpoint_path_for(const std::string& out) {
   return PartialFile::partial_path_for(out) + ".checkpoint";
 }
 
+std::uint64_t chunk_samples_for(const StudySpec& spec, std::size_t columns) {
+  // What one SampleRecord holds beyond its own size: per disturbance the drawn Disturbance (and
+  // its name, when too long for the string's inline buffer), the bins vector, mass and Q_w; per
+  // finger a contact and its mu. An estimate, within a small factor of the allocations.
+  std::uint64_t record = sizeof(SampleRecord) + 1024;
+  for (const Disturbance& d : spec.nominal_disturbances) {
+    record += sizeof(Disturbance) + sizeof(std::vector<int>) + 2 * sizeof(double) + d.name.size();
+  }
+  const std::uint64_t per_sample = 2 * record + columns * sizeof(double);
+  return std::clamp<std::uint64_t>(kChunkMemoryBytes / per_sample, 16, kChunkSamples);
+}
+
 RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   if (options.row_group_rows == 0) throw std::invalid_argument("row_group_rows must be > 0");
   if (options.out.empty()) throw std::invalid_argument("no output path");
@@ -232,8 +244,9 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   evaluators.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) evaluators.emplace_back(spec.eval, spec.nominal_disturbances);
   // Two chunks of records: one is computed while the other is written.
+  const std::uint64_t chunk_samples = chunk_samples_for(spec, schema.size());
   const auto chunk_capacity =
-      static_cast<std::size_t>(std::min(kChunkSamples, std::max<std::uint64_t>(total, 1)));
+      static_cast<std::size_t>(std::min(chunk_samples, std::max<std::uint64_t>(total, 1)));
   std::vector<SampleRecord> records[2] = {std::vector<SampleRecord>(chunk_capacity),
                                           std::vector<SampleRecord>(chunk_capacity)};
   RowBatch batch = RowBatch::for_schema(schema);
@@ -270,7 +283,7 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     Chunk compute{next, next, buffer};
     if (next < total) {
       const std::uint64_t to_group_end = options.row_group_rows - next % options.row_group_rows;
-      compute.end = std::min({total, next + kChunkSamples, next + to_group_end});
+      compute.end = std::min({total, next + chunk_samples, next + to_group_end});
     }
     const auto count = static_cast<std::int64_t>(compute.end - compute.begin);
     std::vector<SampleRecord>& out = records[buffer];

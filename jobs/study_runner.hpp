@@ -7,7 +7,7 @@
 // records, then appended in sample order. The appending is pipelined: while all threads compute
 // chunk k, one of them first appends chunk k - 1 and writes it, so the serial part overlaps the
 // parallel one. Memory is two chunks of records plus one row group of buffered columns, whatever
-// the number of samples.
+// the number of samples (chunk_samples_for keeps the records within kChunkMemoryBytes).
 //
 // Checkpoints and resume: after each complete row group the writer checkpoints (fsync) and the
 // runner appends that row group's record to the checkpoint journal "<out>.partial.checkpoint"
@@ -38,8 +38,20 @@
 
 namespace gwsweep {
 
-/// Samples per parallel chunk (at most; chunks end at row-group boundaries).
+/// Samples per parallel chunk (at most; chunks end at row-group boundaries, and are smaller for
+/// studies whose samples are large: chunk_samples_for).
 inline constexpr std::uint64_t kChunkSamples = 4096;
+
+/// Memory for the chunks' per-sample records and the batch of rows they become: the runner
+/// holds two chunks of records (one computed while the other is written) and one batch.
+inline constexpr std::uint64_t kChunkMemoryBytes = std::uint64_t{64} << 20;
+
+/// Samples per chunk for `spec`: kChunkSamples, or fewer (at least 16) when two chunks of its
+/// records and their batch of `columns` values per row would exceed kChunkMemoryBytes. A record
+/// holds, per disturbance, its drawn copy, bins, mass and Q_w: with a thousand disturbance sets,
+/// 4096-sample chunks took 0.9 GB. The chunk size never changes the file (rows reach the writer
+/// in sample order whatever the chunks), only how often the threads synchronise.
+std::uint64_t chunk_samples_for(const StudySpec& spec, std::size_t columns);
 
 struct RunOptions {
   /// The final Parquet path: a regular file (or a symlink to one, whose target is written), or a

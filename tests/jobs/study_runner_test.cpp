@@ -500,5 +500,33 @@ TEST(StudyRunner, CheckpointsAppendToTheJournal) {
   EXPECT_EQ(c.ignored_bytes, 0u);
 }
 
+// A study with many disturbance sets gets chunks small enough that two chunks of records stay
+// within kChunkMemoryBytes (with a thousand sets, 4096-sample chunks took 0.9 GB), while a
+// usual study keeps kChunkSamples; the file is still the same on 1 and 2 threads.
+TEST(StudyRunner, ManyDisturbancesGetSmallerChunks) {
+  ScratchDir dir;
+  const StudySpec usual = load_study_spec(write_study(dir, 10));
+  EXPECT_EQ(chunk_samples_for(usual, study_schema(usual).size()), kChunkSamples);
+
+  std::string text = study_text(20);
+  for (int k = 0; k < 1000; ++k) {
+    text += "[disturbances.extra.X" + std::to_string(k) + "]\nmasses = [{site = \"bin" +
+            std::to_string(k % 6) + "\", mass_g = " + std::to_string(50 + k % 100) + "}]\n";
+  }
+  std::ofstream(dir.file("many.toml")) << text;
+  const StudySpec many = load_study_spec(dir.file("many.toml"));
+  ASSERT_EQ(many.disturbances.size(), 1004u);
+  const std::uint64_t chunk = chunk_samples_for(many, study_schema(many).size());
+  EXPECT_LT(chunk, kChunkSamples);
+  EXPECT_GE(chunk, 16u);
+  // Two chunks of records: each record holds at least a Disturbance and a Q_w per set.
+  EXPECT_LE(2 * chunk * 1004 * (sizeof(Disturbance) + sizeof(double)), kChunkMemoryBytes);
+
+  run_in_process(many, dir.file("one.parquet"), 1, 32);
+  run_in_process(many, dir.file("two.parquet"), 2, 32);
+  EXPECT_EQ(file_bytes(dir.file("one.parquet")), file_bytes(dir.file("two.parquet")));
+  EXPECT_EQ(ParquetReader(dir.file("one.parquet")).num_rows(), 40u);
+}
+
 }  // namespace
 }  // namespace gwsweep
