@@ -18,6 +18,7 @@
 #include <string>
 
 #include "tests/support/duckdb_reader.hpp"
+#include "parquet/parquet_metadata_decoder.hpp"
 #include "parquet/parquet_writer.hpp"
 
 #include "tests/support/file_bytes.hpp"
@@ -166,28 +167,53 @@ TEST_F(ParquetReaderTest, TruncatedFilesFailCleanly) {
 }
 
 // Damage to any single byte gives either a clean std::runtime_error or (where the byte does not
-// matter, or hits the values themselves) a file that still reads; never a crash or another
-// kind of exception.
+// matter, e.g. a statistics bound or a level encoding the reader skips) a file that still reads;
+// never a crash or another kind of exception. Damage to a page body is always refused: the
+// page's CRC no longer matches.
 TEST_F(ParquetReaderTest, DamagedBytesFailCleanly) {
   for (const ParquetCompression compression :
        {ParquetCompression::zstd, ParquetCompression::uncompressed}) {
     ParquetWriterOptions options;
     options.compression = compression;
     options.row_group_rows = 16;
-    const std::string whole = file_bytes(write(file("d.parquet"), rows(24, 5), options));
-    std::size_t refused = 0;
+    const std::string path = write(file("d.parquet"), rows(24, 5), options);
+    const std::string whole = file_bytes(path);
+    // Where the page bodies lie.
+    std::vector<bool> in_body(whole.size(), false);
+    {
+      ParquetReader reader(path);
+      for (std::size_t g = 0; g < reader.num_row_groups(); ++g) {
+        for (const auto& chunk : reader.row_group(g).columns) {
+          auto pos = static_cast<std::size_t>(chunk.data_page_offset);
+          const std::size_t end = pos + static_cast<std::size_t>(chunk.total_compressed_size);
+          while (pos < end) {
+            const parquet_format::DecodedPageHeader h =
+                parquet_format::decode_page_header(std::string_view(whole).substr(pos));
+            pos += h.header_size;
+            for (std::int32_t b = 0; b < h.compressed_page_size; ++b) in_body[pos++] = true;
+          }
+        }
+      }
+    }
+    std::size_t refused = 0, bodies = 0;
     for (std::size_t i = 0; i < whole.size(); ++i) {
       std::string damaged = whole;
       damaged[i] = static_cast<char>(~damaged[i]);
       std::ofstream(file("bad.parquet"), std::ios::binary) << damaged;
+      bool was_refused = false;
       try {
         ParquetReader(file("bad.parquet")).read_all();
       } catch (const std::runtime_error&) {
-        ++refused;
+        was_refused = true;
+      }
+      refused += was_refused;
+      if (in_body[i]) {
+        ++bodies;
+        EXPECT_TRUE(was_refused) << "damage at byte " << i << " (a page body) was not noticed";
       }
     }
-    // Without page checksums, damage inside values goes unnoticed; damage to structure does not.
-    EXPECT_GT(refused, whole.size() / 4);
+    EXPECT_GT(bodies, 0u);
+    EXPECT_GT(refused, whole.size() / 2);
   }
 }
 
