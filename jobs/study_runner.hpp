@@ -7,21 +7,24 @@
 // records, then appended in sample order. The appending is pipelined: while all threads compute
 // chunk k, one of them first appends chunk k - 1 and writes it, so the serial part overlaps the
 // parallel one. Memory is two chunks of records plus one row group of buffered columns, whatever
-// the number of samples.
+// the number of samples (chunk_samples_for keeps the records within kChunkMemoryBytes).
 //
 // Checkpoints and resume: after each complete row group the writer checkpoints (fsync) and the
-// runner writes the checkpoint file "<out>.partial.checkpoint" (atomically: temporary + rename)
-// holding the partial file's size and the footer of the row groups so far
-// (ParquetWriter::checkpoint_footer). --resume reads it, checks that the study, seed and
-// row-group size are those of the partial file, cuts the partial file back to the recorded size
-// (a torn row group after a kill -9 goes) and continues from the next sample. Because every
-// sample's numbers depend only on (seed, index) and row groups always hold row_group_rows rows,
-// the finished file is byte for byte the file an uninterrupted run writes.
+// runner appends that row group's record to the checkpoint journal "<out>.partial.checkpoint"
+// (parquet/checkpoint_journal.hpp: created with the first checkpoint, then one fdatasync'ed
+// record per row group, so a checkpoint costs the same however many came before). --resume
+// reads it, checks that the study, seed and row-group size are those of the partial file, takes
+// the longest prefix of valid records (a record torn by a kill is ignored and cut off), cuts the
+// partial file back to the size the last valid record gives (a torn row group goes) and
+// continues from the next sample. Because every sample's numbers depend only on (seed, index)
+// and row groups always hold row_group_rows rows, the finished file is byte for byte the file
+// an uninterrupted run writes.
 //
 // Resume from any kill: without a checkpoint (killed before the first row group was complete)
 // --resume starts from sample 0; when the final file exists and nothing is partial, it reports
 // the run complete and does nothing. Temporary checkpoint files a kill left behind
-// ("<out>.partial.checkpoint.tmp.PID.N") are removed once the run holds the partial file.
+// ("<out>.partial.checkpoint.tmp.PID.N", from creating the journal) are removed once the run
+// holds the partial file.
 //
 // Signals: while run_study runs, the first SIGINT or SIGTERM asks it to stop; it finishes the
 // current row group, checkpoints, keeps the partial file, and returns completed = false (the
@@ -35,8 +38,20 @@
 
 namespace gwsweep {
 
-/// Samples per parallel chunk (at most; chunks end at row-group boundaries).
+/// Samples per parallel chunk (at most; chunks end at row-group boundaries, and are smaller for
+/// studies whose samples are large: chunk_samples_for).
 inline constexpr std::uint64_t kChunkSamples = 4096;
+
+/// Memory for the chunks' per-sample records and the batch of rows they become: the runner
+/// holds two chunks of records (one computed while the other is written) and one batch.
+inline constexpr std::uint64_t kChunkMemoryBytes = std::uint64_t{64} << 20;
+
+/// Samples per chunk for `spec`: kChunkSamples, or fewer (at least 16) when two chunks of its
+/// records and their batch of `columns` values per row would exceed kChunkMemoryBytes. A record
+/// holds, per disturbance, its drawn copy, bins, mass and Q_w: with a thousand disturbance sets,
+/// 4096-sample chunks took 0.9 GB. The chunk size never changes the file (rows reach the writer
+/// in sample order whatever the chunks), only how often the threads synchronise.
+std::uint64_t chunk_samples_for(const StudySpec& spec, std::size_t columns);
 
 struct RunOptions {
   /// The final Parquet path: a regular file (or a symlink to one, whose target is written), or a
@@ -51,8 +66,9 @@ struct RunOptions {
   /// Test hook (the resume tests): the process kills itself with SIGKILL once this many rows
   /// have been handed to the writer (0: never). Set from GWSWEEP_TEST_KILL_AFTER_ROWS by the CLI.
   std::uint64_t test_kill_after_rows = 0;
-  /// Test hook: SIGKILL while writing checkpoint number K (1-based), after its temporary file
-  /// is on disk and before it is renamed into place (0: never). GWSWEEP_TEST_KILL_IN_CHECKPOINT.
+  /// Test hook: SIGKILL while writing checkpoint number K (1-based) (0: never); for K = 1 after
+  /// the new journal's temporary file is on disk and before it is renamed into place, for K > 1
+  /// after half of the K-th record is appended (a torn record). GWSWEEP_TEST_KILL_IN_CHECKPOINT.
   std::uint64_t test_kill_in_checkpoint = 0;
 };
 
