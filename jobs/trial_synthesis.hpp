@@ -178,7 +178,7 @@ std::vector<SynthesizedTrial> synthesize_trials(const TrialDesign& design);
 /// from LABEL (seed N): not recorded data`, comment lines with the model's parameters and each
 /// subject's delta_D, then the header `trial,finger,mx,my,mz,subject,condition,block,
 /// position_in_block,disturbance` and one row per finger per trial (kTripodFingers order),
-/// markers printed as "%.17g" (they read back to the same doubles). `design_label` is how the
+/// markers printed in the shortest form that reads back to the same doubles. `design_label` is how the
 /// design is named in the first line (control characters shown as '?').
 std::string format_trials_csv(const TrialDesign& design, std::span<const SynthesizedTrial> trials,
                               std::span<const AdaptedRotation> rotations,
