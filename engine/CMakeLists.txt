@@ -9,4 +9,10 @@ file(GLOB_RECURSE GWSWEEP_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_library(gwsweep_engine STATIC ${GWSWEEP_ENGINE_SOURCES})
 gwsweep_expose_headers(gwsweep_engine engine)
 target_link_libraries(gwsweep_engine PUBLIC gwsweep_kernels
-  PRIVATE embree tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader_double)
+  PRIVATE gwsweep_table embree tinyobjloader::tinyobjloader_double)
+# toml++ is compiled here, once, in formats/toml_checked.cpp, with its assertions as checks
+# (formats/toml_checked.hpp). Not through tomlplusplus::tomlplusplus: that target links Debian's
+# prebuilt parser, whose assertions are optimiser assumptions. Only its headers are used, and
+# modules that read TOML get them through gwsweep_engine.
+get_target_property(GWSWEEP_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(gwsweep_engine SYSTEM PUBLIC ${GWSWEEP_TOML_INCLUDE})

@@ -1,6 +1,5 @@
 # gwsweep_jobs: studies: the study file, the counter-based sampler, one sample's evaluation, the
 # results schema, and the parallel runner with checkpoints and resume (the other parallel loop).
-find_package(tomlplusplus REQUIRED)
 # Random123 (Debian librandom123-dev) is header-only: Philox for the per-sample random streams.
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 file(GLOB GWSWEEP_JOBS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -10,4 +9,4 @@ target_include_directories(gwsweep_jobs SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 # The results' metadata records the version (gwsweep.version, study_schema.cpp).
 target_compile_definitions(gwsweep_jobs PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine gwsweep_parquet gwsweep_stats gwsweep_table gwsweep_io
-  PRIVATE OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)
+  PRIVATE OpenMP::OpenMP_CXX)  # toml++: through gwsweep_engine

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "engine/formats/toml_checked.hpp"
 
 #include "engine/formats/object_spec.hpp"
 #include "engine/formats/toml_fields.hpp"

@@ -1,13 +1,13 @@
 #include "engine/formats/object_loader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "engine/formats/disturbance_toml.hpp"
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
 #include "engine/geometry/mesh_mass_properties.hpp"
 #include "engine/formats/toml_fields.hpp"
 
@@ -139,24 +139,11 @@ Gravity read_gravity(const TomlFields& f, const toml::table& root) {
   return gravity;
 }
 
-toml::table parse_toml_file(const std::filesystem::path& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw InputError(path.string(), "cannot open object file");
-  }
-  try {
-    return toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(path.string(), static_cast<int>(e.source().begin.line),
-                     "invalid TOML: " + std::string(e.description()));
-  }
-}
-
 }  // namespace
 
 ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
   const TomlFields f(toml_path);
-  const toml::table root = parse_toml_file(toml_path);
+  const toml::table root = parse_toml_text(read_input_text(toml_path, "object file"), toml_path);
   f.reject_unknown_keys(root, "",
                         {"name", "mass_g", "center_of_mass", "torque_reference", "torque_scale",
                          "gravity", "g", "surface", "sites", "disturbances"});

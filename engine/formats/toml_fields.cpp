@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/toml_text_check.hpp"
 
 namespace gwsweep {
 
@@ -43,14 +44,49 @@ std::string format_number(double value) {
 
 std::string got(const toml::node& node) { return std::string(", got ") + type_name(node.type()); }
 
+// The line at which toml++'s own checks stop on `text`: the first line whose prefix (lines 1 to
+// k) already makes a check fail. toml++ reads front to back and stops there, so the prefixes
+// that fail are exactly those that reach that line: a binary search finds it in a few parses.
+long line_where_check_fails(const std::string& text, const std::filesystem::path& source) {
+  std::vector<std::size_t> line_ends;  // byte offset after each line's '\n'
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') line_ends.push_back(i + 1);
+  line_ends.push_back(text.size());
+  const auto check_fails = [&](std::size_t lines) {
+    try {
+      static_cast<void>(toml::parse(std::string_view(text).substr(0, line_ends[lines - 1]),
+                                    std::string_view(source.native())));
+    } catch (const TomlParserCheckFailed&) {
+      return true;
+    } catch (const toml::parse_error&) {
+    }
+    return false;
+  };
+  std::size_t lo = 1, hi = line_ends.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (check_fails(mid))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return static_cast<long>(lo);
+}
+
 }  // namespace
 
 toml::table parse_toml_text(const std::string& text, const std::filesystem::path& source) {
+  check_toml_text(text, source);
   try {
-    return toml::parse(text, source.string());
+    return toml::parse(std::string_view(text), std::string_view(source.native()));
   } catch (const toml::parse_error& e) {
     throw InputError(source.string(), static_cast<int>(e.source().begin.line),
                      "invalid TOML: " + std::string(e.description()));
+  } catch (const TomlParserCheckFailed&) {
+    // toml++ 3.3.0 meets malformed input it does not report by itself (`[=`, `x = [},]`).
+    throw InputError(source.string(), static_cast<int>(line_where_check_fails(text, source)),
+                     "invalid TOML: malformed key, table header, array or inline table (a "
+                     "misplaced '=', ',', ']' or '}'?)");
   }
 }
 

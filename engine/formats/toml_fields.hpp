@@ -3,8 +3,6 @@
 // validated access to the keys of a parsed TOML document. Every failure throws InputError
 // (engine/formats/input_error.hpp), `FILE:LINE: field 'KEY.PATH': problem`, the line from toml++.
 
-#include <toml++/toml.h>
-
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
@@ -13,14 +11,17 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/formats/toml_checked.hpp"
 #include "kernels/wrench.hpp"
 
 namespace gwsweep {
 
-/// `parent.key`, or `key` at the top level.
-/// Parses TOML text; a syntax error is InputError `SOURCE:LINE: invalid TOML: what`.
+/// Parses TOML text, the only way gwsweep parses TOML: check_toml_text first (UTF-8, the
+/// characters toml++ 3.3.0 mishandles), then toml++ with its checks on (toml_checked.hpp). A
+/// syntax error is InputError `SOURCE:LINE: invalid TOML: what`.
 toml::table parse_toml_text(const std::string& text, const std::filesystem::path& source);
 
+/// `parent.key`, or `key` at the top level.
 std::string join_key(std::string_view parent, std::string_view key);
 
 class TomlFields {
