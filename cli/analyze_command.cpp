@@ -12,6 +12,7 @@
 #include "cli/results_file.hpp"
 #include "cli/run_cli.hpp"
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
 #include "io/durable_file.hpp"
 #include "io/output_target.hpp"
 #include "parquet/parquet_reader.hpp"
@@ -38,13 +39,7 @@ std::string metadata_value(const ParquetReader& reader, const std::string& key) 
   return "";
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open the analyses file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string file_text(const std::string& path) { return read_input_text(path, "analyses file"); }
 
 void run_analyze(const AnalyzeArguments& args) {
   // Command-line problems first (exit status 2), before any file is read.

@@ -473,7 +473,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::IsMember({"frictionless", "pcwf", "sfc"}))
       ->capture_default_str();
   eval->add_option("--mu", args->mu, "Friction coefficient for contacts without a mu column")
-      ->check(finite_number(0.0))
+      ->check(mu_value())
       ->type_name("M")
       ->capture_default_str();
   options.edges = eval->add_option("--edges", args->edges, "Friction-cone edges (pcwf)")
@@ -483,7 +483,7 @@ void add_eval_command(CLI::App& app) {
   options.torsion_length =
       eval->add_option("--torsion-length", args->torsion_length,
                        "Torsion length e in mm (sfc; 8a/15 for a patch of radius a)")
-          ->check(finite_number(0.0))
+          ->check(torsion_length_value())
           ->type_name("E")
           ->capture_default_str();
   options.sampling =
@@ -494,14 +494,14 @@ void add_eval_command(CLI::App& app) {
       eval->add_option("--ref", args->ref,
                        "Torque reference point c in mm; default 0,0,0, or with --object the "
                        "object's torque_reference (then --ref overrides it, keeping its scale)")
-          ->check(number_list(3, "X,Y,Z"))
+          ->check(reference_point_value())
           ->type_name("X,Y,Z");
   options.torque_scale =
       eval->add_option("--torque-scale", args->torque_scale,
                        "REQUIRED without --object. Torque scale rho in mm (torque coordinates are "
                        "torque/rho), e.g. the object's max radius about --ref; with --object it "
                        "overrides the object's torque_scale")
-          ->check(finite_number(0.0, true))
+          ->check(torque_scale_value())
           ->type_name("RHO");
   eval->add_option("--space", args->space, "Space the metrics are computed in")
       ->check(CLI::IsMember({"6d", "slice", "projection"}))
@@ -515,7 +515,7 @@ void add_eval_command(CLI::App& app) {
   options.slice_at = eval->add_option("--slice-at", args->slice_at,
                                       "Values of the three fixed wrench coordinates of a slice, in "
                                       "coordinate order (N; torque coordinates are torque/rho)")
-                         ->check(number_list(3, "V1,V2,V3"))
+                         ->check(slice_values_value())
                          ->type_name("V1,V2,V3")
                          ->capture_default_str();
   eval->add_option("--disturbance", args->disturbances,
@@ -524,7 +524,7 @@ void add_eval_command(CLI::App& app) {
                    "disturbances); or with --object the NAME of one of the object's disturbance "
                    "sets, column q_w_NAME, or 'all' for every set in file order. Repeatable, "
                    "mixed freely, columns in order")
-      ->check(name_or_number_list(6, "FX,FY,FZ,TX,TY,TZ"))
+      ->check(disturbance_value())
       ->type_name("FX,FY,FZ,TX,TY,TZ|NAME|all")
       // One value per occurrence (a later positional is never swallowed), every occurrence kept.
       ->expected(1)

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_limits.hpp"
 #include "engine/formats/text_fields.hpp"
 #include "kernels/wrench.hpp"
 
@@ -15,6 +17,7 @@ namespace {
 constexpr std::array<std::string_view, kWrenchDim> kCoordinateNames = {"fx", "fy", "fz",
                                                                        "tx", "ty", "tz"};
 constexpr std::size_t kTripleSize = 3;
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 std::string shortest(double value) {
   char text[32];
@@ -42,15 +45,26 @@ std::string integer_problem(std::string_view text, int* out) {
   return {};
 }
 
+// A number's problem with the range [lo, hi] (input_limits.hpp) added.
+std::string bounded_number_problem(std::string_view text, double lo, double hi, double* out) {
+  double value = 0.0;
+  std::string problem = number_problem(text, &value);
+  if (!problem.empty()) return problem;
+  problem = input_limits::range_problem(value, lo, hi);
+  if (!problem.empty()) return quoted_for_message(text) + " " + problem;
+  *out = value;
+  return {};
+}
+
 std::string list_problem(std::string_view text, std::size_t count, const std::string& shape,
-                         std::vector<double>* out) {
+                         std::vector<double>* out, double max_abs = kUnbounded) {
   const std::vector<std::string_view> parts = split_commas(text);
   if (parts.size() != count)
     return "expected " + std::to_string(count) + " comma-separated numbers " + shape + ", got " +
            std::to_string(parts.size()) + " in " + quoted_for_message(text);
   out->assign(count, 0.0);
   for (std::size_t i = 0; i < count; ++i) {
-    const std::string problem = number_problem(parts[i], &(*out)[i]);
+    const std::string problem = bounded_number_problem(parts[i], -max_abs, max_abs, &(*out)[i]);
     if (!problem.empty())
       return "number " + std::to_string(i + 1) + " of " + shape + ": " + problem;
   }
@@ -90,6 +104,37 @@ CLI::Validator finite_number(double minimum, bool strictly_above) {
       "");
 }
 
+CLI::Validator number_in_range(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double value = 0.0;
+        return bounded_number_problem(text, lo, hi, &value);
+      },
+      "");
+}
+
+CLI::Validator mu_value() { return number_in_range(0.0, input_limits::kMaxMu); }
+
+CLI::Validator torsion_length_value() {
+  return number_in_range(0.0, input_limits::kMaxTorsionLengthMm);
+}
+
+CLI::Validator torque_scale_value() {
+  return number_in_range(input_limits::kMinLengthMm, input_limits::kMaxLengthMm);
+}
+
+CLI::Validator reference_point_value() {
+  return number_list(3, "X,Y,Z", input_limits::kMaxCoordinateMm);
+}
+
+CLI::Validator slice_values_value() {
+  return number_list(3, "V1,V2,V3", input_limits::kMaxWrenchComponent);
+}
+
+CLI::Validator disturbance_value() {
+  return name_or_number_list(6, "FX,FY,FZ,TX,TY,TZ", input_limits::kMaxWrenchComponent);
+}
+
 CLI::Validator integer_at_least(int minimum) {
   return CLI::Validator(
       [minimum](std::string& text) -> std::string {
@@ -117,11 +162,11 @@ CLI::Validator integer_in_range(int minimum, int maximum) {
       "");
 }
 
-CLI::Validator number_list(std::size_t count, std::string shape) {
+CLI::Validator number_list(std::size_t count, std::string shape, double max_abs) {
   return CLI::Validator(
-      [count, shape](std::string& text) -> std::string {
+      [count, shape, max_abs](std::string& text) -> std::string {
         std::vector<double> values;
-        return list_problem(text, count, shape, &values);
+        return list_problem(text, count, shape, &values, max_abs);
       },
       "");
 }
@@ -140,12 +185,12 @@ bool is_name_value(std::string_view text) {
   return parse_number(text).status == NumberStatus::not_a_number;
 }
 
-CLI::Validator name_or_number_list(std::size_t count, std::string shape) {
+CLI::Validator name_or_number_list(std::size_t count, std::string shape, double max_abs) {
   return CLI::Validator(
-      [count, shape](std::string& text) -> std::string {
+      [count, shape, max_abs](std::string& text) -> std::string {
         if (is_name_value(text)) return {};
         std::vector<double> values;
-        return list_problem(text, count, shape, &values);
+        return list_problem(text, count, shape, &values, max_abs);
       },
       "");
 }

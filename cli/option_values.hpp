@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,9 +30,23 @@ CLI::Validator integer_in_range(int minimum, int maximum);
 /// enough that OpenMP can create them (100,000 overflowed libgomp's stack).
 inline constexpr int kMaxThreads = 1024;
 
-/// Accepts exactly `count` comma-separated finite numbers; `shape` (e.g. "X,Y,Z") is what the
-/// message says was expected.
-CLI::Validator number_list(std::size_t count, std::string shape);
+/// Accepts exactly `count` comma-separated finite numbers, each within +-max_abs; `shape` (e.g.
+/// "X,Y,Z") is what the message says was expected.
+CLI::Validator number_list(std::size_t count, std::string shape,
+                           double max_abs = std::numeric_limits<double>::infinity());
+
+/// Accepts one finite number in [lo, hi].
+CLI::Validator number_in_range(double lo, double hi);
+
+/// The validators of the physical quantities, each with its range from
+/// engine/formats/input_limits.hpp (docs/input-limits.md): --mu, --torsion-length,
+/// --torque-scale, --ref, --slice-at, --disturbance.
+CLI::Validator mu_value();
+CLI::Validator torsion_length_value();
+CLI::Validator torque_scale_value();
+CLI::Validator reference_point_value();
+CLI::Validator slice_values_value();
+CLI::Validator disturbance_value();
 
 /// Accepts three distinct wrench coordinate names among fx fy fz tx ty tz, comma-separated.
 CLI::Validator coordinate_triple();
@@ -43,7 +58,8 @@ bool is_name_value(std::string_view text);
 
 /// Accepts either a name (is_name_value) or exactly `count` comma-separated finite numbers;
 /// `shape` is what the message says was expected for the numbers.
-CLI::Validator name_or_number_list(std::size_t count, std::string shape);
+CLI::Validator name_or_number_list(std::size_t count, std::string shape,
+                                   double max_abs = std::numeric_limits<double>::infinity());
 
 /// The number of a value that finite_number(...) accepted. Throws CLI::ValidationError naming
 /// `option` if the text is not a finite number after all.

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_limits.hpp"
 
 namespace gwsweep {
 namespace {
@@ -66,8 +67,13 @@ ContactModel read_contact_section(const TomlFields& f, const toml::table& root,
   const toml::node* e = only_for("torsion_length", ContactModelKind::sfc, "sfc");
   const toml::node* a = only_for("patch_radius", ContactModelKind::sfc, "sfc");
   if (e && a) f.fail(*a, "contact.patch_radius", "give torsion_length or patch_radius, not both");
-  if (e) model.torsion_length = f.as_non_negative(*e, "contact.torsion_length");
-  if (a) model.torsion_length = 8.0 * f.as_non_negative(*a, "contact.patch_radius") / 15.0;
+  if (e)
+    model.torsion_length =
+        f.as_in_range(*e, "contact.torsion_length", 0.0, input_limits::kMaxTorsionLengthMm);
+  if (a)
+    model.torsion_length =
+        8.0 * f.as_in_range(*a, "contact.patch_radius", 0.0, input_limits::kMaxTorsionLengthMm) /
+        15.0;
   if (const toml::node* s = only_for("sampling", ContactModelKind::sfc, "sfc")) {
     const std::string sampling = f.as_string(*s, "contact.sampling");
     if (sampling == "graspit") {
@@ -111,7 +117,7 @@ Space read_space_section(const TomlFields& f, const toml::table& root) {
   }
   if (const toml::node* n = t.get("fixed_values")) {
     if (space.kind != SpaceKind::slice) f.fail(*n, "space.fixed_values", "applies only to slice");
-    const Vec3 v = f.as_vec3(*n, "space.fixed_values");
+    const Vec3 v = f.as_vec3(*n, "space.fixed_values", input_limits::kMaxWrenchComponent);
     space.fixed_values = {v[0], v[1], v[2]};
   }
   return space;

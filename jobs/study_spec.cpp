@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
+#include "engine/formats/input_limits.hpp"
 #include "engine/evaluation/mass_disturbances.hpp"
 #include "engine/formats/object_loader.hpp"
 #include "engine/formats/disturbance_toml.hpp"
@@ -55,23 +57,36 @@ std::uint64_t as_integer_at_least(const TomlFields& f, const toml::node& node,
   return static_cast<std::uint64_t>(i->get());
 }
 
+// A friction coefficient: in [0, kMaxMu], where mu^2 and the cone's edges stay exact enough.
+double mu_value(const TomlFields& f, const toml::node& node, std::string_view path) {
+  return f.as_in_range(node, path, 0.0, input_limits::kMaxMu);
+}
+
+// Marker noise sigma: in [0, kMaxMarkerSigmaMm], so noisy markers stay finite coordinates.
+double marker_sigma_value(const TomlFields& f, const toml::node& node, std::string_view path) {
+  return f.as_in_range(node, path, 0.0, input_limits::kMaxMarkerSigmaMm);
+}
+
 // One mu distribution: a bare number (fixed) or a table with `dist` and its parameters.
 MuDistribution read_mu(const TomlFields& f, const toml::node& node, const std::string& path) {
   MuDistribution d;
   if (node.is_number()) {
-    d.a = f.as_non_negative(node, path);
+    d.a = mu_value(f, node, path);
     return d;
   }
   const toml::table& t = f.as_table(node, path);
   const std::string dist = f.as_string(f.required(t, path, "dist"), join_key(path, "dist"));
-  const auto number = [&](std::string_view key) {
-    return f.as_finite(f.required(t, path, key), join_key(path, key));
+  // Every parameter within the limits of mu (input_limits.hpp), so draws stay far from overflow.
+  const auto in_range = [&](std::string_view key, double lo, double hi) {
+    return f.as_in_range(f.required(t, path, key), join_key(path, key), lo, hi);
   };
   const auto non_negative = [&](std::string_view key) {
-    return f.as_non_negative(f.required(t, path, key), join_key(path, key));
+    return mu_value(f, f.required(t, path, key), join_key(path, key));
   };
-  const auto positive = [&](std::string_view key) {
-    return f.as_positive(f.required(t, path, key), join_key(path, key));
+  const auto positive = [&](std::string_view key, double hi) {
+    const double value = in_range(key, 0.0, hi);
+    if (!(value > 0.0)) f.fail(*t.get(key), join_key(path, key), "must be > 0");
+    return value;
   };
   if (dist == "fixed") {
     f.reject_unknown_keys(t, path, {"dist", "value"});
@@ -85,8 +100,8 @@ MuDistribution read_mu(const TomlFields& f, const toml::node& node, const std::s
   } else if (dist == "truncated_normal") {
     f.reject_unknown_keys(t, path, {"dist", "mean", "sd", "lo", "hi"});
     d.kind = MuDistribution::Kind::truncated_normal;
-    d.a = number("mean");
-    d.b = positive("sd");
+    d.a = in_range("mean", -input_limits::kMaxMu, input_limits::kMaxMu);
+    d.b = positive("sd", input_limits::kMaxMu);
     d.c = non_negative("lo");
     d.d = non_negative("hi");
     if (!(d.d > d.c)) f.fail(*t.get("hi"), join_key(path, "hi"), "must be > lo");
@@ -97,8 +112,8 @@ MuDistribution read_mu(const TomlFields& f, const toml::node& node, const std::s
   } else if (dist == "lognormal") {
     f.reject_unknown_keys(t, path, {"dist", "log_mean", "log_sd"});
     d.kind = MuDistribution::Kind::lognormal;
-    d.a = number("log_mean");
-    d.b = positive("log_sd");
+    d.a = in_range("log_mean", -input_limits::kMaxLogMu, std::log(input_limits::kMaxMu));
+    d.b = positive("log_sd", input_limits::kMaxLogSd);
   } else {
     f.fail(*t.get("dist"), join_key(path, "dist"),
            "unknown distribution " + quoted_for_message(dist) +
@@ -124,10 +139,11 @@ void read_trials(const TomlFields& f, const toml::table& t, const std::filesyste
   f.reject_unknown_keys(t, "grasp", {"trials", "replicates", "applied"});
   const toml::node& node = *t.get("trials");
   const std::filesystem::path path = source.parent_path() / f.as_string(node, "grasp.trials");
-  if (!std::filesystem::is_regular_file(path)) {
+  if (!std::filesystem::exists(path)) {
     f.fail(node, "grasp.trials", "no such file: " + path.string());
   }
-  spec.trials = read_trials_csv(path);  // its errors name the trials file
+  require_readable_file(path, "trials file");  // a directory, a FIFO...: named as the trials file
+  spec.trials = read_trials_csv(path);         // its errors name the trials file
   spec.markers = true;
   if (const toml::node* n = t.get("replicates")) {
     spec.replicates = as_integer_at_least(f, *n, "grasp.replicates", 1);
@@ -171,6 +187,11 @@ void read_grasp(const TomlFields& f, const toml::table& root, const std::filesys
   const std::string list_key = spec.markers ? "grasp.markers" : "grasp.contacts";
   const toml::array& list = f.as_array(spec.markers ? *markers : *contacts, list_key);
   if (list.empty()) f.fail(list, list_key, "must list at least one finger");
+  if (list.size() > input_limits::kMaxContactsPerGrasp)
+    f.fail(list, list_key,
+           "lists " + std::to_string(list.size()) + " fingers, more than " +
+               std::to_string(input_limits::kMaxContactsPerGrasp) +
+               " (the most contacts a grasp may have)");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string path = list_key + "[" + std::to_string(i) + "]";
     const toml::table& e = f.as_table(list[i], path);
@@ -255,7 +276,9 @@ void read_disturbances(const TomlFields& f, const toml::table& root, StudySpec& 
         f.fail(*r.get("count"), join_key(path, "count"),
                "must be at most the number of sites (" + std::to_string(bins.sites.size()) + ")");
       }
-      bins.mass_g = f.as_positive(f.required(r, path, "mass_g"), join_key(path, "mass_g"));
+      bins.mass_g = f.as_in_range(f.required(r, path, "mass_g"), join_key(path, "mass_g"), 0.0,
+                                  input_limits::kMaxMassG);
+      if (!(bins.mass_g > 0.0)) f.fail(*r.get("mass_g"), join_key(path, "mass_g"), "must be > 0");
       DisturbanceSpec d;
       d.name = std::string(key->str());
       d.description = "random bins";
@@ -281,7 +304,7 @@ void read_perturb(const TomlFields& f, const toml::table& root, StudySpec& spec)
   const toml::table& t = f.as_table(*node, "perturb");
   f.reject_unknown_keys(t, "perturb", {"marker_sigma", "mu", "mu_per_finger", "mass_rel_sd"});
   if (const toml::node* n = t.get("marker_sigma")) {
-    spec.marker_sigma = f.as_non_negative(*n, "perturb.marker_sigma");
+    spec.marker_sigma = marker_sigma_value(f, *n, "perturb.marker_sigma");
   }
   if (const toml::node* n = t.get("mu")) {
     const MuDistribution mu = read_mu(f, *n, "perturb.mu");
@@ -330,9 +353,17 @@ void read_sweep(const TomlFields& f, const toml::table& root, StudySpec& spec) {
     if (values.empty()) f.fail(*value, path, "must list at least one value");
     for (std::size_t i = 0; i < values.size(); ++i) {
       const std::string element = path + "[" + std::to_string(i) + "]";
-      axis.values.push_back(axis.parameter == SweepParameter::mass_rel_sd
-                                ? read_mass_rel_sd(f, values[i], element)
-                                : f.as_non_negative(values[i], element));
+      switch (axis.parameter) {
+        case SweepParameter::mass_rel_sd:
+          axis.values.push_back(read_mass_rel_sd(f, values[i], element));
+          break;
+        case SweepParameter::mu:
+          axis.values.push_back(mu_value(f, values[i], element));
+          break;
+        case SweepParameter::marker_sigma:
+          axis.values.push_back(marker_sigma_value(f, values[i], element));
+          break;
+      }
     }
     spec.sweep.push_back(std::move(axis));
   }
@@ -517,11 +548,7 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
 }
 
 StudySpec load_study_spec(const std::filesystem::path& study_path) {
-  std::ifstream in(study_path, std::ios::binary);
-  if (!in) throw InputError(study_path.string(), "cannot open study file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_study_spec(text.str(), study_path);
+  return parse_study_spec(read_input_text(study_path, "study file"), study_path);
 }
 
 }  // namespace gwsweep

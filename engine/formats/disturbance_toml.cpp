@@ -14,7 +14,9 @@ PointMass read_mass(const TomlFields& f, const toml::node& node, const std::stri
   const toml::table& t = f.as_table(node, path);
   f.reject_unknown_keys(t, path, {"site", "position", "mass_g"});
   PointMass mass;
-  mass.mass_g = f.as_positive(f.required(t, path, "mass_g"), join_key(path, "mass_g"));
+  mass.mass_g = f.as_in_range(f.required(t, path, "mass_g"), join_key(path, "mass_g"), 0.0,
+                              input_limits::kMaxMassG);
+  if (!(mass.mass_g > 0.0)) f.fail(*t.get("mass_g"), join_key(path, "mass_g"), "must be > 0");
   const toml::node* site = t.get("site");
   const toml::node* position = t.get("position");
   if ((site != nullptr) == (position != nullptr))

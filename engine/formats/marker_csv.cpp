@@ -7,6 +7,8 @@
 #include <string_view>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
+#include "engine/formats/input_limits.hpp"
 #include "engine/formats/text_fields.hpp"
 
 namespace gwsweep {
@@ -51,16 +53,10 @@ class MarkerParser {
   }
 
   double coordinate(std::string_view text, long line_no, Column c) const {
-    const std::string_view name = kColumns[c];
-    if (text.empty()) fail(line_no, name, "empty value, expected a number");
-    const ParsedNumber parsed = parse_number(text);
-    if (parsed.status == NumberStatus::out_of_range)
-      fail(line_no, name, quoted_for_message(text) + " is out of the range of a double");
-    if (parsed.status != NumberStatus::ok)
-      fail(line_no, name, quoted_for_message(text) + " is not a number");
-    if (!std::isfinite(parsed.value))
-      fail(line_no, name, quoted_for_message(text) + " is not finite");
-    return parsed.value;
+    double value = 0.0;
+    if (const std::string problem = coordinate_problem(text, &value); !problem.empty())
+      fail(line_no, kColumns[c], problem);
+    return value;
   }
 
   void read_row(std::string_view line, long line_no, MarkerFile& out) {
@@ -100,6 +96,11 @@ class MarkerParser {
         fail(line_no, "finger",
              "finger " + quoted_for_message(finger) + " appears twice in grasp " +
                  quoted_for_message(grasp) + " (first at line " + std::to_string(m.line) + ")");
+    if (out.grasps.back().markers.size() >= input_limits::kMaxContactsPerGrasp)
+      fail(line_no, "finger",
+           "grasp " + quoted_for_message(grasp) + " has more than " +
+               std::to_string(input_limits::kMaxContactsPerGrasp) +
+               " markers (the most contacts a grasp may have)");
     out.grasps.back().markers.push_back(std::move(record));
   }
 
@@ -120,8 +121,7 @@ class MarkerParser {
 }  // namespace
 
 MarkerFile read_marker_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "cannot open marker file");
+  std::ifstream in = open_input_file(path, "marker file");
   MarkerParser parser(path);
   MarkerFile out;
   out.path = path;
@@ -131,10 +131,14 @@ MarkerFile read_marker_csv(const std::filesystem::path& path) {
   bool have_header = false;
   while (std::getline(in, line)) {
     ++line_no;
+    if (line_no == 1) {
+      reject_unsupported_encoding(line, path, "marker file");
+      line.erase(0, line.size() - without_utf8_bom(line).size());  // a UTF-8 byte-order mark
+    }
+    reject_nul_bytes(line, path, line_no);
     if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF line endings
     if (skipped(line)) continue;
     if (!have_header) {
-      if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte-order mark
       parser.read_header(line, line_no);
       have_header = true;
     } else {

@@ -8,6 +8,7 @@
 #include "engine/formats/disturbance_toml.hpp"
 #include "engine/formats/input_error.hpp"
 #include "engine/formats/input_file.hpp"
+#include "engine/formats/input_limits.hpp"
 #include "engine/geometry/mesh_mass_properties.hpp"
 #include "engine/formats/toml_fields.hpp"
 
@@ -42,7 +43,8 @@ LoadedSurface read_sphere(const TomlFields& f, const toml::table& t) {
   f.reject_unknown_keys(t, "surface", {"type", "center", "radius"});
   SphereSurface sphere;
   sphere.center = f.as_vec3(f.required(t, "surface", "center"), "surface.center");
-  sphere.radius = f.as_positive(f.required(t, "surface", "radius"), "surface.radius");
+  sphere.radius = f.as_in_range(f.required(t, "surface", "radius"), "surface.radius",
+                                input_limits::kMinLengthMm, input_limits::kMaxLengthMm);
   LoadedSurface out;
   out.surface.emplace(sphere);
   out.computed_center_of_mass = sphere.center;
@@ -55,7 +57,9 @@ LoadedSurface read_mesh(const TomlFields& f, const toml::table& t) {
   const std::string relative = f.as_string(path_node, "surface.path");
   if (relative.empty()) f.fail(path_node, "surface.path", "must not be empty");
   double scale = 1.0;
-  if (const toml::node* s = t.get("scale")) scale = f.as_positive(*s, "surface.scale");
+  if (const toml::node* s = t.get("scale"))
+    scale = f.as_in_range(*s, "surface.scale", input_limits::kMinMeshScale,
+                          input_limits::kMaxMeshScale);
 
   LoadedSurface out;
   out.line = static_cast<long>(path_node.source().begin.line);
@@ -135,7 +139,10 @@ Gravity read_gravity(const TomlFields& f, const toml::table& root) {
     if (!(v.norm() > 0.0)) f.fail(*d, "gravity", "direction must not be the zero vector");
     gravity.direction = v.normalized();
   }
-  if (const toml::node* g = root.get("g")) gravity.g = f.as_positive(*g, "g");
+  if (const toml::node* g = root.get("g")) {
+    gravity.g = f.as_in_range(*g, "g", 0.0, input_limits::kMaxGravity);
+    if (!(gravity.g > 0.0)) f.fail(*g, "g", "must be > 0");
+  }
   return gravity;
 }
 
@@ -150,7 +157,8 @@ ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
 
   std::string name;
   if (const toml::node* n = root.get("name")) name = f.as_string(*n, "name");
-  const double mass_g = f.as_non_negative(f.required(root, "", "mass_g"), "mass_g");
+  const double mass_g =
+      f.as_in_range(f.required(root, "", "mass_g"), "mass_g", 0.0, input_limits::kMaxMassG);
   const Gravity gravity = read_gravity(f, root);
   LoadedSurface loaded = read_surface(f, root);
 
@@ -169,13 +177,14 @@ ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
   if (const toml::node* r = root.get("torque_reference"))
     frame.reference = f.as_vec3(*r, "torque_reference");
   if (const toml::node* s = root.get("torque_scale")) {
-    frame.torque_scale = f.as_positive(*s, "torque_scale");
+    frame.torque_scale =
+        f.as_in_range(*s, "torque_scale", input_limits::kMinLengthMm, input_limits::kMaxLengthMm);
   } else {
     frame.torque_scale = loaded.surface->max_distance_from(frame.reference);
-    if (!(frame.torque_scale > 0.0))
+    if (!(frame.torque_scale >= input_limits::kMinLengthMm))
       f.fail_at_line(0, "torque_scale",
-                     "default (largest distance from the reference to the surface) is 0: "
-                     "give torque_scale");
+                     "default (largest distance from the reference to the surface) is below "
+                     "1e-06 mm: give torque_scale");
   }
 
   std::vector<NamedSite> sites = read_sites(f, root);

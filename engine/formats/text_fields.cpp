@@ -1,7 +1,11 @@
 #include "engine/formats/text_fields.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <system_error>
+
+#include "engine/formats/input_error.hpp"
+#include "engine/formats/input_limits.hpp"
 
 namespace gwsweep {
 namespace {
@@ -65,6 +69,25 @@ std::vector<std::string_view> split_commas(std::string_view text) {
     parts.push_back(trim_blanks(text.substr(start, comma - start)));
     start = comma + 1;
   }
+}
+
+}  // namespace gwsweep
+
+namespace gwsweep {
+
+std::string coordinate_problem(std::string_view text, double* value) {
+  if (text.empty()) return "empty value, expected a number";
+  const ParsedNumber parsed = parse_number(text);
+  if (parsed.status == NumberStatus::out_of_range)
+    return quoted_for_message(text) + " is out of the range of a double";
+  if (parsed.status != NumberStatus::ok) return quoted_for_message(text) + " is not a number";
+  if (!std::isfinite(parsed.value)) return quoted_for_message(text) + " is not finite";
+  const double limit = input_limits::kMaxCoordinateMm;
+  if (const std::string range = input_limits::range_problem(parsed.value, -limit, limit);
+      !range.empty())
+    return "coordinate " + quoted_for_message(text) + " " + range;
+  *value = parsed.value;
+  return {};
 }
 
 }  // namespace gwsweep

@@ -2,6 +2,7 @@
 // Strict, locale-independent parsing of the small text fields that input files and command-line
 // options are made of: numbers, and comma-separated lists.
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -37,5 +38,14 @@ std::string_view trim_blanks(std::string_view text);
 /// The comma-separated parts of `text`, each trimmed of spaces and tabs. An empty text gives one
 /// empty part; "a,,b" gives three parts. The views point into `text`.
 std::vector<std::string_view> split_commas(std::string_view text);
+
+}  // namespace gwsweep
+
+namespace gwsweep {
+
+/// What is wrong with `text` as a coordinate of a CSV file ("" when nothing; the value through
+/// `value`): empty, not a number, out of the range of a double, not finite, or beyond
+/// +-input_limits::kMaxCoordinateMm. The text is quoted with quoted_for_message.
+std::string coordinate_problem(std::string_view text, double* value);
 
 }  // namespace gwsweep

@@ -187,7 +187,15 @@ double TomlFields::as_non_negative(const toml::node& node, std::string_view path
   return value;
 }
 
-Vec3 TomlFields::as_vec3(const toml::node& node, std::string_view path) const {
+double TomlFields::as_in_range(const toml::node& node, std::string_view path, double lo,
+                               double hi) const {
+  const double value = as_finite(node, path);
+  if (const std::string problem = input_limits::range_problem(value, lo, hi); !problem.empty())
+    fail(node, path, problem);
+  return value;
+}
+
+Vec3 TomlFields::as_vec3(const toml::node& node, std::string_view path, double max_abs) const {
   const toml::array* a = node.as_array();
   if (!a || a->size() != 3)
     fail(node, path,
@@ -195,7 +203,8 @@ Vec3 TomlFields::as_vec3(const toml::node& node, std::string_view path) const {
            : "must be an array of 3 numbers" + got(node));
   Vec3 v;
   for (int k = 0; k < 3; ++k)
-    v[k] = as_finite((*a)[k], std::string(path) + "[" + std::to_string(k) + "]");
+    v[k] =
+        as_in_range((*a)[k], std::string(path) + "[" + std::to_string(k) + "]", -max_abs, max_abs);
   return v;
 }
 

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/formats/input_limits.hpp"
 #include "engine/formats/toml_checked.hpp"
 #include "kernels/wrench.hpp"
 
@@ -54,7 +55,11 @@ class TomlFields {
   double as_finite(const toml::node& node, std::string_view path) const;  ///< integer or float
   double as_positive(const toml::node& node, std::string_view path) const;
   double as_non_negative(const toml::node& node, std::string_view path) const;
-  Vec3 as_vec3(const toml::node& node, std::string_view path) const;  ///< 3 finite numbers
+  /// A number in [lo, hi] (input_limits.hpp), else `must be in [lo, hi], got v`.
+  double as_in_range(const toml::node& node, std::string_view path, double lo, double hi) const;
+  /// 3 finite numbers, each within +-max_abs (by default a coordinate's limit, in mm).
+  Vec3 as_vec3(const toml::node& node, std::string_view path,
+               double max_abs = input_limits::kMaxCoordinateMm) const;
 
   /// Keys of `table` sorted by where they appear in the file (toml++ iterates by name).
   static std::vector<std::pair<const toml::key*, const toml::node*>> in_file_order(

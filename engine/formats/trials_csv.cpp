@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
 #include "engine/formats/text_fields.hpp"
 
 namespace gwsweep {
@@ -25,27 +26,6 @@ constexpr std::array<std::string_view, 9> kReservedNames = {
     "q_eps_signed", "n_facets",   "status", "q_w_applied"};
 constexpr std::array<std::string_view, 6> kReservedPrefixes = {"q_w_",     "grid_",   "mu_",
                                                                "contact_", "normal_", "marker_"};
-
-// Longest piece of the file echoed back in a message.
-constexpr std::size_t kMaxEchoed = 40;
-
-// `text` fit for a message: cut to kMaxEchoed characters (with "..." appended), control bytes
-// shown as '?'.
-std::string shown(std::string_view text) {
-  std::string out;
-  for (char c : text.substr(0, kMaxEchoed))
-    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  if (text.size() > kMaxEchoed) out += "...";
-  return out;
-}
-
-// Appended piece by piece: GCC 12 gives a false -Wrestrict for `"literal" + std::string`.
-std::string in_quotes(std::string_view text) {
-  std::string out = "'";
-  out += shown(text);
-  out += '\'';
-  return out;
-}
 
 std::string lowercase(std::string_view text) {
   std::string out(text);
@@ -92,7 +72,7 @@ std::string joined(const std::vector<std::string>& names, std::size_t at_most) {
   std::string out;
   for (std::size_t i = 0; i < names.size() && i < at_most; ++i) {
     if (i > 0) out += ", ";
-    out += shown(names[i]);
+    out += quoted_for_message(names[i]);
   }
   if (names.size() > at_most) out += ", ...";
   return out;
@@ -104,7 +84,7 @@ class TrialsParser {
 
   // `field` is cut and cleaned like any echoed text: a header name may be long or odd.
   [[noreturn]] void fail(long line, std::string_view field, const std::string& problem) const {
-    throw InputError(path_.string(), line_int(line), shown(field), problem);
+    throw InputError(path_.string(), line_int(line), std::string(field), problem);
   }
 
   // Maps each required column to its position in the header; every other column is a factor.
@@ -123,7 +103,8 @@ class TrialsParser {
       for (std::size_t j = 0; j < i; ++j) {
         if (names[j] == name) fail(line_no, name, "duplicate column");
         if (lowercase(names[j]) == lowercase(name))
-          fail(line_no, name, "duplicate column: differs only in case from " + in_quotes(names[j]));
+          fail(line_no, name,
+               "duplicate column: differs only in case from " + quoted_for_message(names[j]));
       }
       int which = -1;
       for (std::size_t c = 0; c < kRequired.size(); ++c)
@@ -182,8 +163,8 @@ class TrialsParser {
       const std::string id(trial);
       if (const auto seen = first_line_of_.find(id); seen != first_line_of_.end())
         fail(line_no, "trial",
-             "rows of trial " + in_quotes(id) + " are not contiguous (it started at line " +
-                 std::to_string(seen->second) + ")");
+             "rows of trial " + quoted_for_message(id) +
+                 " are not contiguous (it started at line " + std::to_string(seen->second) + ")");
       first_line_of_.emplace(id, line_no);
       TrialRecord next;
       next.id = id;
@@ -195,30 +176,32 @@ class TrialsParser {
       for (std::size_t k = 0; k < factor_columns_.size(); ++k)
         if (fields[factor_columns_[k]] != current.factors[k])
           fail(line_no, out.factor_names[k],
-               "changes within trial " + in_quotes(current.id) + ": " +
-                   in_quotes(current.factors[k]) + " at line " +
+               "changes within trial " + quoted_for_message(current.id) + ": " +
+                   quoted_for_message(current.factors[k]) + " at line " +
                    std::to_string(current.first_line) + ", " +
-                   in_quotes(fields[factor_columns_[k]]) + " here");
+                   quoted_for_message(fields[factor_columns_[k]]) + " here");
     }
 
     TrialRecord& current = out.trials.back();
     for (const TrialFinger& f : current.fingers)
       if (f.finger == finger)
         fail(line_no, "finger",
-             "finger " + in_quotes(finger) + " appears twice in trial " + in_quotes(current.id) +
-                 " (first at line " + std::to_string(f.line) + ")");
+             "finger " + quoted_for_message(finger) + " appears twice in trial " +
+                 quoted_for_message(current.id) + " (first at line " + std::to_string(f.line) +
+                 ")");
     if (first_trial_done_) {
       bool known = false;
       for (const std::string& f : out.fingers) known = known || f == finger;
       if (!known)
         fail(line_no, "finger",
-             "trial " + in_quotes(current.id) + " has finger " + in_quotes(finger) +
-                 ", which the first trial " + in_quotes(out.trials.front().id) + " (fingers " +
+             "trial " + quoted_for_message(current.id) + " has finger " +
+                 quoted_for_message(finger) + ", which the first trial " +
+                 quoted_for_message(out.trials.front().id) + " (fingers " +
                  joined(out.fingers, kMaxTrialFingers) + ") lacks");
     } else if (current.fingers.size() >= kMaxTrialFingers) {
       fail(line_no, "finger",
-           "trial " + in_quotes(current.id) + " has more than " + std::to_string(kMaxTrialFingers) +
-               " fingers");
+           "trial " + quoted_for_message(current.id) + " has more than " +
+               std::to_string(kMaxTrialFingers) + " fingers");
     }
     current.fingers.push_back(std::move(record));
   }
@@ -243,8 +226,8 @@ class TrialsParser {
         }
       if (!found)
         fail(trial.first_line, "finger",
-             "trial " + in_quotes(trial.id) + " lacks finger " + in_quotes(name) +
-                 ", which the first trial " + in_quotes(out.trials.front().id) + " has");
+             "trial " + quoted_for_message(trial.id) + " lacks finger " + quoted_for_message(name) +
+                 ", which the first trial " + quoted_for_message(out.trials.front().id) + " has");
     }
     trial.fingers = std::move(ordered);
   }
@@ -283,15 +266,10 @@ class TrialsParser {
   }
 
   double coordinate(std::string_view text, long line_no, Required c) const {
-    const std::string_view name = kRequired[c];
-    if (text.empty()) fail(line_no, name, "empty value, expected a number");
-    const ParsedNumber parsed = parse_number(text);
-    if (parsed.status == NumberStatus::out_of_range)
-      fail(line_no, name, in_quotes(text) + " is out of the range of a double");
-    if (parsed.status != NumberStatus::ok)
-      fail(line_no, name, in_quotes(text) + " is not a number");
-    if (!std::isfinite(parsed.value)) fail(line_no, name, in_quotes(text) + " is not finite");
-    return parsed.value;
+    double value = 0.0;
+    if (const std::string problem = coordinate_problem(text, &value); !problem.empty())
+      fail(line_no, kRequired[c], problem);
+    return value;
   }
 
   std::filesystem::path path_;
@@ -312,8 +290,7 @@ int TrialsFile::factor_index(std::string_view name) const {
 }
 
 TrialsFile read_trials_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open trials file");
+  std::ifstream in = open_input_file(path, "trials file");
   TrialsParser parser(path);
   TrialsFile out;
   out.path = path;
@@ -324,7 +301,11 @@ TrialsFile read_trials_csv(const std::filesystem::path& path) {
   bool too_long = false;
   while (read_line(in, line, kMaxTrialLineBytes, too_long)) {
     ++line_no;
-    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // byte-order mark
+    if (line_no == 1) {
+      reject_unsupported_encoding(line, path, "trials file");
+      line.erase(0, line.size() - without_utf8_bom(line).size());  // a UTF-8 byte-order mark
+    }
+    reject_nul_bytes(line, path, line_no);
     if (skipped(line)) {
       // A long comment is harmless (only its start was kept); a long line of spaces may hide data.
       if (!too_long || !trim_blanks(line).empty()) continue;
@@ -350,7 +331,7 @@ void require_factor_values(const TrialsFile& file, const std::string& factor,
                            const std::vector<std::string>& allowed) {
   const int k = file.factor_index(factor);
   if (k < 0)
-    throw InputError(file.path.string(), 0, shown(factor),
+    throw InputError(file.path.string(), 0, factor,
                      file.factor_names.empty()
                          ? std::string("no such factor column (the file has no factor columns)")
                          : "no such factor column (the factors are " +
@@ -360,8 +341,8 @@ void require_factor_values(const TrialsFile& file, const std::string& factor,
     bool ok = false;
     for (const std::string& a : allowed) ok = ok || a == value;
     if (!ok)
-      throw InputError(file.path.string(), line_int(trial.first_line), shown(factor),
-                       in_quotes(value) + " of trial " + in_quotes(trial.id) +
+      throw InputError(file.path.string(), line_int(trial.first_line), factor,
+                       quoted_for_message(value) + " of trial " + quoted_for_message(trial.id) +
                            (allowed.empty() ? std::string(" is not allowed (no value is)")
                                             : " is not one of " + joined(allowed, 20)));
   }

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
+#include "engine/formats/input_limits.hpp"
 
 namespace gwsweep {
 
@@ -122,17 +124,7 @@ std::string first_line(const std::string& text) {
 TriangleMesh load_obj_mesh(const std::filesystem::path& path, double scale) {
   // Read and check the text ourselves: tinyobjloader's messages for a missing file are less clear,
   // it would block on a FIFO, and it accepts malformed numbers and faces silently.
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-    throw InputError(path.string(), std::filesystem::exists(path, error)
-                                        ? "not a regular file (a mesh must be a file)"
-                                        : "cannot open mesh file");
-  if (std::filesystem::file_size(path, error) > kMaxObjBytes)
-    throw InputError(path.string(),
-                     "mesh file larger than " + std::to_string(kMaxObjBytes >> 20) + " MiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open mesh file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_input_text(path, "mesh file", kMaxObjBytes);
   validate_obj_text(path, text);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
@@ -151,8 +143,11 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& path, double scale) {
   std::map<Vec3, int, PositionLess> index_of;
   for (std::size_t i = 0; i < n_positions; ++i) {
     const Vec3 p = scale * Vec3(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
-    if (!p.allFinite())
-      throw InputError(path.string(), "vertex " + std::to_string(i + 1) + " is not finite");
+    // Bounded after scaling, so that squared distances and areas stay far from overflow.
+    if (!(p.cwiseAbs().maxCoeff() <= input_limits::kMaxCoordinateMm))
+      throw InputError(path.string(), "vertex " + std::to_string(i + 1) +
+                                          " is beyond +-1e6 mm after scaling " +
+                                          "(docs/input-limits.md)");
     auto [it, inserted] = index_of.emplace(p, static_cast<int>(mesh.vertices.size()));
     if (inserted) mesh.vertices.push_back(p);
     welded_index[i] = it->second;

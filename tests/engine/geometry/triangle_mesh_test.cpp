@@ -88,14 +88,15 @@ TEST(TriangleMesh, AFifoOrADirectoryIsRefusedNotWaitedOn) {
     load_obj_mesh(fifo);  // would block forever if it opened the FIFO for reading
     ADD_FAILURE() << "a FIFO was accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), fifo + ": not a regular file (a mesh must be a file)");
+    EXPECT_EQ(std::string(e.what()),
+              fifo + ": cannot open mesh file: it is a FIFO (named pipe), not a regular file");
   }
   try {
     load_obj_mesh(dir.path());
     ADD_FAILURE() << "a directory was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              dir.path().string() + ": not a regular file (a mesh must be a file)");
+              dir.path().string() + ": cannot open mesh file: it is a directory, not a file");
   }
 }
 
