@@ -72,7 +72,7 @@ std::string joined(const std::vector<std::string>& names, std::size_t at_most) {
   std::string out;
   for (std::size_t i = 0; i < names.size() && i < at_most; ++i) {
     if (i > 0) out += ", ";
-    out += quoted_for_message(names[i]);
+    out += escaped_for_message(names[i]);  // at most kMaxTrialFieldBytes each
   }
   if (names.size() > at_most) out += ", ...";
   return out;

@@ -282,10 +282,11 @@ TEST_F(EvalCli, MalformedDisturbance) {
 }
 
 TEST_F(EvalCli, BadOptionValuesNameTheOption) {
-  expect_usage_error("--torque-scale 0", "--torque-scale: .*> 0.*");
+  expect_usage_error("--torque-scale 0",
+                     "--torque-scale: .*must be in \\[1e-06, 1e\\+06\\], got 0.*");
   expect_usage_error("--torque-scale -40", "--torque-scale: .*");
   expect_usage_error("--torque-scale forty", "--torque-scale: .*not a number.*");
-  expect_usage_error("--torque-scale 40 --mu -0.1", "--mu: .*>= 0.*");
+  expect_usage_error("--torque-scale 40 --mu -0.1", "--mu: .*must be in \\[0, 1000\\], got -0.1.*");
   expect_usage_error("--torque-scale 40 --mu nan", "--mu: .*not finite.*");
   expect_usage_error("--torque-scale 40 --edges 2", "--edges: '2' must be in \\[3, 256\\]");
   expect_usage_error("--torque-scale 40 --edges 8.5", "--edges: .*not an integer.*");

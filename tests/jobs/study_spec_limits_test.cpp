@@ -39,20 +39,20 @@ TEST(StudySpecLimits, AValidStudyParses) { EXPECT_EQ(error_of(study_text()), "")
 TEST(StudySpecLimits, HugeMarkerSigmaIsRefusedAtParseTime) {
   // 1e308 used to pass and the run died later on a NaN column.
   EXPECT_EQ(error_of(study_text("", "[perturb]\nmarker_sigma = 1e308\n")),
-            "study.toml:8: field 'perturb.marker_sigma': must be in [0, 1e+06], got 1e+308 "
+            "study.toml:9: field 'perturb.marker_sigma': must be in [0, 1e+06], got 1e+308 "
             "(docs/input-limits.md)");
   EXPECT_EQ(error_of(study_text("", "[sweep]\nmarker_sigma = [0, 1e7]\n")),
-            "study.toml:8: field 'sweep.marker_sigma[1]': must be in [0, 1e+06], got 1e+07 "
+            "study.toml:9: field 'sweep.marker_sigma[1]': must be in [0, 1e+06], got 1e+07 "
             "(docs/input-limits.md)");
   EXPECT_EQ(error_of(study_text("", "[perturb]\nmarker_sigma = 1e6\n")), "");
 }
 
 TEST(StudySpecLimits, MuBeyondItsLimitIsRefusedInEveryForm) {
   EXPECT_EQ(error_of(study_text("", "[sweep]\nmu = [0.5, 1e154]\n")),
-            "study.toml:8: field 'sweep.mu[1]': must be in [0, 1000], got 1e+154 "
+            "study.toml:9: field 'sweep.mu[1]': must be in [0, 1000], got 1e+154 "
             "(docs/input-limits.md)");
   EXPECT_EQ(error_of(study_text("", "[perturb]\nmu = 2e3\n")),
-            "study.toml:8: field 'perturb.mu': must be in [0, 1000], got 2000 "
+            "study.toml:9: field 'perturb.mu': must be in [0, 1000], got 2000 "
             "(docs/input-limits.md)");
   EXPECT_NE(error_of(study_text("", "[perturb]\nmu = {dist = \"uniform\", lo = 0, hi = 1e300}\n"))
                 .find("field 'perturb.mu.hi': must be in [0, 1000]"),

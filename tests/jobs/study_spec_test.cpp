@@ -178,7 +178,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sigma_type", study_text("", "[perturb]\nmarker_sigma = \"big\"\n"),
                 "field 'perturb.marker_sigma': must be a number"},
         BadCase{"sigma_negative", study_text("", "[perturb]\nmarker_sigma = -1\n"),
-                "field 'perturb.marker_sigma': must be >= 0"},
+                "field 'perturb.marker_sigma': must be in [0, 1e+06], got -1"},
         BadCase{"uniform_bounds",
                 study_text("", "[perturb]\nmu = {dist = \"uniform\", lo = 0.7, hi = 0.3}\n"),
                 "field 'perturb.mu.hi': must be > lo"},

@@ -121,7 +121,7 @@ TEST(QuotedForMessage, ShortPrintableTextIsQuotedAsIs) {
 }
 
 TEST(QuotedForMessage, ControlBytesAndInvalidUtf8AreEscaped) {
-  EXPECT_EQ(quoted_for_message(std::string("a\0b\x1b[31m\n\r\x7f", 10)),
+  EXPECT_EQ(quoted_for_message(std::string("a\0b\x1b[31m\n\r\x7f", 11)),
             "'a\\x00b\\x1B[31m\\x0A\\x0D\\x7F'");
   EXPECT_EQ(quoted_for_message("\xFF\xC3"), "'\\xFF\\xC3'");  // not UTF-8, truncated
   EXPECT_EQ(quoted_for_message("\xC2\x9B"

@@ -233,29 +233,29 @@ TEST(TrialsCsv, ErrorsCarryFileLineAndField) {
 
 TEST(TrialsCsv, EchoedTextIsCutAndCleaned) {
   const std::filesystem::path dir = testing::scratch_dir();
-  const std::string long_id = std::string(50, 'a') + "\x01";
+  const std::string long_id = std::string(70, 'a') + "\x01";
   const std::string id_with_control = "t\x01\x7f";
-  // A long id: cut to 40 characters and marked with "...".
-  EXPECT_HAS(
-      read_error(dir, kHeader + long_id + ",thumb,1,2,3,S1,D1\nt2,thumb,1,2,3,S1,D1\n" + long_id +
-                          ",index,1,2,3,S1,D1\n"),
-      "t.csv:4: field 'trial': rows of trial '" + std::string(40, 'a') + "...' are not contiguous");
-  // Control bytes shown as '?'.
+  // A long id: cut to 60 characters and marked with "..." and its length.
+  EXPECT_HAS(read_error(dir, kHeader + long_id + ",thumb,1,2,3,S1,D1\nt2,thumb,1,2,3,S1,D1\n" +
+                                 long_id + ",index,1,2,3,S1,D1\n"),
+             "t.csv:4: field 'trial': rows of trial '" + std::string(60, 'a') +
+                 "...' (71 bytes) are not contiguous");
+  // Control bytes shown as \xNN.
   EXPECT_HAS(read_error(dir, kHeader + id_with_control + ",thumb,1,2,3,S1,D1\n" + id_with_control +
                                  ",thumb,1,2,3,S1,D1\n"),
-             "t.csv:3: field 'finger': finger 'thumb' appears twice in trial 't?\?'");
+             "t.csv:3: field 'finger': finger 'thumb' appears twice in trial 't\\x01\\x7F'");
   // A long column name in the field part is cut too.
-  const std::string long_name = "f" + std::string(60, 'x');
+  const std::string long_name = "f" + std::string(80, 'x');
   EXPECT_HAS(read_error(dir, "trial,finger,mx,my,mz," + long_name + "," + long_name + "\n"),
-             "t.csv:1: field 'f" + std::string(39, 'x') + "...': duplicate column");
+             "t.csv:1: field 'f" + std::string(59, 'x') + "...' (81 bytes): duplicate column");
   // A long factor value in a message.
-  EXPECT_HAS(read_error(dir, kHeader + "t1,thumb,1,2,3," + std::string(45, 's') +
+  EXPECT_HAS(read_error(dir, kHeader + "t1,thumb,1,2,3," + std::string(65, 's') +
                                  ",D1\nt1,index,1,2,3,S1,D1\n"),
-             "t.csv:3: field 'subject': changes within trial 't1': '" + std::string(40, 's') +
-                 "...' at line 2, 'S1' here");
+             "t.csv:3: field 'subject': changes within trial 't1': '" + std::string(60, 's') +
+                 "...' (65 bytes) at line 2, 'S1' here");
   // A bad column name with a control byte.
   EXPECT_HAS(read_error(dir, "trial,finger,mx,my,mz,a\x02z\n"),
-             "t.csv:1: field 'a?z': bad column name");
+             "t.csv:1: field 'a\\x02z': bad column name");
 }
 
 TEST(TrialsCsv, Limits) {
@@ -283,7 +283,8 @@ TEST(TrialsCsv, Limits) {
   EXPECT_HAS(read_error(dir, kHeader + "t1,thumb,1,2," + std::string(300, '1') + ",S1,D1\n"),
              "t.csv:2: field 'mz': longer than 256 bytes (300)");
   EXPECT_HAS(read_error(dir, "trial,finger,mx,my,mz," + std::string(257, 'n') + "\n"),
-             "t.csv:1: field '" + std::string(40, 'n') + "...': column name longer than 256 bytes");
+             "t.csv:1: field '" + std::string(60, 'n') +
+                 "...' (257 bytes): column name longer than 256 bytes");
 
   // Fingers: 16 per trial are fine, a 17th is not.
   std::string fingers = kHeader;
