@@ -372,7 +372,7 @@ TEST_F(EvalObjectCli, GraspSourcesAreExclusiveAndComplete) {
 
 TEST_F(EvalObjectCli, BadOverridesNameTheOption) {
   expect_failure(object_args(kApparatus, kSphereMarkers, "--torque-scale 0"), kExitUsage,
-                 "--torque-scale: .*> 0.*");
+                 "--torque-scale: .*must be in \\[1e-06, 1e\\+06\\], got 0.*");
   expect_failure(object_args(kApparatus, kSphereMarkers, "--ref 1,2"), kExitUsage,
                  "--ref: expected 3 .*");
 }
@@ -421,7 +421,7 @@ TEST_F(EvalObjectCli, BadMarkerFile) {
 TEST_F(EvalObjectCli, MissingObjectFile) {
   const std::string absent = (dir_ / "absent.toml").string();
   expect_failure(object_args(absent, kSphereMarkers), kExitInputData,
-                 literal(absent) + ": cannot open object file");
+                 literal(absent) + ": cannot open object file: no such file");
 }
 
 TEST_F(EvalObjectCli, UnreadableMesh) {
@@ -429,7 +429,8 @@ TEST_F(EvalObjectCli, UnreadableMesh) {
       write("nomesh.toml", "mass_g = 10\n[surface]\ntype = \"mesh\"\npath = \"missing.obj\"\n");
   expect_failure(
       object_args(object, kBoxMarkers), kExitInputData,
-      literal(object) + ":4: field 'surface.path': .*missing\\.obj.*cannot open mesh file");
+      literal(object) +
+          ":4: field 'surface.path': .*missing\\.obj.*cannot open mesh file: no such file");
 }
 
 TEST_F(EvalObjectCli, OpenMeshWithoutCentreOfMass) {

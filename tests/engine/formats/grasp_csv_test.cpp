@@ -259,10 +259,11 @@ TEST(GraspCsvErrors, BlankLineBetweenRows) {
 }
 
 TEST(GraspCsvErrors, EchoedValuesStayOnOneLineAndShort) {
-  expect_input_error(std::string(kHeader) + "g,1\x01,2,3,0,0,1\n", 2, "x", "'1?' is not a number");
+  expect_input_error(std::string(kHeader) + "g,1\x01,2,3,0,0,1\n", 2, "x",
+                     "'1\\x01' is not a number");
   const std::string long_value(500, '7');
   expect_input_error(std::string(kHeader) + "g," + long_value + "x,2,3,0,0,1\n", 2, "x",
-                     "...' is not a number");
+                     "...' (501 bytes) is not a number");
 }
 
 TEST(GraspCsvErrors, FileThatCannotBeOpened) {
@@ -285,7 +286,7 @@ TEST(InputErrorMessage, HasTheDocumentedForms) {
   EXPECT_STREQ(InputError("f.csv", 3, "bad").what(), "f.csv:3: bad");
   EXPECT_STREQ(InputError("f.csv", "bad").what(), "f.csv: bad");
   EXPECT_STREQ(InputError("f\n.csv", 1, "x\r", "two\nlines").what(),
-               "f .csv:1: field 'x ': two lines");
+               "f\\x0A.csv:1: field 'x\\x0D': two\\x0Alines");
 }
 
 }  // namespace
