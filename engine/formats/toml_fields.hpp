@@ -3,8 +3,6 @@
 // validated access to the keys of a parsed TOML document. Every failure throws InputError
 // (engine/formats/input_error.hpp), `FILE:LINE: field 'KEY.PATH': problem`, the line from toml++.
 
-#include <toml++/toml.h>
-
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
@@ -13,14 +11,18 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/formats/input_limits.hpp"
+#include "engine/formats/toml_checked.hpp"
 #include "kernels/wrench.hpp"
 
 namespace gwsweep {
 
-/// `parent.key`, or `key` at the top level.
-/// Parses TOML text; a syntax error is InputError `SOURCE:LINE: invalid TOML: what`.
+/// Parses TOML text, the only way gwsweep parses TOML: check_toml_text first (UTF-8, the
+/// characters toml++ 3.3.0 mishandles), then toml++ with its checks on (toml_checked.hpp). A
+/// syntax error is InputError `SOURCE:LINE: invalid TOML: what`.
 toml::table parse_toml_text(const std::string& text, const std::filesystem::path& source);
 
+/// `parent.key`, or `key` at the top level.
 std::string join_key(std::string_view parent, std::string_view key);
 
 class TomlFields {
@@ -53,7 +55,11 @@ class TomlFields {
   double as_finite(const toml::node& node, std::string_view path) const;  ///< integer or float
   double as_positive(const toml::node& node, std::string_view path) const;
   double as_non_negative(const toml::node& node, std::string_view path) const;
-  Vec3 as_vec3(const toml::node& node, std::string_view path) const;  ///< 3 finite numbers
+  /// A number in [lo, hi] (input_limits.hpp), else `must be in [lo, hi], got v`.
+  double as_in_range(const toml::node& node, std::string_view path, double lo, double hi) const;
+  /// 3 finite numbers, each within +-max_abs (by default a coordinate's limit, in mm).
+  Vec3 as_vec3(const toml::node& node, std::string_view path,
+               double max_abs = input_limits::kMaxCoordinateMm) const;
 
   /// Keys of `table` sorted by where they appear in the file (toml++ iterates by name).
   static std::vector<std::pair<const toml::key*, const toml::node*>> in_file_order(
