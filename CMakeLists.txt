@@ -11,6 +11,9 @@ endif()
 option(GWSWEEP_BUILD_TESTS "Build the test suite (needs GTest, Qhull, GLPK)" ON)
 option(GWSWEEP_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, Qhull, GLPK)" ON)
 option(GWSWEEP_WERROR "Treat warnings as errors" OFF)
+option(GWSWEEP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
+set(GWSWEEP_SANITIZE "" CACHE STRING
+  "Sanitizers for every target, e.g. address,undefined (scripts/test-sanitizers.sh); empty: none")
 
 # Reproducible floating point: no fused multiply-add contraction, so results do not depend on
 # which instruction set the compiler happens to target.
@@ -50,6 +53,20 @@ else()
 endif()
 if(GWSWEEP_WERROR)
   add_compile_options(-Werror)
+endif()
+# Sanitizer and fuzzing builds instrument every module, so that a bad read deep in a parser is
+# caught where it happens. Undefined behaviour stops the program (no recovery): a report must fail
+# the test or the fuzzer, not scroll past.
+if(GWSWEEP_SANITIZE)
+  add_compile_options(-fsanitize=${GWSWEEP_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${GWSWEEP_SANITIZE})
+endif()
+if(GWSWEEP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GWSWEEP_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer; fuzz/ adds its main
 endif()
 
 # Each module (a top-level folder) exposes only its own headers: its target's include directory
@@ -100,4 +117,7 @@ endif()
 if(GWSWEEP_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(GWSWEEP_FUZZ)
+  add_subdirectory(fuzz)
 endif()

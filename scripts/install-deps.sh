@@ -8,6 +8,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev librandom123-dev libzstd-dev libtinyobjloader-dev
   libqhull-dev libglpk-dev
+  # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes, clang's OpenMP, and
+  # llvm-symbolizer for readable stacks
+  clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -19,6 +19,7 @@
 
 #include "parquet/parquet_reader.hpp"
 #include "parquet/parquet_writer.hpp"
+#include "tests/support/duckdb_reader.hpp"
 #include "tests/support/file_bytes.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -401,9 +402,8 @@ TEST_F(SummarizeCli, FilesThatAreNotGwsweepsAreRefused) {
                "missing\\.parquet: cannot open");
 
   // A real Parquet file from another writer (DuckDB: SNAPPY compression by default).
-  const fs::path node_dir = fs::path(GWSWEEP_SOURCE_DIR) / "tests/support/duckdb_reader";
-  ASSERT_TRUE(fs::exists(node_dir / "node_modules/@duckdb/node-api"))
-      << "run scripts/install-node-deps.sh";
+  GWSWEEP_REQUIRE_DUCKDB();
+  const fs::path node_dir = test::duckdb_reader_dir();
   const fs::path duck = dir_ / "duck.parquet";
   const std::string script =
       "import('@duckdb/node-api').then(async ({DuckDBInstance}) => {"

@@ -191,7 +191,7 @@ TEST(StudyRunner, FileSchemaIsTheStudySchema) {
 }
 
 TEST(StudyRunner, DuckDbReadsTheEngineValues) {
-  ASSERT_EQ(test::duckdb_reader_problem(), "");
+  GWSWEEP_REQUIRE_DUCKDB();
   ScratchDir dir;
   const StudySpec spec = load_study_spec(write_study(dir, 150));
   const std::string out = dir.file("out.parquet");

@@ -193,7 +193,7 @@ TEST_F(ParquetReaderTest, DamagedBytesFailCleanly) {
 
 // DuckDB writes nullable (OPTIONAL) columns: not ours to read, and the message says why.
 TEST_F(ParquetReaderTest, RefusesForeignFilesClearly) {
-  ASSERT_EQ(test::duckdb_reader_problem(), "");
+  GWSWEEP_REQUIRE_DUCKDB();
   const std::string ours = write(file("ours.parquet"), rows(10, 1), {});
   const std::string theirs = file("duckdb.parquet");
   test::read_with_duckdb(

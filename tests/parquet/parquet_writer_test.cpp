@@ -294,7 +294,7 @@ void expect_file_matches(const JsonValue& read, const TableSchema& schema, const
 }
 
 // Asserts the DuckDB reader is installed: a missing install is a failure, never a skip.
-#define ASSERT_DUCKDB_READER() ASSERT_EQ(test::duckdb_reader_problem(), "")
+#define ASSERT_DUCKDB_READER() GWSWEEP_REQUIRE_DUCKDB()
 
 struct CompressionCase {
   ParquetCompression compression;

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -17,15 +18,26 @@ inline std::filesystem::path duckdb_reader_dir() {
   return std::filesystem::path(GWSWEEP_SOURCE_DIR) / "tests" / "support" / "duckdb_reader";
 }
 
-/// Empty when the reader can run; otherwise what to do about it. Tests assert on this, so a
-/// missing install fails loudly instead of skipping the checks that matter most.
-inline std::string duckdb_reader_problem() {
-  if (!std::filesystem::exists(duckdb_reader_dir() / "node_modules" / "@duckdb" / "node-api")) {
-    return "DuckDB for Node is not installed in " + duckdb_reader_dir().string() +
-           "; run scripts/install-node-deps.sh";
-  }
+/// The one line a test fails with when the reader cannot run.
+inline constexpr const char* kDuckDbMissing =
+    "DuckDB for Node is not installed: run bash scripts/install-node-deps.sh";
+
+/// Empty when the reader in `dir` can run (its node_modules holds @duckdb/node-api and `node` is
+/// on PATH); otherwise kDuckDbMissing.
+inline std::string duckdb_reader_problem(const std::filesystem::path& dir = duckdb_reader_dir()) {
+  const bool installed = std::filesystem::exists(dir / "node_modules" / "@duckdb" / "node-api");
+  if (!installed || std::system("command -v node >/dev/null 2>&1") != 0) return kDuckDbMissing;
   return "";
 }
+
+/// Fails the current test with kDuckDbMissing when the reader cannot run. A failure, not a skip:
+/// these are the checks against an independent reader, and a green run must mean they ran
+/// (docs/testing.md).
+#define GWSWEEP_REQUIRE_DUCKDB()                                                 \
+  do {                                                                           \
+    const std::string duckdb_problem = ::gwsweep::test::duckdb_reader_problem(); \
+    if (!duckdb_problem.empty()) GTEST_FAIL() << duckdb_problem;                 \
+  } while (false)
 
 /// A shell word: single-quoted, with embedded quotes escaped.
 inline std::string shell_quote(const std::string& s) {
@@ -36,9 +48,13 @@ inline std::string shell_quote(const std::string& s) {
 
 /// What DuckDB reads from `parquet_file` (see read_parquet.mjs for the members), with `query`
 /// over the view `t` in place of "select * from t" when given. Throws std::runtime_error with
-/// the command when node fails (DuckDB's message goes to stderr).
+/// the command when node fails (DuckDB's message goes to stderr), or kDuckDbMissing when the
+/// reader cannot run.
 inline JsonValue read_with_duckdb(const std::filesystem::path& parquet_file,
                                   const std::string& query = "") {
+  if (const std::string problem = duckdb_reader_problem(); !problem.empty()) {
+    throw std::runtime_error(problem);
+  }
   std::string command = "node " + shell_quote((duckdb_reader_dir() / "read_parquet.mjs").string()) +
                         " " + shell_quote(parquet_file.string());
   if (!query.empty()) command += " --query " + shell_quote(query);
