@@ -65,12 +65,16 @@ inline void require(bool condition, std::string_view what) {
   }
 }
 
-/// The promise every error message makes: one non-empty line (the CLI prints it as is).
-inline void require_one_line(const std::exception& e) {
+/// An input the reader refused: the refusal keeps the promise every error message makes, one
+/// non-empty line (the CLI prints it as is). GWSWEEP_FUZZ_VERBOSE=1 prints it, to see why a seed
+/// or a finding is refused.
+inline void rejected(const std::exception& e) {
   const std::string_view message = e.what();
   require(!message.empty(), "empty error message");
   require(message.find('\n') == std::string_view::npos,
           "error message on more than one line: " + std::string(message));
+  static const bool verbose = std::getenv("GWSWEEP_FUZZ_VERBOSE") != nullptr;
+  if (verbose) std::fprintf(stderr, "rejected: %s\n", e.what());
 }
 
 }  // namespace gwsweep::fuzz

@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
   } catch (const InputError& e) {
-    fuzz::require_one_line(e);
+    fuzz::rejected(e);
   }
   return 0;
 }

@@ -18,7 +18,7 @@ namespace {
 void link_meshes_once() {
   static const bool linked = [] {
     namespace fs = std::filesystem;
-    for (const fs::path dir : {gwsweep::fuzz::source_dir() / "examples" / "objects",
+    for (const fs::path& dir : {gwsweep::fuzz::source_dir() / "examples" / "objects",
                                gwsweep::fuzz::source_dir() / "fuzz" / "meshes"}) {
       for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
         if (entry.path().extension() != ".obj") continue;
@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::require(d.force.allFinite() && d.torque.allFinite(), "non-finite disturbance");
     }
   } catch (const InputError& e) {
-    fuzz::require_one_line(e);
+    fuzz::rejected(e);
   }
   return 0;
 }

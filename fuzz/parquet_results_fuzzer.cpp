@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::require(column_size(column) == reader.num_rows(), "a column of another length");
     }
   } catch (const std::runtime_error& e) {
-    fuzz::require_one_line(e);
+    fuzz::rejected(e);
   }
   return 0;
 }

@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::require(d.force.allFinite() && d.torque.allFinite(), "non-finite disturbance");
     }
   } catch (const InputError& e) {
-    fuzz::require_one_line(e);
+    fuzz::rejected(e);
   }
   return 0;
 }

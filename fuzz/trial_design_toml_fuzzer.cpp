@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                       design.trials_per_subject() <= kMaxTrialsPerSubject,
                   "design accepted with a bad trial count");
   } catch (const InputError& e) {
-    fuzz::require_one_line(e);
+    fuzz::rejected(e);
   }
   return 0;
 }

@@ -12,3 +12,7 @@ sse2_dir="${GWSWEEP_SSE2_BUILD_DIR:-build-sse2}"
 cmake -S . -B "$sse2_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGWSWEEP_SIMD=sse2 -DGWSWEEP_BUILD_BENCH=OFF
 cmake --build "$sse2_dir" -j "$(nproc)"
 ctest --test-dir "$sse2_dir" -L kernels -j "$(nproc)" --output-on-failure
+# The whole suite again with AddressSanitizer + UBSan (build-asan/), then every input reader under
+# libFuzzer for GWSWEEP_FUZZ_SECONDS each (build-fuzz/); docs/testing.md.
+bash scripts/test-sanitizers.sh
+bash scripts/fuzz.sh
