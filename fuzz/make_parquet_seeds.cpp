@@ -20,9 +20,10 @@ namespace {
 using namespace gwsweep;
 
 TableSchema seed_schema() {
-  return {int64_column("sample", "", "sample index"), int32_column("grid_point", "", "grid point"),
-          bool_column("force_closure", "force closure"), double_column("q_eps", "N", "Q_eps"),
-          double_column("q_w_D1", "N", "Q_w of D1"), string_column("trial", "trial id")};
+  return {
+      int64_column("sample", "", "sample index"),    int32_column("grid_point", "", "grid point"),
+      bool_column("force_closure", "force closure"), double_column("q_eps", "N", "Q_eps"),
+      double_column("q_w_D1", "N", "Q_w of D1"),     string_column("trial", "trial id")};
 }
 
 RowBatch seed_rows(int n) {

@@ -19,7 +19,7 @@ void link_meshes_once() {
   static const bool linked = [] {
     namespace fs = std::filesystem;
     for (const fs::path& dir : {gwsweep::fuzz::source_dir() / "examples" / "objects",
-                               gwsweep::fuzz::source_dir() / "fuzz" / "meshes"}) {
+                                gwsweep::fuzz::source_dir() / "fuzz" / "meshes"}) {
       for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
         if (entry.path().extension() != ".obj") continue;
         std::error_code ignored;  // already there: fine

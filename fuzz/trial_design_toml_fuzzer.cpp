@@ -19,9 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         parse_trial_design(std::string(reinterpret_cast<const char*>(data), size), source);
     fuzz::require(!design.subjects.empty() && !design.disturbances.empty(),
                   "design accepted without subjects or disturbances");
-    fuzz::require(design.trials_per_subject() >= 1 &&
-                      design.trials_per_subject() <= kMaxTrialsPerSubject,
-                  "design accepted with a bad trial count");
+    fuzz::require(
+        design.trials_per_subject() >= 1 && design.trials_per_subject() <= kMaxTrialsPerSubject,
+        "design accepted with a bad trial count");
   } catch (const InputError& e) {
     fuzz::rejected(e);
   }
