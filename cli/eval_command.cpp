@@ -20,6 +20,7 @@
 #include "engine/formats/grasp_csv.hpp"
 #include "engine/evaluation/grasp_evaluation.hpp"
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
 #include "engine/evaluation/marker_grasps.hpp"
 #include "engine/evaluation/mass_disturbances.hpp"
 #include "engine/formats/marker_csv.hpp"
@@ -314,8 +315,7 @@ void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_option
   EvalPipelineModel model{eval_options, std::move(loads.loads), {}};
   model.layout.disturbance_labels = std::move(loads.labels);
 
-  std::ifstream in(args.grasps_path, std::ios::binary);
-  if (!in) throw InputError(args.grasps_path, std::string("cannot open: ") + std::strerror(errno));
+  std::ifstream in = open_input_file(args.grasps_path, "grasps file");
   // The header is read before the output is created: a wrong file leaves nothing behind.
   GraspCsvReader reader(in, args.grasps_path, default_mu);
   PartialFile table(out);

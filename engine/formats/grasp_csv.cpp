@@ -14,6 +14,8 @@
 
 #include "engine/formats/grasp_id_registry.hpp"
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
+#include "engine/formats/input_limits.hpp"
 #include "engine/formats/text_fields.hpp"
 
 namespace gwsweep {
@@ -198,6 +200,14 @@ class RowParser {
     return parsed.value;
   }
 
+  // A point coordinate: finite and within +-input_limits::kMaxCoordinateMm.
+  double coordinate(Column column) const {
+    double value = 0.0;
+    const std::string problem = coordinate_problem(text(column), &value);
+    if (!problem.empty()) fail(column, problem);
+    return value;
+  }
+
   Vec3 unit_normal() const {
     const Vec3 n(finite_number(kNx), finite_number(kNy), finite_number(kNz));
     // stableNorm: no overflow for huge finite components.
@@ -218,6 +228,8 @@ class RowParser {
     if (mu < 0.0)
       fail(kMu,
            quoted_for_message(text(kMu)) + " is negative; a friction coefficient must be >= 0");
+    const std::string problem = input_limits::range_problem(mu, 0.0, input_limits::kMaxMu);
+    if (!problem.empty()) fail(kMu, "mu " + problem);
     return mu;
   }
 
@@ -337,6 +349,8 @@ GraspCsvReader::GraspCsvReader(std::istream& in, std::string source_name, double
             "the header line is blank (expected columns " + std::string(kExpectedColumns) + ")");
     throw InputError(file, empty);
   }
+  reject_unsupported_encoding(line, file, "grasps file");
+  reject_nul_bytes(line, file, 1);
   s.layout = parse_header(line, file);
 }
 
@@ -369,6 +383,7 @@ std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
       break;
     }
     const int line_number = checked_line(s.lines.line_number(), file);
+    reject_nul_bytes(line, file, line_number);
     // A blank line is remembered and only becomes an error if data follows it.
     if (is_blank(line)) {
       if (s.first_blank_line == 0) s.first_blank_line = line_number;
@@ -380,7 +395,7 @@ std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
     const RowParser row(s.layout, file, line_number, line);
     const std::string_view id = row.grasp_id();
     Contact contact;
-    contact.point = Vec3(row.finite_number(kX), row.finite_number(kY), row.finite_number(kZ));
+    contact.point = Vec3(row.coordinate(kX), row.coordinate(kY), row.coordinate(kZ));
     contact.normal = row.unit_normal();
     contact.mu = row.friction(s.default_mu);
     if (!s.current || s.current->id != id) {
@@ -397,6 +412,12 @@ std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
       s.current->first_line = line_number;
       s.current_hash = hash;
     }
+    if (s.current->contacts.size() >= input_limits::kMaxContactsPerGrasp)
+      throw InputError(file, line_number, std::string(kColumnNames[kGrasp]),
+                       "grasp " + quoted_for_message(id) + " has more than " +
+                           std::to_string(input_limits::kMaxContactsPerGrasp) +
+                           " contacts (the most one grasp may have; it started at line " +
+                           std::to_string(s.current->first_line) + ")");
     s.current->contacts.push_back(contact);
   }
   return n;
@@ -415,8 +436,7 @@ std::vector<GraspRecord> parse_grasps_csv(std::istream& in, const std::string& s
 }
 
 std::vector<GraspRecord> read_grasps_csv(const std::filesystem::path& path, double default_mu) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), std::string("cannot open: ") + std::strerror(errno));
+  std::ifstream in = open_input_file(path, "grasps file");
   return parse_grasps_csv(in, path.string(), default_mu);
 }
 

@@ -8,8 +8,10 @@
 //   is an error. Fields are plain text split at commas (no quoting); spaces and tabs around a
 //   field are ignored; CRLF line endings and a UTF-8 byte-order mark are accepted.
 // - `grasp` is a non-empty string id; all rows of one grasp must be contiguous.
-// - x,y,z: the contact point (mm, object frame); nx,ny,nz: the INWARD normal (into the object),
-//   any finite nonzero length, normalised on reading; mu: friction coefficient, finite and >= 0.
+// - x,y,z: the contact point (mm, object frame, |x|,|y|,|z| <= 1e6: docs/input-limits.md);
+//   nx,ny,nz: the INWARD normal (into the object), any finite nonzero length, normalised on
+//   reading; mu: friction coefficient in [0, 1000]. At most 64 contacts per grasp.
+// - UTF-16/32 files and lines holding a NUL byte are refused (input_file.hpp).
 // - Blank lines are allowed only at the end of the file. A file without contact rows is an error.
 // - A line may be at most kMaxGraspCsvLineBytes long (a header or row longer than that is an error,
 //   not an allocation of whatever size the file claims).

@@ -249,7 +249,7 @@ TEST_F(EvalCli, HeaderOnly) { expect_data_error(kHeader, ": no grasps"); }
 TEST_F(EvalCli, MissingGraspsFile) {
   const std::string missing = (dir_ / "missing.csv").string();
   expect_failure(missing, "--torque-scale 40", kExitInputData,
-                 literal(missing) + ": cannot open: .*");
+                 literal(missing) + ": cannot open grasps file: no such file");
 }
 
 TEST_F(EvalCli, UnwritableOutIsAnError) {

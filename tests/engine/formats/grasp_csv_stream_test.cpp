@@ -145,6 +145,47 @@ TEST(GraspCsvStream, UnknownHeaderNamesAreQuotedAndCut) {
   }
 }
 
+// The limits of docs/input-limits.md, at parse time with the line and field.
+InputError first_error(const std::string& csv) {
+  std::istringstream in(csv);
+  try {
+    read_in_blocks(in, 16);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for " << csv.substr(0, 80);
+  return InputError("", "");
+}
+
+TEST(GraspCsvLimits, CoordinatesMuContactsAndEncodings) {
+  const std::string header = "grasp,x,y,z,nx,ny,nz,mu\n";
+  InputError e = first_error(header + "g,1e7,0,0,-1,0,0,0.5\n");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.field(), "x");
+  EXPECT_NE(std::string(e.what()).find("1e7"), std::string::npos) << e.what();
+
+  e = first_error(header + "g,1,0,0,-1,0,0,1001\n");
+  EXPECT_EQ(e.field(), "mu") << e.what();
+
+  std::string many = header;
+  for (int c = 0; c < 65; ++c) many += "g,1,0,0,-1,0,0,0.5\n";
+  e = first_error(many);
+  EXPECT_EQ(e.line(), 2 + 64) << e.what();
+  EXPECT_NE(std::string(e.what()).find("more than 64 contacts"), std::string::npos) << e.what();
+
+  e = first_error(header + std::string("g,1,0,0,-1,0,0\0,0.5\n", 23));
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(std::string(e.what()).find("NUL"), std::string::npos) << e.what();
+
+  std::istringstream utf16(std::string("\xFF\xFEg\0r\0a\0s\0p\0\n\0", 14));
+  try {
+    GraspCsvReader reader(utf16, "grasps.csv", 0.5);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("UTF-16"), std::string::npos) << error.what();
+  }
+}
+
 TEST(GraspIdRegistry, RemembersEveryHashThroughGrowth) {
   GraspIdRegistry registry;
   for (int i = 0; i < 100000; ++i)

@@ -273,7 +273,7 @@ TEST(GraspCsvErrors, FileThatCannotBeOpened) {
     read_grasps_csv(path, kDefaultMu);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot open: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot open grasps file: ", 0), 0u) << e.what();
   }
 }
 
