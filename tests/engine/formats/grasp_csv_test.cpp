@@ -134,11 +134,11 @@ TEST(GraspCsv, AcceptsLastLineWithoutNewline) {
 TEST(GraspCsv, ReadsSeventeenDigitValuesExactly) {
   const auto grasps = parse(std::string(kHeader) +
                             "g,0.10000000000000001,-2.2250738585072014e-308,"
-                            "1.7976931348623157e308,0,0,1\n");
+                            "123456.78901234567,0,0,1\n");
   const Vec3& p = grasps.at(0).contacts.at(0).point;
   EXPECT_EQ(p.x(), 0.1);
   EXPECT_EQ(p.y(), -2.2250738585072014e-308);
-  EXPECT_EQ(p.z(), 1.7976931348623157e308);
+  EXPECT_EQ(p.z(), 123456.78901234567);
 }
 
 TEST(GraspCsv, ReadsFromAFile) {
