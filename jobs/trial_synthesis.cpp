@@ -13,6 +13,7 @@
 #include "engine/evaluation/mass_disturbances.hpp"
 #include "engine/formats/eval_table.hpp"
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
 #include "engine/formats/object_loader.hpp"
 #include "engine/formats/toml_fields.hpp"
 #include "engine/formats/trials_csv.hpp"
@@ -336,12 +337,8 @@ TrialDesign parse_trial_design(const std::string& text, const std::filesystem::p
 }
 
 TrialDesign load_trial_design(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open design file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path.string(), "cannot read design file");
-  return parse_trial_design(text.str(), path);
+  // A directory, FIFO, symlink loop or UTF-16 file is refused here with a clear message.
+  return parse_trial_design(read_input_text(path, "design file"), path);
 }
 
 std::array<Contact, 3> tripod_contacts(const TrialDesign& design, const TrialSubject& subject,

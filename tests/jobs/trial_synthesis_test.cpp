@@ -626,7 +626,15 @@ TEST(TrialSynthesis, UnreadableDesignFileIsAnInputError) {
     load_trial_design("/no/such/design.toml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "/no/such/design.toml: cannot open design file");
+    EXPECT_EQ(std::string(e.what()), "/no/such/design.toml: cannot open design file: no such file");
+  }
+  // A directory is named as one, not parsed as an empty design.
+  try {
+    load_trial_design(fs::temp_directory_path());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("design file: it is a directory"), std::string::npos)
+        << e.what();
   }
 }
 
