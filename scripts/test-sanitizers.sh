@@ -11,9 +11,11 @@ launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
-# -O2 -g without NDEBUG: assertions stay on, stacks stay readable. No benchmarks (timing only).
+# -O1 -g1 without NDEBUG: assertions stay on, stacks keep file and line (-g1: line tables only),
+# and the build takes about a quarter less than at -O2 -g (it is the longest step of CI). No
+# benchmarks (timing only).
 cmake -S . -B "$dir" -G Ninja -DCMAKE_CXX_COMPILER=g++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" -DGWSWEEP_SANITIZE=address,undefined \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DGWSWEEP_SANITIZE=address,undefined \
   -DGWSWEEP_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
 cmake --build "$dir" -j "$(nproc)"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"

@@ -10,7 +10,7 @@ ctest --test-dir "${GWSWEEP_BUILD_DIR:-build}" -j "$(nproc)" --output-on-failure
 # runs it): their SSE2 code paths must pass the same tests. (No benchmarks in this build.)
 sse2_dir="${GWSWEEP_SSE2_BUILD_DIR:-build-sse2}"
 cmake -S . -B "$sse2_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGWSWEEP_SIMD=sse2 -DGWSWEEP_BUILD_BENCH=OFF
-cmake --build "$sse2_dir" -j "$(nproc)"
+cmake --build "$sse2_dir" --target gwsweep_tests_kernels -j "$(nproc)"
 ctest --test-dir "$sse2_dir" -L kernels -j "$(nproc)" --output-on-failure
 # The whole suite again with AddressSanitizer + UBSan (build-asan/), then every input reader under
 # libFuzzer for GWSWEEP_FUZZ_SECONDS each (build-fuzz/); docs/testing.md.

@@ -20,7 +20,14 @@ function(gwsweep_add_test_dir dir)
       add_dependencies(${name} gwsweep)
     endif()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+    list(APPEND dir_tests ${name})
   endforeach()
+  # gwsweep_tests_<dir>: builds this module's tests only (the SSE2 pass of scripts/test.sh
+  # builds and runs just the kernels' tests).
+  add_custom_target(gwsweep_tests_${dir})
+  if(dir_tests)
+    add_dependencies(gwsweep_tests_${dir} ${dir_tests})
+  endif()
 endfunction()
 
 gwsweep_add_test_dir(io gwsweep_io)
