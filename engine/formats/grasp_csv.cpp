@@ -101,6 +101,14 @@ class LineReader {
 
 bool is_blank(std::string_view line) { return trim_blanks(line).empty(); }
 
+// trim_blanks, with the common case (no blank at either end) first: it is called for every
+// field of every row.
+std::string_view trimmed(std::string_view field) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  if (!field.empty() && !blank(field.front()) && !blank(field.back())) return field;
+  return trim_blanks(field);
+}
+
 // Where each known column sits in a row (-1 when absent, which only `mu` may be), and the header's
 // column count, which every row must match.
 struct ColumnLayout {
@@ -157,7 +165,7 @@ class RowParser {
       const std::size_t comma = text.find(',', start);
       const std::string_view field = text.substr(
           start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-      if (count < layout.count) fields_[count] = trim_blanks(field);
+      if (count < layout.count) fields_[count] = trimmed(field);
       ++count;
       if (comma == std::string_view::npos) break;
       start = comma + 1;
@@ -202,10 +210,13 @@ class RowParser {
 
   // A point coordinate: finite and within +-input_limits::kMaxCoordinateMm.
   double coordinate(Column column) const {
+    // The common case without building any message; coordinate_problem says what is wrong.
+    const ParsedNumber parsed = parse_number(text(column));
+    if (parsed.status == NumberStatus::ok &&
+        std::abs(parsed.value) <= input_limits::kMaxCoordinateMm)
+      return parsed.value;
     double value = 0.0;
-    const std::string problem = coordinate_problem(text(column), &value);
-    if (!problem.empty()) fail(column, problem);
-    return value;
+    fail(column, coordinate_problem(text(column), &value));
   }
 
   Vec3 unit_normal() const {
@@ -383,7 +394,9 @@ std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
       break;
     }
     const int line_number = checked_line(s.lines.line_number(), file);
-    reject_nul_bytes(line, file, line_number);
+    // (reject_nul_bytes builds a path from the name: called only when there is a NUL.)
+    if (std::memchr(line.data(), '\0', line.size()) != nullptr)
+      reject_nul_bytes(line, file, line_number);
     // A blank line is remembered and only becomes an error if data follows it.
     if (is_blank(line)) {
       if (s.first_blank_line == 0) s.first_blank_line = line_number;
