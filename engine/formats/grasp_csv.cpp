@@ -44,7 +44,9 @@ class LineReader {
     while (true) {
       const char* begin = buffer_.data() + start_;
       const std::size_t available = filled_ - start_;
-      if (const void* newline = std::memchr(begin, '\n', available)) {
+      // (memchr must not see the null data() of the empty buffer, even for a length of 0.)
+      const void* newline = available > 0 ? std::memchr(begin, '\n', available) : nullptr;
+      if (newline != nullptr) {
         const auto length = static_cast<std::size_t>(static_cast<const char*>(newline) - begin);
         emit(line, begin, length);
         start_ += length + 1;
@@ -395,7 +397,7 @@ std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
     }
     const int line_number = checked_line(s.lines.line_number(), file);
     // (reject_nul_bytes builds a path from the name: called only when there is a NUL.)
-    if (std::memchr(line.data(), '\0', line.size()) != nullptr)
+    if (!line.empty() && std::memchr(line.data(), '\0', line.size()) != nullptr)
       reject_nul_bytes(line, file, line_number);
     // A blank line is remembered and only becomes an error if data follows it.
     if (is_blank(line)) {

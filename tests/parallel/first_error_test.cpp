@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,15 +59,15 @@ TEST(FirstError, AnyTellsLoopsToStop) {
 }
 
 TEST(FirstError, BadAllocInsideTheRegionIsAnExceptionNotAnAbort) {
+  // Thrown by hand: a real allocation of max_size() bytes would be refused by AddressSanitizer's
+  // allocator (an abort, by design) in the sanitizer build instead of throwing.
   FirstError errors;
 #pragma omp parallel num_threads(2)
   {
-    run_keeping_errors(errors, static_cast<std::size_t>(omp_get_thread_num()), [] {
-      std::vector<double> huge;
-      huge.reserve(huge.max_size());  // throws std::bad_alloc (or length_error)
-    });
+    run_keeping_errors(errors, static_cast<std::size_t>(omp_get_thread_num()),
+                       [] { throw std::bad_alloc(); });
   }
-  EXPECT_ANY_THROW(errors.rethrow_if_any());
+  EXPECT_THROW(errors.rethrow_if_any(), std::bad_alloc);
   EXPECT_TRUE(errors.any());
 }
 
