@@ -15,8 +15,9 @@ namespace gwsweep::parquet_format {
 /// Parquet `Encoding` values we use.
 enum class Encoding : std::int32_t { plain = 0, rle = 3 };
 
-/// Parquet `CompressionCodec` values we use.
-enum class Codec : std::int32_t { uncompressed = 0, zstd = 6 };
+/// Parquet `CompressionCodec` values: the writer uses uncompressed and zstd; the reader also
+/// reads snappy and gzip (what other writers use by default).
+enum class Codec : std::int32_t { uncompressed = 0, snappy = 1, gzip = 2, zstd = 6 };
 
 /// Bytes every Parquet file starts and ends with.
 inline constexpr char kMagic[] = "PAR1";
@@ -51,6 +52,9 @@ struct ColumnChunkMetaData {
   std::int64_t total_uncompressed_size = 0;  ///< all pages, headers included
   std::int64_t total_compressed_size = 0;    ///< all pages as stored, headers included
   std::int64_t data_page_offset = 0;         ///< file offset of the first page
+  /// Read only (our writer writes no dictionaries): the dictionary page's offset, where other
+  /// writers put one before the data pages.
+  std::optional<std::int64_t> dictionary_page_offset;
   Statistics statistics;
 };
 

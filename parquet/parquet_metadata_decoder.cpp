@@ -45,12 +45,33 @@ PhysicalType physical_type(std::int32_t type) {
 Codec codec(std::int32_t value) {
   if (value == static_cast<std::int32_t>(Codec::uncompressed)) return Codec::uncompressed;
   if (value == static_cast<std::int32_t>(Codec::zstd)) return Codec::zstd;
+  if (value == static_cast<std::int32_t>(Codec::snappy)) return Codec::snappy;
+  if (value == static_cast<std::int32_t>(Codec::gzip)) return Codec::gzip;
   unsupported("compression codec " + std::to_string(value));
 }
 
-// LogicalType union: 1 STRING; any other member is a type we do not read.
+// IntType: 1 bitWidth, 2 isSigned. Only the sign matters to us: a narrower width is still stored
+// in the (signed) physical INT32 / INT64, so it reads the same.
+void decode_int_type(CompactDecoder& d, SchemaElementInfo& e) {
+  bool is_signed = false;
+  for (ThriftField f; d.next_field(f);) {
+    if (f.id == 2) {
+      is_signed = d.read_bool(f);
+    } else {
+      d.skip(f);
+    }
+  }
+  (is_signed ? e.signed_int_logical_type : e.other_logical_type) = true;
+}
+
+// LogicalType union: 1 STRING, 10 INTEGER; any other member is a type we do not read.
 void decode_logical_type(CompactDecoder& d, SchemaElementInfo& e) {
   for (ThriftField f; d.next_field(f);) {
+    if (f.id == 10) {
+      d.begin_struct_field(f);
+      decode_int_type(d, e);
+      continue;
+    }
     (f.id == 1 ? e.string_logical_type : e.other_logical_type) = true;
     d.skip(f);
   }
@@ -138,6 +159,9 @@ void decode_column_metadata(CompactDecoder& d, ColumnChunkMetaData& c) {
         break;
       case 9:
         c.data_page_offset = d.read_i64(f);
+        break;
+      case 11:
+        c.dictionary_page_offset = d.read_i64(f);
         break;
       case 12:
         d.begin_struct_field(f);
@@ -289,7 +313,7 @@ DecodedPageHeader decode_page_header(std::string_view bytes) {
       case 4:
         h.crc = static_cast<std::uint32_t>(d.read_i32(f));  // an i32 holding the CRC's bits
         break;
-      case 5:
+      case 5:  // DataPageHeader
         d.begin_struct_field(f);
         for (ThriftField g; d.next_field(g);) {
           switch (g.id) {
@@ -299,8 +323,50 @@ DecodedPageHeader decode_page_header(std::string_view bytes) {
             case 2:
               h.encoding = d.read_i32(g);
               break;
+            case 3:
+              h.definition_level_encoding = d.read_i32(g);
+              break;
             default:
-              d.skip(g);  // level encodings: REQUIRED flat columns have no levels
+              d.skip(g);  // repetition levels: flat columns have none
+          }
+        }
+        break;
+      case 7:  // DictionaryPageHeader
+        d.begin_struct_field(f);
+        for (ThriftField g; d.next_field(g);) {
+          if (g.id == 1) {
+            h.num_values = d.read_i32(g);
+          } else if (g.id == 2) {
+            h.encoding = d.read_i32(g);
+          } else {
+            d.skip(g);  // is_sorted
+          }
+        }
+        break;
+      case 8:  // DataPageHeaderV2
+        d.begin_struct_field(f);
+        for (ThriftField g; d.next_field(g);) {
+          switch (g.id) {
+            case 1:
+              h.num_values = d.read_i32(g);
+              break;
+            case 2:
+              h.num_nulls = d.read_i32(g);
+              break;
+            case 4:
+              h.encoding = d.read_i32(g);
+              break;
+            case 5:
+              h.definition_levels_byte_length = d.read_i32(g);
+              break;
+            case 6:
+              h.repetition_levels_byte_length = d.read_i32(g);
+              break;
+            case 7:
+              h.is_compressed = d.read_bool(g);
+              break;
+            default:
+              d.skip(g);  // num_rows (flat: num_values), statistics
           }
         }
         break;

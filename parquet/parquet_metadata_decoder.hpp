@@ -21,6 +21,7 @@ struct SchemaElementInfo {
   std::optional<std::int32_t> num_children;     ///< present for groups
   std::optional<std::int32_t> converted_type;   ///< 0 = UTF8
   bool string_logical_type = false;             ///< logicalType is STRING
+  bool signed_int_logical_type = false;         ///< logicalType is a signed INTEGER
   bool other_logical_type = false;              ///< logicalType is something else
 };
 
@@ -33,13 +34,19 @@ struct DecodedFileMetaData {
   std::string created_by;
 };
 
-/// A PageHeader as stored. The data-page fields are set only for DATA_PAGE (type 0).
+/// A PageHeader as stored. num_values and encoding come from the header of the page's type
+/// (DATA_PAGE, DICTIONARY_PAGE or DATA_PAGE_V2); the level fields only from data pages.
 struct DecodedPageHeader {
   std::int32_t type = -1;  ///< 0 DATA_PAGE, 1 INDEX_PAGE, 2 DICTIONARY_PAGE, 3 DATA_PAGE_V2
   std::int32_t uncompressed_page_size = 0;
   std::int32_t compressed_page_size = 0;
   std::optional<std::int32_t> num_values;
   std::optional<std::int32_t> encoding;
+  std::optional<std::int32_t> definition_level_encoding;  ///< v1 data pages
+  std::int32_t num_nulls = 0;                              ///< v2 data pages
+  std::int32_t definition_levels_byte_length = 0;          ///< v2: uncompressed, before values
+  std::int32_t repetition_levels_byte_length = 0;          ///< v2
+  bool is_compressed = true;                               ///< v2: whether values are compressed
   std::optional<std::uint32_t> crc;  ///< the page body's CRC-32, when the writer stored one
   std::size_t header_size = 0;       ///< bytes the header itself took
 };

@@ -1,7 +1,6 @@
 #include "parquet/parquet_reader.hpp"
 
 #include <zlib.h>
-#include <zstd.h>
 
 #include <bit>
 #include <cstdio>
@@ -12,7 +11,10 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "parquet/page_decompressor.hpp"
+#include "parquet/page_values.hpp"
 #include "parquet/parquet_metadata_decoder.hpp"
+#include "parquet/rle_hybrid_decoder.hpp"
 
 namespace gwsweep {
 namespace {
@@ -22,13 +24,18 @@ using parquet_format::DecodedFileMetaData;
 using parquet_format::DecodedPageHeader;
 using parquet_format::SchemaElementInfo;
 
-static_assert(std::endian::native == std::endian::little,
-              "the Parquet reader copies PLAIN values as they are in memory");
-
 constexpr std::int32_t kRequired = 0;
+constexpr std::int32_t kOptional = 1;
 constexpr std::int32_t kConvertedTypeUtf8 = 0;
+constexpr std::int32_t kConvertedTypeInt8 = 15;   // INT_8, INT_16, INT_32: on INT32
+constexpr std::int32_t kConvertedTypeInt64 = 18;  // INT_64: on INT64
 constexpr std::int32_t kPageTypeData = 0;
+constexpr std::int32_t kPageTypeDictionary = 2;
+constexpr std::int32_t kPageTypeDataV2 = 3;
 constexpr std::int32_t kEncodingPlain = 0;
+constexpr std::int32_t kEncodingPlainDictionary = 2;  // the v1 name of RLE_DICTIONARY
+constexpr std::int32_t kEncodingRle = 3;
+constexpr std::int32_t kEncodingRleDictionary = 8;
 constexpr std::size_t kTailSize = 8;  // footer length (4 bytes) + "PAR1"
 
 std::uint32_t load_u32_le(const char* p) {
@@ -76,16 +83,27 @@ void check_page_size(const ColumnValues& values, std::int32_t count, std::int32_
       values);
 }
 
-// The ColumnSpec of one leaf, or a runtime_error saying why we cannot read it.
-ColumnSpec leaf_column(const SchemaElementInfo& e) {
+// Signed integer annotations change nothing in how INT32 / INT64 values read.
+bool signed_integer_annotation(const SchemaElementInfo& e, PhysicalType type) {
+  if (!e.converted_type) return e.signed_int_logical_type;
+  const std::int32_t c = *e.converted_type;
+  if (type == PhysicalType::int32) return c >= kConvertedTypeInt8 && c < kConvertedTypeInt64;
+  return type == PhysicalType::int64 && c == kConvertedTypeInt64;
+}
+
+// The ColumnSpec of one leaf, or a runtime_error saying why we cannot read it. `optional` says
+// whether the column is OPTIONAL (it has definition levels; other writers make every column so).
+ColumnSpec leaf_column(const SchemaElementInfo& e, bool& optional) {
   const std::string what = "column '" + e.name + "'";
   if (e.num_children && *e.num_children != 0) {
     throw std::runtime_error(what + " is a group (nested schemas are not supported)");
   }
   if (!e.type) throw std::runtime_error(what + " has no physical type");
-  if (e.repetition_type.value_or(-1) != kRequired) {
-    throw std::runtime_error(what + " is not REQUIRED (nulls and lists are not supported)");
+  const std::int32_t repetition = e.repetition_type.value_or(-1);
+  if (repetition != kRequired && repetition != kOptional) {
+    throw std::runtime_error(what + " is REPEATED (lists are not supported)");
   }
+  optional = repetition == kOptional;
   ColumnSpec column;
   column.name = e.name;
   switch (*e.type) {
@@ -108,7 +126,9 @@ ColumnSpec leaf_column(const SchemaElementInfo& e) {
       throw std::runtime_error(what + " has unsupported physical type " + std::to_string(*e.type));
   }
   const bool utf8 = e.converted_type == kConvertedTypeUtf8 || e.string_logical_type;
-  if (e.other_logical_type || (e.converted_type && *e.converted_type != kConvertedTypeUtf8) ||
+  const bool integer = signed_integer_annotation(e, column.type);
+  const bool annotated = e.converted_type || e.string_logical_type || e.signed_int_logical_type;
+  if (e.other_logical_type || (annotated && !utf8 && !integer) ||
       (utf8 && column.type != PhysicalType::byte_array)) {
     throw std::runtime_error(what + " has an unsupported logical type");
   }
@@ -116,43 +136,29 @@ ColumnSpec leaf_column(const SchemaElementInfo& e) {
   return column;
 }
 
-// PLAIN-decodes `count` values of `page` onto the end of `values`.
-void decode_plain(std::string_view page, std::int32_t count, ColumnValues& values) {
-  const auto n = static_cast<std::size_t>(count);
-  const auto fixed = [&](auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    if (page.size() != n * sizeof(T)) {
-      throw std::runtime_error("page of " + std::to_string(page.size()) + " bytes for " +
-                               std::to_string(n) + " values of " + std::to_string(sizeof(T)));
-    }
-    const std::size_t old_size = v.size();
-    v.resize(old_size + n);
-    std::memcpy(v.data() + old_size, page.data(), page.size());
-  };
-  std::visit(
-      [&](auto& v) {
-        using T = typename std::decay_t<decltype(v)>::value_type;
-        if constexpr (std::is_same_v<T, bool>) {
-          if (page.size() != (n + 7) / 8) throw std::runtime_error("boolean page size mismatch");
-          for (std::size_t i = 0; i < n; ++i) {
-            v.push_back(((static_cast<unsigned char>(page[i / 8]) >> (i % 8)) & 1) != 0);
-          }
-        } else if constexpr (std::is_same_v<T, std::string>) {
-          std::size_t pos = 0;
-          for (std::size_t i = 0; i < n; ++i) {
-            if (page.size() - pos < 4) throw std::runtime_error("byte array length cut short");
-            const std::uint32_t length = load_u32_le(page.data() + pos);
-            pos += 4;
-            if (page.size() - pos < length) throw std::runtime_error("byte array cut short");
-            v.emplace_back(page.substr(pos, length));
-            pos += length;
-          }
-          if (pos != page.size()) throw std::runtime_error("bytes left over after the values");
-        } else {
-          fixed(v);
-        }
-      },
-      values);
+// The chunk's first page: its dictionary page when the writer put one before the data pages.
+std::int64_t chunk_start(const ColumnChunkMetaData& chunk) {
+  if (chunk.dictionary_page_offset && *chunk.dictionary_page_offset > 0 &&
+      *chunk.dictionary_page_offset < chunk.data_page_offset) {
+    return *chunk.dictionary_page_offset;
+  }
+  return chunk.data_page_offset;
+}
+
+std::string null_column_message(const std::string& column, std::int64_t nulls) {
+  return "column '" + column + "' has " + std::to_string(nulls) + " null" +
+         (nulls == 1 ? "" : "s") + ": gwsweep needs complete columns; filter them out, e.g. WHERE " +
+         column + " IS NOT NULL";
+}
+
+// The definition levels of `count` values of an OPTIONAL column (max level 1, bit width 1):
+// returns how many are present (level 1).
+std::size_t count_present(std::string_view levels, std::size_t count) {
+  std::vector<std::uint32_t> decoded;
+  parquet_format::RleHybridDecoder(levels, 1).decode(count, decoded);
+  std::size_t present = 0;
+  for (const std::uint32_t level : decoded) present += level;
+  return present;
 }
 
 }  // namespace
@@ -206,7 +212,9 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
                                std::to_string(metadata.schema.size() - 1) + " leaves)");
     }
     for (std::size_t i = 1; i < metadata.schema.size(); ++i) {
-      schema_.push_back(leaf_column(metadata.schema[i]));
+      bool optional = false;
+      schema_.push_back(leaf_column(metadata.schema[i], optional));
+      optional_.push_back(optional);
     }
     validate_schema(schema_);
   } catch (const std::exception& e) {
@@ -254,16 +262,17 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
              std::to_string(group.num_rows) + " rows");
       }
       // The offset first, so that the size check below cannot underflow.
-      if (chunk.data_page_offset < static_cast<std::int64_t>(parquet_format::kMagicSize) ||
-          static_cast<std::uint64_t>(chunk.data_page_offset) > footer_start) {
-        fail(column + ": chunk offset " + std::to_string(chunk.data_page_offset) +
+      const std::int64_t start = chunk_start(chunk);
+      if (start < static_cast<std::int64_t>(parquet_format::kMagicSize) ||
+          static_cast<std::uint64_t>(start) > footer_start) {
+        fail(column + ": chunk offset " + std::to_string(start) +
              " lies outside the data (bytes 4 to " + std::to_string(footer_start) + ")");
       }
       if (chunk.total_compressed_size < 0 ||
           static_cast<std::uint64_t>(chunk.total_compressed_size) >
-              footer_start - static_cast<std::uint64_t>(chunk.data_page_offset)) {
+              footer_start - static_cast<std::uint64_t>(start)) {
         fail(column + ": chunk of " + std::to_string(chunk.total_compressed_size) +
-             " bytes at offset " + std::to_string(chunk.data_page_offset) +
+             " bytes at offset " + std::to_string(start) +
              " runs past the data (the footer starts at " + std::to_string(footer_start) + ")");
       }
       if (chunk.total_uncompressed_size < 0) {
@@ -271,6 +280,17 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
              std::to_string(chunk.total_uncompressed_size));
       }
     }
+  }
+  // Nulls the writer counted are refused when the file is opened, with the whole file's count;
+  // a file without statistics is caught page by page (read_column_chunk).
+  for (std::size_t c = 0; c < schema_.size(); ++c) {
+    if (!optional_[c]) continue;
+    std::int64_t nulls = 0;
+    for (const parquet_format::RowGroupMetaData& group : metadata.row_groups) {
+      const std::int64_t n = group.columns[c].statistics.null_count;
+      if (n > 0 && __builtin_add_overflow(nulls, n, &nulls)) nulls = INT64_MAX;
+    }
+    if (nulls > 0) fail(null_column_message(schema_[c].name, nulls));
   }
   if (metadata.num_rows < 0 || rows != static_cast<std::uint64_t>(metadata.num_rows)) {
     fail("the row groups hold " + std::to_string(rows) + " rows, the footer's num_rows is " +
@@ -293,7 +313,7 @@ void ParquetReader::read_row_group(std::size_t index, RowBatch& batch) {
       values = empty_column_values(schema_[c].type);
     }
     try {
-      read_column_chunk(group.columns[c], group.num_rows, values);
+      read_column_chunk(group.columns[c], optional_[c], schema_[c].name, group.num_rows, values);
     } catch (const std::bad_alloc&) {
       fail("row group " + std::to_string(index) + ", column '" + schema_[c].name +
            "': not enough memory for its " + std::to_string(group.num_rows) + " values");
@@ -321,21 +341,25 @@ RowBatch ParquetReader::read_all() {
   return all;
 }
 
-void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, std::int64_t rows,
+void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, bool optional,
+                                      const std::string& name, std::int64_t rows,
                                       ColumnValues& values) {
+  const std::int64_t start = chunk_start(chunk);
   chunk_buffer_.resize(static_cast<std::size_t>(chunk.total_compressed_size));
   file_.clear();
-  file_.seekg(chunk.data_page_offset);
+  file_.seekg(start);
   file_.read(chunk_buffer_.data(), static_cast<std::streamsize>(chunk_buffer_.size()));
   if (!file_) throw std::runtime_error("cannot read the chunk");
 
+  ColumnValues dictionary;
+  bool have_dictionary = false;
+  std::int64_t nulls = 0;
   const std::string_view data(chunk_buffer_);
   std::size_t pos = 0;
   std::int64_t values_read = 0;
   for (std::size_t page = 0; pos < data.size(); ++page) {
-    const std::string where =
-        "page " + std::to_string(page) + " (offset " +
-        std::to_string(chunk.data_page_offset + static_cast<std::int64_t>(pos)) + "): ";
+    const std::string where = "page " + std::to_string(page) + " (offset " +
+                              std::to_string(start + static_cast<std::int64_t>(pos)) + "): ";
     const auto page_error = [&](const std::string& what) {
       return std::runtime_error(where + what);
     };
@@ -345,17 +369,16 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, std::int
     } catch (const std::runtime_error& e) {
       throw page_error(std::string("header: ") + e.what());
     }
-    if (header.type != kPageTypeData) {
+    if (header.type != kPageTypeData && header.type != kPageTypeDataV2 &&
+        header.type != kPageTypeDictionary) {
       throw page_error("page type " + std::to_string(header.type) +
-                       " (only v1 data pages, no dictionary, are supported)");
+                       " (data pages v1 and v2 and dictionary pages are supported)");
     }
-    if (header.encoding.value_or(-1) != kEncodingPlain) {
-      throw page_error("encoding " + std::to_string(header.encoding.value_or(-1)) +
-                       " (only PLAIN is supported)");
-    }
+    const std::int32_t encoding = header.encoding.value_or(-1);
     const std::int32_t count = header.num_values.value_or(-1);
     if (count < 0) throw page_error("missing or negative num_values");
-    if (count > rows - values_read) {
+    const bool is_data = header.type != kPageTypeDictionary;
+    if (is_data && count > rows - values_read) {
       throw page_error(std::to_string(count) + " values, but only " +
                        std::to_string(rows - values_read) + " rows of the row group are left");
     }
@@ -363,7 +386,16 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, std::int
       throw page_error("negative page size");
     }
     try {
-      check_page_size(values, count, header.uncompressed_page_size);
+      if (header.uncompressed_page_size > kMaxPageBodyBytes) {
+        throw std::runtime_error("uncompressed page of " +
+                                 std::to_string(header.uncompressed_page_size) +
+                                 " bytes exceeds the reader's limit of " +
+                                 std::to_string(kMaxPageBodyBytes));
+      }
+      // Our own pages (PLAIN, no levels) have an exact size: checked before decompressing.
+      if (header.type == kPageTypeData && encoding == kEncodingPlain && !optional) {
+        check_page_size(values, count, header.uncompressed_page_size);
+      }
     } catch (const std::runtime_error& e) {
       throw page_error(e.what());
     }
@@ -373,44 +405,122 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, std::int
                        " bytes runs past the chunk (" + std::to_string(data.size() - pos) +
                        " bytes left)");
     }
-    std::string_view body = data.substr(pos, static_cast<std::size_t>(header.compressed_page_size));
-    pos += body.size();
+    const std::string_view stored =
+        data.substr(pos, static_cast<std::size_t>(header.compressed_page_size));
+    pos += stored.size();
     if (header.crc) {
-      const auto crc = static_cast<std::uint32_t>(crc32_z(
-          crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(body.data()), body.size()));
+      const auto crc = static_cast<std::uint32_t>(
+          crc32_z(crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(stored.data()),
+                  stored.size()));
       if (crc != *header.crc) {
         throw page_error("CRC mismatch (stored " + hex32(*header.crc) + ", computed " + hex32(crc) +
                          "): the page is damaged");
       }
     }
     try {
-      if (chunk.codec == parquet_format::Codec::zstd) {
-        // Check the frame's own size field before allocating: a corrupt header must not make us
-        // reserve gigabytes.
-        if (ZSTD_getFrameContentSize(body.data(), body.size()) !=
-            static_cast<unsigned long long>(header.uncompressed_page_size)) {
-          throw std::runtime_error("zstd frame size differs from the page header");
+      if (!is_data) {
+        if (have_dictionary) throw std::runtime_error("a second dictionary page");
+        if (encoding != kEncodingPlain && encoding != kEncodingPlainDictionary) {
+          throw std::runtime_error("dictionary encoding " + std::to_string(encoding) +
+                                   " (only PLAIN is supported)");
         }
-        page_buffer_.resize(static_cast<std::size_t>(header.uncompressed_page_size));
-        const std::size_t size =
-            ZSTD_decompress(page_buffer_.data(), page_buffer_.size(), body.data(), body.size());
-        if (ZSTD_isError(size) || size != page_buffer_.size()) {
-          throw std::runtime_error("zstd page does not decompress to its stated size");
-        }
-        body = page_buffer_;
-      } else if (body.size() != static_cast<std::size_t>(header.uncompressed_page_size)) {
-        throw std::runtime_error("uncompressed page sizes disagree");
+        const std::string_view body = decompress_page(
+            chunk.codec, stored, static_cast<std::size_t>(header.uncompressed_page_size),
+            page_buffer_);
+        // An empty column of the same type (the dictionary page comes before any values).
+        dictionary = values;
+        std::visit([](auto& v) { v.clear(); }, dictionary);
+        parquet_format::decode_plain(body, static_cast<std::size_t>(count), dictionary);
+        have_dictionary = true;
+        continue;
       }
-      decode_plain(body, count, values);
+      // The values section, and how many values are present (not null).
+      std::string_view body;
+      std::size_t present = static_cast<std::size_t>(count);
+      if (header.type == kPageTypeData) {
+        body = decompress_page(chunk.codec, stored,
+                               static_cast<std::size_t>(header.uncompressed_page_size),
+                               page_buffer_);
+        if (optional) {
+          // v1: RLE levels behind a 4-byte length, inside the compressed body.
+          if (header.definition_level_encoding.value_or(kEncodingRle) != kEncodingRle) {
+            throw std::runtime_error("definition level encoding " +
+                                     std::to_string(*header.definition_level_encoding) +
+                                     " (only RLE is supported)");
+          }
+          if (body.size() < 4) throw std::runtime_error("definition levels without their length");
+          std::uint32_t length = load_u32_le(body.data());
+          if (length > body.size() - 4) {
+            throw std::runtime_error("definition levels of " + std::to_string(length) +
+                                     " bytes run past the page");
+          }
+          present = count_present(body.substr(4, length), present);
+          body = body.substr(4 + length);
+        }
+      } else {
+        // v2: levels first, never compressed, then the values (compressed when is_compressed).
+        const std::int64_t levels = std::int64_t{header.definition_levels_byte_length} +
+                                    header.repetition_levels_byte_length;
+        if (header.repetition_levels_byte_length != 0) {
+          throw std::runtime_error("repetition levels in a flat column");
+        }
+        if (header.definition_levels_byte_length < 0 || levels > header.compressed_page_size ||
+            levels > header.uncompressed_page_size) {
+          throw std::runtime_error("definition levels of " +
+                                   std::to_string(header.definition_levels_byte_length) +
+                                   " bytes do not fit the page");
+        }
+        if (!optional && levels != 0) {
+          throw std::runtime_error("definition levels in a REQUIRED column");
+        }
+        const auto level_bytes = static_cast<std::size_t>(levels);
+        if (optional) present = count_present(stored.substr(0, level_bytes), present);
+        const std::size_t values_size =
+            static_cast<std::size_t>(header.uncompressed_page_size) - level_bytes;
+        body = header.is_compressed
+                   ? decompress_page(chunk.codec, stored.substr(level_bytes), values_size,
+                                     page_buffer_)
+                   : decompress_page(parquet_format::Codec::uncompressed,
+                                     stored.substr(level_bytes), values_size, page_buffer_);
+      }
+      nulls += count - static_cast<std::int64_t>(present);
+      // Once a null is seen the column cannot be returned: only the count matters from here.
+      if (nulls == 0) decode_values(encoding, body, present, have_dictionary, dictionary, values);
     } catch (const std::runtime_error& e) {
       throw page_error(e.what());
     }
     values_read += count;
   }
+  if (nulls > 0) throw std::runtime_error(null_column_message(name, nulls) + " (in this row group)");
   if (values_read != rows) {
     throw std::runtime_error(std::to_string(values_read) + " values for " + std::to_string(rows) +
                              " rows");
   }
+}
+
+void ParquetReader::decode_values(std::int32_t encoding, std::string_view body,
+                                  std::size_t count, bool have_dictionary,
+                                  const ColumnValues& dictionary, ColumnValues& values) {
+  switch (encoding) {
+    case kEncodingPlain:
+      parquet_format::decode_plain(body, count, values);
+      return;
+    case kEncodingPlainDictionary:
+    case kEncodingRleDictionary:
+      if (!have_dictionary) throw std::runtime_error("dictionary indices without a dictionary page");
+      parquet_format::decode_dictionary_indices(body, count, dictionary, values);
+      return;
+    case kEncodingRle:
+      if (auto* booleans = std::get_if<std::vector<bool>>(&values)) {
+        parquet_format::decode_rle_booleans(body, count, *booleans);
+        return;
+      }
+      break;
+    default:
+      break;
+  }
+  throw std::runtime_error("encoding " + std::to_string(encoding) +
+                           " (PLAIN, dictionary and RLE booleans are supported)");
 }
 
 }  // namespace gwsweep

@@ -1,13 +1,16 @@
 #pragma once
-// A minimal Parquet reader for the files ParquetWriter writes (for `summarize` and for tests):
-// flat schemas of REQUIRED BOOLEAN, INT32, INT64, DOUBLE and BYTE_ARRAY (UTF8) columns, PLAIN v1
-// data pages, UNCOMPRESSED or ZSTD. Anything else (nulls, nesting, dictionaries, other codecs,
-// v2 pages) is refused with a message saying what, so a foreign file fails clearly rather than
-// being misread. Reads one row group at a time.
+// A Parquet reader for flat tables (for `summarize`, `analyze` and tests): the files ParquetWriter
+// writes, and what DuckDB, pandas/pyarrow and polars write by default for the same column types:
+// BOOLEAN, INT32, INT64, DOUBLE and BYTE_ARRAY (UTF8) columns, REQUIRED or OPTIONAL without
+// nulls, PLAIN or dictionary-encoded (RLE booleans too), data pages v1 and v2, UNCOMPRESSED,
+// ZSTD, SNAPPY or GZIP. Anything else (nulls, nesting, other logical types, encodings or codecs)
+// is refused with a message saying what, so a foreign file fails clearly rather than being
+// misread. Reads one row group at a time.
 
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "parquet/parquet_metadata.hpp"
@@ -42,13 +45,16 @@ class ParquetReader {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
-  void read_column_chunk(const parquet_format::ColumnChunkMetaData& chunk, std::int64_t rows,
-                         ColumnValues& values);
+  void read_column_chunk(const parquet_format::ColumnChunkMetaData& chunk, bool optional,
+                         const std::string& name, std::int64_t rows, ColumnValues& values);
+  void decode_values(std::int32_t encoding, std::string_view body, std::size_t count,
+                     bool have_dictionary, const ColumnValues& dictionary, ColumnValues& values);
 
   std::string path_;
   std::ifstream file_;
   std::uint64_t file_size_ = 0;
   TableSchema schema_;
+  std::vector<bool> optional_;  ///< per column: OPTIONAL in the file (no nulls may occur)
   std::uint64_t num_rows_ = 0;
   std::vector<parquet_format::RowGroupMetaData> row_groups_;
   std::vector<KeyValue> key_value_metadata_;

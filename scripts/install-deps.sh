@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev libtomlplusplus-dev librandom123-dev libzstd-dev zlib1g-dev libtinyobjloader-dev
+  libcli11-dev libtomlplusplus-dev librandom123-dev libzstd-dev zlib1g-dev libsnappy-dev libtinyobjloader-dev
   libqhull-dev libglpk-dev
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes, clang's OpenMP, and
   # llvm-symbolizer for readable stacks
