@@ -78,6 +78,29 @@ void decode_dictionary_indices(std::string_view page, std::size_t count,
       values);
 }
 
+void decode_byte_stream_split(std::string_view page, std::size_t count, ColumnValues& values) {
+  std::visit(
+      [&](auto& v) {
+        using T = typename std::decay_t<decltype(v)>::value_type;
+        if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+          throw std::runtime_error("BYTE_STREAM_SPLIT on a column that is not fixed width");
+        } else {
+          if (page.size() != count * sizeof(T)) {
+            throw std::runtime_error("BYTE_STREAM_SPLIT page of " + std::to_string(page.size()) +
+                                     " bytes for " + std::to_string(count) + " values");
+          }
+          for (std::size_t i = 0; i < count; ++i) {
+            char bytes[sizeof(T)];
+            for (std::size_t k = 0; k < sizeof(T); ++k) bytes[k] = page[k * count + i];
+            T value;
+            std::memcpy(&value, bytes, sizeof(T));
+            v.push_back(value);
+          }
+        }
+      },
+      values);
+}
+
 void decode_rle_booleans(std::string_view page, std::size_t count, std::vector<bool>& values) {
   if (page.size() < 4) throw std::runtime_error("RLE booleans without their length");
   const std::uint32_t length = load_u32_le(page.data());

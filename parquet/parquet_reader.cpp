@@ -11,6 +11,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "parquet/delta_encodings.hpp"
 #include "parquet/page_decompressor.hpp"
 #include "parquet/page_values.hpp"
 #include "parquet/parquet_metadata_decoder.hpp"
@@ -35,7 +36,10 @@ constexpr std::int32_t kPageTypeDataV2 = 3;
 constexpr std::int32_t kEncodingPlain = 0;
 constexpr std::int32_t kEncodingPlainDictionary = 2;  // the v1 name of RLE_DICTIONARY
 constexpr std::int32_t kEncodingRle = 3;
+constexpr std::int32_t kEncodingDeltaBinaryPacked = 5;
+constexpr std::int32_t kEncodingDeltaLengthByteArray = 6;
 constexpr std::int32_t kEncodingRleDictionary = 8;
+constexpr std::int32_t kEncodingByteStreamSplit = 9;
 constexpr std::size_t kTailSize = 8;  // footer length (4 bytes) + "PAR1"
 
 std::uint32_t load_u32_le(const char* p) {
@@ -510,6 +514,32 @@ void ParquetReader::decode_values(std::int32_t encoding, std::string_view body,
       if (!have_dictionary) throw std::runtime_error("dictionary indices without a dictionary page");
       parquet_format::decode_dictionary_indices(body, count, dictionary, values);
       return;
+    case kEncodingByteStreamSplit:
+      parquet_format::decode_byte_stream_split(body, count, values);
+      return;
+    case kEncodingDeltaBinaryPacked:
+      if (auto* int64s = std::get_if<std::vector<std::int64_t>>(&values)) {
+        if (parquet_format::decode_delta_binary_packed(body, count, *int64s) != body.size()) {
+          throw std::runtime_error("bytes left over after the delta-encoded values");
+        }
+        return;
+      }
+      if (auto* int32s = std::get_if<std::vector<std::int32_t>>(&values)) {
+        std::vector<std::int64_t> wide;
+        if (parquet_format::decode_delta_binary_packed(body, count, wide) != body.size()) {
+          throw std::runtime_error("bytes left over after the delta-encoded values");
+        }
+        // INT32 deltas wrap modulo 2^32: the low 32 bits are the value.
+        for (const std::int64_t v : wide) int32s->push_back(static_cast<std::int32_t>(v));
+        return;
+      }
+      break;
+    case kEncodingDeltaLengthByteArray:
+      if (auto* strings = std::get_if<std::vector<std::string>>(&values)) {
+        parquet_format::decode_delta_length_byte_array(body, count, *strings);
+        return;
+      }
+      break;
     case kEncodingRle:
       if (auto* booleans = std::get_if<std::vector<bool>>(&values)) {
         parquet_format::decode_rle_booleans(body, count, *booleans);
@@ -520,7 +550,8 @@ void ParquetReader::decode_values(std::int32_t encoding, std::string_view body,
       break;
   }
   throw std::runtime_error("encoding " + std::to_string(encoding) +
-                           " (PLAIN, dictionary and RLE booleans are supported)");
+                           " (PLAIN, dictionary, RLE booleans, BYTE_STREAM_SPLIT and the delta encodings of integers "
+                           "and strings are supported)");
 }
 
 }  // namespace gwsweep
