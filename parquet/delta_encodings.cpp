@@ -58,8 +58,8 @@ std::size_t decode_delta_binary_packed(std::string_view data, std::size_t count,
   const std::uint64_t total = in.varint();
   // Wrapping arithmetic in unsigned: the format's deltas may overflow int64 on purpose.
   auto value = static_cast<std::uint64_t>(in.zigzag());
-  if (block_size == 0 || block_size % 128 != 0 || miniblocks == 0 ||
-      block_size % miniblocks != 0 || (block_size / miniblocks) % 32 != 0) {
+  if (block_size == 0 || block_size % 128 != 0 || miniblocks == 0 || block_size % miniblocks != 0 ||
+      (block_size / miniblocks) % 32 != 0) {
     throw std::runtime_error("delta encoding: block of " + std::to_string(block_size) +
                              " values in " + std::to_string(miniblocks) +
                              " miniblocks is malformed");
@@ -81,8 +81,8 @@ std::size_t decode_delta_binary_packed(std::string_view data, std::size_t count,
         throw std::runtime_error("delta encoding: bit width " + std::to_string(bit_width));
       }
       // A miniblock in use is stored whole (padded); unused ones at the end are not stored.
-      const std::string_view packed =
-          in.take(static_cast<std::size_t>(per_miniblock / 8 * static_cast<std::uint64_t>(bit_width)));
+      const std::string_view packed = in.take(
+          static_cast<std::size_t>(per_miniblock / 8 * static_cast<std::uint64_t>(bit_width)));
       const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(per_miniblock, left));
       for (std::size_t i = 0; i < n; ++i) {
         value += min_delta + unpack(packed, i, bit_width);

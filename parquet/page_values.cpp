@@ -45,8 +45,7 @@ void decode_plain(std::string_view page, std::size_t n, ColumnValues& values) {
         } else {
           if (page.size() != n * sizeof(T)) {
             throw std::runtime_error("page of " + std::to_string(page.size()) + " bytes for " +
-                                     std::to_string(n) + " values of " +
-                                     std::to_string(sizeof(T)));
+                                     std::to_string(n) + " values of " + std::to_string(sizeof(T)));
           }
           const std::size_t old_size = v.size();
           v.resize(old_size + n);

@@ -43,10 +43,10 @@ struct DecodedPageHeader {
   std::optional<std::int32_t> num_values;
   std::optional<std::int32_t> encoding;
   std::optional<std::int32_t> definition_level_encoding;  ///< v1 data pages
-  std::int32_t num_nulls = 0;                              ///< v2 data pages
-  std::int32_t definition_levels_byte_length = 0;          ///< v2: uncompressed, before values
-  std::int32_t repetition_levels_byte_length = 0;          ///< v2
-  bool is_compressed = true;                               ///< v2: whether values are compressed
+  std::int32_t num_nulls = 0;                             ///< v2 data pages
+  std::int32_t definition_levels_byte_length = 0;         ///< v2: uncompressed, before values
+  std::int32_t repetition_levels_byte_length = 0;         ///< v2
+  bool is_compressed = true;                              ///< v2: whether values are compressed
   std::optional<std::uint32_t> crc;  ///< the page body's CRC-32, when the writer stored one
   std::size_t header_size = 0;       ///< bytes the header itself took
 };

@@ -151,8 +151,8 @@ std::int64_t chunk_start(const ColumnChunkMetaData& chunk) {
 
 std::string null_column_message(const std::string& column, std::int64_t nulls) {
   return "column '" + column + "' has " + std::to_string(nulls) + " null" +
-         (nulls == 1 ? "" : "s") + ": gwsweep needs complete columns; filter them out, e.g. WHERE " +
-         column + " IS NOT NULL";
+         (nulls == 1 ? "" : "s") +
+         ": gwsweep needs complete columns; filter them out, e.g. WHERE " + column + " IS NOT NULL";
 }
 
 // The definition levels of `count` values of an OPTIONAL column (max level 1, bit width 1):
@@ -391,10 +391,9 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, bool opt
     }
     try {
       if (header.uncompressed_page_size > kMaxPageBodyBytes) {
-        throw std::runtime_error("uncompressed page of " +
-                                 std::to_string(header.uncompressed_page_size) +
-                                 " bytes exceeds the reader's limit of " +
-                                 std::to_string(kMaxPageBodyBytes));
+        throw std::runtime_error(
+            "uncompressed page of " + std::to_string(header.uncompressed_page_size) +
+            " bytes exceeds the reader's limit of " + std::to_string(kMaxPageBodyBytes));
       }
       // Our own pages (PLAIN, no levels) have an exact size: checked before decompressing.
       if (header.type == kPageTypeData && encoding == kEncodingPlain && !optional) {
@@ -413,9 +412,8 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, bool opt
         data.substr(pos, static_cast<std::size_t>(header.compressed_page_size));
     pos += stored.size();
     if (header.crc) {
-      const auto crc = static_cast<std::uint32_t>(
-          crc32_z(crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(stored.data()),
-                  stored.size()));
+      const auto crc = static_cast<std::uint32_t>(crc32_z(
+          crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(stored.data()), stored.size()));
       if (crc != *header.crc) {
         throw page_error("CRC mismatch (stored " + hex32(*header.crc) + ", computed " + hex32(crc) +
                          "): the page is damaged");
@@ -428,9 +426,9 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, bool opt
           throw std::runtime_error("dictionary encoding " + std::to_string(encoding) +
                                    " (only PLAIN is supported)");
         }
-        const std::string_view body = decompress_page(
-            chunk.codec, stored, static_cast<std::size_t>(header.uncompressed_page_size),
-            page_buffer_);
+        const std::string_view body =
+            decompress_page(chunk.codec, stored,
+                            static_cast<std::size_t>(header.uncompressed_page_size), page_buffer_);
         // An empty column of the same type (the dictionary page comes before any values).
         dictionary = values;
         std::visit([](auto& v) { v.clear(); }, dictionary);
@@ -442,9 +440,9 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, bool opt
       std::string_view body;
       std::size_t present = static_cast<std::size_t>(count);
       if (header.type == kPageTypeData) {
-        body = decompress_page(chunk.codec, stored,
-                               static_cast<std::size_t>(header.uncompressed_page_size),
-                               page_buffer_);
+        body =
+            decompress_page(chunk.codec, stored,
+                            static_cast<std::size_t>(header.uncompressed_page_size), page_buffer_);
         if (optional) {
           // v1: RLE levels behind a 4-byte length, inside the compressed body.
           if (header.definition_level_encoding.value_or(kEncodingRle) != kEncodingRle) {
@@ -495,23 +493,25 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, bool opt
     }
     values_read += count;
   }
-  if (nulls > 0) throw std::runtime_error(null_column_message(name, nulls) + " (in this row group)");
+  if (nulls > 0)
+    throw std::runtime_error(null_column_message(name, nulls) + " (in this row group)");
   if (values_read != rows) {
     throw std::runtime_error(std::to_string(values_read) + " values for " + std::to_string(rows) +
                              " rows");
   }
 }
 
-void ParquetReader::decode_values(std::int32_t encoding, std::string_view body,
-                                  std::size_t count, bool have_dictionary,
-                                  const ColumnValues& dictionary, ColumnValues& values) {
+void ParquetReader::decode_values(std::int32_t encoding, std::string_view body, std::size_t count,
+                                  bool have_dictionary, const ColumnValues& dictionary,
+                                  ColumnValues& values) {
   switch (encoding) {
     case kEncodingPlain:
       parquet_format::decode_plain(body, count, values);
       return;
     case kEncodingPlainDictionary:
     case kEncodingRleDictionary:
-      if (!have_dictionary) throw std::runtime_error("dictionary indices without a dictionary page");
+      if (!have_dictionary)
+        throw std::runtime_error("dictionary indices without a dictionary page");
       parquet_format::decode_dictionary_indices(body, count, dictionary, values);
       return;
     case kEncodingByteStreamSplit:
@@ -549,9 +549,10 @@ void ParquetReader::decode_values(std::int32_t encoding, std::string_view body,
     default:
       break;
   }
-  throw std::runtime_error("encoding " + std::to_string(encoding) +
-                           " (PLAIN, dictionary, RLE booleans, BYTE_STREAM_SPLIT and the delta encodings of integers "
-                           "and strings are supported)");
+  throw std::runtime_error(
+      "encoding " + std::to_string(encoding) +
+      " (PLAIN, dictionary, RLE booleans, BYTE_STREAM_SPLIT and the delta encodings of integers "
+      "and strings are supported)");
 }
 
 }  // namespace gwsweep

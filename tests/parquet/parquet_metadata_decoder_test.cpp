@@ -114,11 +114,14 @@ std::string footer_with_codec(int codec) {
 TEST(ParquetMetadataDecoder, RefusesCodecsWeCannotRead) {
   EXPECT_NO_THROW(decode_file_metadata(footer_with_codec(0)));
   EXPECT_NO_THROW(decode_file_metadata(footer_with_codec(6)));
+  EXPECT_EQ(decode_file_metadata(footer_with_codec(1)).row_groups[0].columns[0].codec,
+            Codec::snappy);
+  EXPECT_EQ(decode_file_metadata(footer_with_codec(2)).row_groups[0].columns[0].codec, Codec::gzip);
   try {
-    decode_file_metadata(footer_with_codec(1));
-    FAIL() << "SNAPPY accepted";
+    decode_file_metadata(footer_with_codec(5));
+    FAIL() << "LZ4 (the deprecated Hadoop framing) accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("compression codec 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("compression codec 5"), std::string::npos) << e.what();
   }
 }
 

@@ -217,18 +217,19 @@ TEST_F(ParquetReaderTest, DamagedBytesFailCleanly) {
   }
 }
 
-// DuckDB writes nullable (OPTIONAL) columns: not ours to read, and the message says why.
+// A DuckDB file with a column type gwsweep does not use (a list): refused, and the message says
+// why. (What DuckDB writes for gwsweep's types is read: parquet_reader_foreign_test.cpp.)
 TEST_F(ParquetReaderTest, RefusesForeignFilesClearly) {
   GWSWEEP_REQUIRE_DUCKDB();
   const std::string ours = write(file("ours.parquet"), rows(10, 1), {});
   const std::string theirs = file("duckdb.parquet");
-  test::read_with_duckdb(
-      ours, "copy (select * from t) to '" + theirs + "' (format parquet, compression zstd)");
+  test::read_with_duckdb(ours, "copy (select *, [1, 2] as pair from t) to '" + theirs +
+                                   "' (format parquet, compression zstd)");
   try {
     ParquetReader reader(theirs);
-    FAIL() << "a DuckDB file was accepted";
+    FAIL() << "a DuckDB file with a list column was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("not REQUIRED"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested"), std::string::npos) << e.what();
   }
 }
 
