@@ -59,6 +59,12 @@ std::string hex32(std::uint32_t value) {
 // is not one of our files, and is refused before anything is allocated for it.
 constexpr std::int64_t kMaxPageBodyBytes = (std::int64_t{1} << 30) + 4;
 
+// The most values one data page may hold. Run-length and delta encodings let a few bytes stand
+// for any number of values, so the page's bytes do not bound what decoding it allocates; this
+// does (128 MiB of doubles). Writers cut pages far sooner (gwsweep: 1 MiB of values, at most
+// 8 Mi booleans; pyarrow and parquet-mr: 20,000 rows; DuckDB: a row group of 122,880 rows).
+constexpr std::int32_t kMaxPageValues = std::int32_t{1} << 24;
+
 // Refuses an uncompressed page size that cannot hold `count` PLAIN values of the column's type:
 // checked before decompressing, so a lying header never sizes an allocation.
 void check_page_size(const ColumnValues& values, std::int32_t count, std::int32_t size) {
@@ -382,6 +388,10 @@ void ParquetReader::read_column_chunk(const ColumnChunkMetaData& chunk, bool opt
     const std::int32_t count = header.num_values.value_or(-1);
     if (count < 0) throw page_error("missing or negative num_values");
     const bool is_data = header.type != kPageTypeDictionary;
+    if (count > kMaxPageValues) {
+      throw page_error(std::to_string(count) + " values exceed the reader's limit of " +
+                       std::to_string(kMaxPageValues) + " per page");
+    }
     if (is_data && count > rows - values_read) {
       throw page_error(std::to_string(count) + " values, but only " +
                        std::to_string(rows - values_read) + " rows of the row group are left");

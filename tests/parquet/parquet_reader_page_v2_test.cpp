@@ -168,5 +168,19 @@ TEST_F(ParquetReaderPageV2, LevelsLongerThanThePageAreRefused) {
   }
 }
 
+TEST_F(ParquetReaderPageV2, PagesOfMoreThan2To24ValuesAreRefusedBeforeDecoding) {
+  // One run of levels could stand for 2^31 values; the page's count is refused first.
+  const std::string path = write({{0.5}, {{1, 1}}, Codec::uncompressed, true, 1 << 24});
+  try {
+    ParquetReader(path).read_all();
+    FAIL() << "a page of 2^24 + 1 values accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "page 0 (offset 4): 16777217 values exceed the reader's limit of 16777216"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gwsweep
