@@ -403,7 +403,9 @@ TEST_F(SummarizeCli, FilesThatAreNotGwsweepsAreRefused) {
   expect_error(quoted((dir_ / "missing.parquet").string()), kExitInputData,
                "missing\\.parquet: cannot open");
 
-  // A real Parquet file from another writer (DuckDB: SNAPPY compression by default).
+  // A real Parquet file from another writer with a type gwsweep does not read: DuckDB stores the
+  // literal 0.5 as a DECIMAL. (DuckDB files of gwsweep's types are read:
+  // summarize_foreign_parquet_cli_test.cpp.)
   GWSWEEP_REQUIRE_DUCKDB();
   const fs::path node_dir = test::duckdb_reader_dir();
   const fs::path duck = dir_ / "duck.parquet";
@@ -416,7 +418,8 @@ TEST_F(SummarizeCli, FilesThatAreNotGwsweepsAreRefused) {
   const RunResult node = run_command(command, dir_);
   ASSERT_EQ(node.status, 0) << command << "\n" << node.err;
   ASSERT_TRUE(fs::exists(duck));
-  expect_error(quoted(duck.string()), kExitInputData, "duck\\.parquet: parquet: unsupported");
+  expect_error(quoted(duck.string()), kExitInputData,
+               "duck\\.parquet: column 'q_eps' has an unsupported logical type");
 }
 
 // 16 bytes of 0xff inside a data page: random doubles barely compress, so such damage used to
