@@ -173,7 +173,7 @@ TEST(GraspCsvLimits, CoordinatesMuContactsAndEncodings) {
   EXPECT_EQ(e.line(), 2 + 64) << e.what();
   EXPECT_NE(std::string(e.what()).find("more than 64 contacts"), std::string::npos) << e.what();
 
-  e = first_error(header + std::string("g,1,0,0,-1,0,0\0,0.5\n", 23));
+  e = first_error(header + std::string("g,1,0,0,-1,0,0\0,0.5\n", 20));
   EXPECT_EQ(e.line(), 2);
   EXPECT_NE(std::string(e.what()).find("NUL"), std::string::npos) << e.what();
 
