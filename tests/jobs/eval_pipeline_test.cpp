@@ -123,6 +123,12 @@ TEST_F(EvalPipeline, SameBytesAsASerialLoopForAnyBlockSizeAndThreadCount) {
 // Every number of the table reads back to the bits the evaluator computed (shortest digits lose
 // nothing).
 TEST_F(EvalPipeline, PrintedNumbersReadBackBitForBit) {
+#ifdef GWSWEEP_SANITIZED
+  // Compares with a second, serial evaluation bit for bit: skipped in the sanitizer build for
+  // the reason given in SameBytesAsASerialLoopForAnyBlockSizeAndThreadCount. The formatting's
+  // round trip itself is tested there too, by eval_table_test's NumbersRoundTripBitForBit.
+  GTEST_SKIP() << "last-bit comparison of two evaluation paths: skipped in the sanitizer build";
+#endif
   const std::string csv = random_grasps_csv(kGrasps);
   const EvalPipelineModel model = tripod_model();
   const std::string table = pipeline_table(csv, model, {});
