@@ -52,12 +52,15 @@ run_one() {  # harness -> log in $dir/logs/<harness>.log; exit status of the fuz
   local corpus="$dir/corpus/$h" artifacts="$dir/artifacts/$h/"
   mkdir -p "$corpus" "$artifacts"
   local extra=()
+  # Parquet has no committed corpus (its seeds come from our writer, below): pass only folders
+  # that exist, since libFuzzer stops at a missing one.
+  [ -d "fuzz/corpus/$h" ] && extra+=("fuzz/corpus/$h")
   [ -d "fuzz/findings/$h" ] && extra+=("fuzz/findings/$h")
   # The first folder collects what the fuzzer finds (kept between runs); the rest are read only.
   # -timeout: an input taking 10 s is a hang; -rss_limit_mb: a 2 GB parse is a finding.
   "$dir/fuzz/${h}_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts" \
-    "$corpus" "fuzz/corpus/$h" "$seeds/$h" "${extra[@]}" >"$dir/logs/$h.log" 2>&1
+    "$corpus" "$seeds/$h" "${extra[@]}" >"$dir/logs/$h.log" 2>&1
 }
 
 mkdir -p "$dir/logs"
