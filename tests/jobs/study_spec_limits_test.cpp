@@ -9,30 +9,18 @@
 #include "engine/formats/input_error.hpp"
 #include "jobs/study_spec.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/study_text.hpp"
 
 namespace gwsweep {
 namespace {
 
-const std::string kObject =
-    std::string(GWSWEEP_SOURCE_DIR) + "/examples/objects/reference_apparatus.toml";
+const std::string& kObject = testing_support::reference_object_path();
 
-// A valid study of markers; `top` is inserted before the first table, `extra` appended.
 std::string study_text(const std::string& top = "", const std::string& extra = "") {
-  return "seed = 7\nobject = \"" + kObject + "\"\nsamples_per_point = 10\n" + top +
-         "[grasp]\nmarkers = [{finger = \"thumb\", position = [-44, 0, -15]},\n"
-         "  {finger = \"index\", position = [22, 38, -15]},\n"
-         "  {finger = \"middle\", position = [22, -38, -15]}]\n" +
-         extra;
+  return testing_support::minimal_study_text(top, extra, /*with_disturbances=*/false);
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_study_spec(text, "study.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return testing_support::study_error_of(text); }
 
 TEST(StudySpecLimits, AValidStudyParses) { EXPECT_EQ(error_of(study_text()), ""); }
 

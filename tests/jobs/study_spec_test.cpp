@@ -8,32 +8,18 @@
 #include <string>
 
 #include "engine/formats/input_error.hpp"
+#include "tests/support/study_text.hpp"
 
 namespace gwsweep {
 namespace {
 
-const std::string kObject =
-    std::string(GWSWEEP_SOURCE_DIR) + "/examples/objects/reference_apparatus.toml";
+const std::string& kObject = testing_support::reference_object_path();
 
-// A valid study; `extra` is appended (later tables), `top` is inserted before the first table.
 std::string study_text(const std::string& top = "", const std::string& extra = "") {
-  return "seed = 7\nobject = \"" + kObject + "\"\nsamples_per_point = 10\n" + top +
-         "[grasp]\nmarkers = [{finger = \"thumb\", position = [-44, 0, -15]},\n"
-         "  {finger = \"index\", position = [22, 38, -15]},\n"
-         "  {finger = \"middle\", position = [22, -38, -15]}]\n"
-         "[disturbances]\nnames = [\"D1\", \"D4\"]\n" +
-         extra;
+  return testing_support::minimal_study_text(top, extra, /*with_disturbances=*/true);
 }
 
-// The InputError message of parsing `text`, or "" when it parses.
-std::string error_of(const std::string& text) {
-  try {
-    parse_study_spec(text, "study.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return testing_support::study_error_of(text); }
 
 TEST(StudySpec, BundledExampleLoads) {
   const StudySpec spec = load_study_spec(std::string(GWSWEEP_SOURCE_DIR) +
