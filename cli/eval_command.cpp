@@ -1,8 +1,6 @@
 #include "cli/eval_command.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <cstddef>
 #include <iostream>
 #include <memory>

@@ -1,7 +1,6 @@
 #include "engine/formats/grasp_csv.hpp"
 
 #include <array>
-#include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -387,7 +386,6 @@ std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
       if (s.lines.read_failed())
         throw InputError(file, "read error after line " + std::to_string(s.lines.line_number()));
       if (s.current) {
-        s.finished.add(s.current_hash);
         finish_current();
         s.current.reset();
       } else if (s.grasps_read == 0) {
@@ -440,8 +438,6 @@ std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
 
 std::vector<GraspRecord> parse_grasps_csv(std::istream& in, const std::string& source_name,
                                           double default_mu) {
-  if (!(std::isfinite(default_mu) && default_mu >= 0.0))
-    throw std::invalid_argument("parse_grasps_csv: default_mu must be finite and >= 0");
   GraspCsvReader reader(in, source_name, default_mu);
   std::vector<GraspRecord> grasps;
   std::vector<GraspRecord> block(256);

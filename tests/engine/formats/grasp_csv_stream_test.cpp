@@ -106,10 +106,10 @@ TEST(GraspCsvStream, OnAnInputThatCannotBeRereadTheHashIsTrusted) {
   }
 }
 
-TEST(GraspCsvStream, AfterARereadReadingGoesOnWhereItWas) {
-  // The reappearance check rereads the input only for a hash match, which (with distinct ids)
-  // does not happen: reading the same ids again in a fresh reader must still work after an
-  // error-free pass over many grasps.
+TEST(GraspCsvStream, ManyDistinctGraspsPassTheContiguityCheck) {
+  // 5000 distinct ids through several growths of the id registry: no false reappearance.
+  // (The path where only a hash matches and reading goes on after a reread is not reached by
+  // any test: it needs two ids with the same 64-bit hash.)
   const std::string csv = many_grasps(5000);
   std::istringstream in(csv);
   EXPECT_EQ(read_in_blocks(in, 333).size(), 5000u);
