@@ -166,6 +166,20 @@ void check_toml_text(std::string_view text, const std::filesystem::path& source)
                      "column " + std::to_string(column) + ": byte " + byte +
                          " is not valid UTF-8 (TOML files must be UTF-8)");
   }
+  // TOML 1.0 allows no control character but tab, LF and CR anywhere (not in strings nor
+  // comments either). Refused here because toml++ 3.3.0 can reach a check inside a noexcept
+  // function on them (found by the object_toml fuzzer: NUL and 0x03 after a number).
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
+      const auto [line, column] = position_of(text, i);
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02X", c);
+      throw InputError(source.string(), line > INT_MAX ? INT_MAX : static_cast<int>(line),
+                       "column " + std::to_string(column) + ": control character " + byte +
+                           " (TOML allows only tab, LF and CR)");
+    }
+  }
   TomlTextScanner(without_utf8_bom(text), source).run();
 }
 

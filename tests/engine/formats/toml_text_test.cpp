@@ -34,6 +34,20 @@ TEST(TomlText, ThreeBytesReachingAnUnreachableBranchAreRefusedWithTheirPosition)
             "allows non-ASCII characters only inside quotes and comments)");
 }
 
+// Found by the object_toml fuzzer (fuzz/findings/object_toml/): NUL and 0x03 after a number led
+// toml++ into a check inside a noexcept function, i.e. std::terminate.
+TEST(TomlText, ControlCharactersAreRefusedBeforeTheParser) {
+  EXPECT_EQ(parse_error(std::string("mass_g = 100B\0\0\x03\"x\"\n", 19)),
+            "in.toml:1: column 14: control character 0x00 (TOML allows only tab, LF and CR)");
+  EXPECT_EQ(parse_error("a = \"x\x7fy\"\n"),
+            "in.toml:1: column 7: control character 0x7F (TOML allows only tab, LF and CR)");
+  EXPECT_NE(parse_error("# tab\there\r\nb = \x01\n").find("control character 0x01"),
+            std::string::npos);
+  // A NUL inside a string (it used to reach toml++ and be its "invalid TOML").
+  EXPECT_EQ(parse_error(std::string("x = \"\0\"", 7)),
+            "in.toml:1: column 6: control character 0x00 (TOML allows only tab, LF and CR)");
+}
+
 TEST(TomlText, TableHeaderWithoutKeyIsAClearErrorNotAnAssumption) {
   EXPECT_EQ(parse_error("[="),
             "in.toml:1: invalid TOML: malformed key, table header, array or inline table (a "
@@ -54,26 +68,10 @@ TEST(TomlText, TheLineOfAFailedCheckIsFoundInALongerFile) {
 }
 
 TEST(TomlText, OtherMalformedInputsGiveOneLineErrorsWithALine) {
-  for (const std::string& text : std::vector<std::string>{"[[=",
-                                                          "[a.=]",
-                                                          "x = {=}",
-                                                          "x = [,]",
-                                                          "x = {a=1,}",
-                                                          "x = [1,,]",
-                                                          "x = ]",
-                                                          "x = }",
-                                                          "x = [[}]]",
-                                                          "a.=1",
-                                                          "x = \"\"\"\\",
-                                                          "x = '''",
-                                                          "x = \"abc\ny = 1",
-                                                          "=",
-                                                          "[a]\n[a]",
-                                                          "x = 1979-05-27T",
-                                                          "x = 0x",
-                                                          "x = +",
-                                                          "x = nan1",
-                                                          std::string("x = \"\0\"", 7)}) {
+  for (const std::string& text : std::vector<std::string>{
+           "[[=", "[a.=]", "x = {=}", "x = [,]", "x = {a=1,}", "x = [1,,]", "x = ]", "x = }",
+           "x = [[}]]", "a.=1", "x = \"\"\"\\", "x = '''", "x = \"abc\ny = 1", "=", "[a]\n[a]",
+           "x = 1979-05-27T", "x = 0x", "x = +", "x = nan1"}) {
     SCOPED_TRACE(text);
     const std::string what = parse_error(text);
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
