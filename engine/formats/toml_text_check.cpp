@@ -28,7 +28,7 @@ class TomlTextScanner {
       const char c = text_[i_];
       if (c == '#') {
         skip_comment();
-      } else if (c == '"' || c == '\'') {
+      } else if ((c == '"' || c == '\'') && can_start_string()) {
         if (!skip_string(c)) return;  // toml++ reports that one itself
       } else if (!is_ascii(c)) {
         fail("character " + code_point_name() +
@@ -61,6 +61,19 @@ class TomlTextScanner {
     char buffer[16];
     std::snprintf(buffer, sizeof buffer, "U+%04X", static_cast<unsigned>(cp));
     return buffer;
+  }
+
+  // Whether a quote here starts a string for toml++ too: after a blank, a line start, or one of
+  // = [ { , . (a value, an array or table item, a dotted key). A quote right after anything else
+  // (`x =0"...`) is part of a malformed value, which toml++ 3.3.0 scans on past the quote while
+  // classifying each character, some of them with functions that reach TOML_UNREACHABLE inside
+  // noexcept code (std::terminate; found by the study fuzzer): such text is then checked as
+  // outside a string.
+  bool can_start_string() const {
+    if (i_ == 0) return true;
+    const char before = text_[i_ - 1];
+    return before == ' ' || before == '\t' || before == '\n' || before == '\r' || before == '=' ||
+           before == '[' || before == '{' || before == ',' || before == '.';
   }
 
   bool at(std::string_view token) const { return text_.substr(i_, token.size()) == token; }

@@ -43,6 +43,10 @@ TEST(TomlText, ControlCharactersAreRefusedBeforeTheParser) {
             "in.toml:1: column 7: control character 0x7F (TOML allows only tab, LF and CR)");
   EXPECT_NE(parse_error("# tab\there\r\nb = \x01\n").find("control character 0x01"),
             std::string::npos);
+  // Found by the study_toml fuzzer: a quote glued to a number is not a string start for toml++,
+  // which scans the non-ASCII character after it as part of the bad value.
+  EXPECT_NE(parse_error("x =0\"ab\xD1\x90\"\n").find("character U+0450 outside a quoted string"),
+            std::string::npos);
   // A NUL inside a string (it used to reach toml++ and be its "invalid TOML").
   EXPECT_EQ(parse_error(std::string("x = \"\0\"", 7)),
             "in.toml:1: column 6: control character 0x00 (TOML allows only tab, LF and CR)");
