@@ -103,7 +103,26 @@ bool signed_integer_annotation(const SchemaElementInfo& e, PhysicalType type) {
 
 // The ColumnSpec of one leaf, or a runtime_error saying why we cannot read it. `optional` says
 // whether the column is OPTIONAL (it has definition levels; other writers make every column so).
-ColumnSpec leaf_column(const SchemaElementInfo& e, bool& optional) {
+// A column name is printed in error messages and written into CSV headers, so one with a control
+// character (a newline would split a message or a header line) is refused without being printed.
+void check_column_name(const std::string& name, std::size_t position) {
+  if (name.empty()) {
+    throw std::runtime_error("schema column " + std::to_string(position) + " has an empty name");
+  }
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(name[i]);
+    if (byte < 0x20 || byte == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", byte);
+      throw std::runtime_error("the name of schema column " + std::to_string(position) +
+                               " contains the control character " + hex + " at byte " +
+                               std::to_string(i + 1));
+    }
+  }
+}
+
+ColumnSpec leaf_column(const SchemaElementInfo& e, std::size_t position, bool& optional) {
+  check_column_name(e.name, position);
   const std::string what = "column '" + e.name + "'";
   if (e.num_children && *e.num_children != 0) {
     throw std::runtime_error(what + " is a group (nested schemas are not supported)");
@@ -223,7 +242,7 @@ ParquetReader::ParquetReader(const std::string& path) : path_(path) {
     }
     for (std::size_t i = 1; i < metadata.schema.size(); ++i) {
       bool optional = false;
-      schema_.push_back(leaf_column(metadata.schema[i], optional));
+      schema_.push_back(leaf_column(metadata.schema[i], i, optional));
       optional_.push_back(optional);
     }
     validate_schema(schema_);

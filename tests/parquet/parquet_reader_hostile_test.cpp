@@ -142,6 +142,27 @@ TEST_F(ParquetReaderHostile, RowCountsThatWrapAroundAreRefused) {
   EXPECT_CONTAINS(message, "row group 1: the row counts add up to more than 2^63 - 1");
 }
 
+TEST_F(ParquetReaderHostile, ColumnNamesWithControlCharactersAreRefusedUnprinted) {
+  // A newline in a name would split the one-line error message (and a CSV header) in two: the
+  // name is refused by its position, without being printed (a fuzzer finding, 2026-12-17).
+  const auto file_with_names = [&](const std::string& name) {
+    TableSchema schema = kSchema;
+    schema[1].name = name;
+    FileMetaData m = valid_.metadata(valid_.footer);
+    m.schema = &schema;
+    std::string footer;
+    parquet_format::append_file_metadata(footer, m);
+    return with_footer(valid_.data(), footer);
+  };
+  for (const std::string bad : {"q\nw", "q_w\r", "\x01", "q\x7f"}) {
+    const std::string message = error_reading(file_with_names(bad));
+    EXPECT_CONTAINS(message, "the name of schema column 2 contains the control character 0x");
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(message.find(bad), std::string::npos) << message;
+  }
+  EXPECT_CONTAINS(error_reading(file_with_names("")), "schema column 2 has an empty name");
+}
+
 TEST_F(ParquetReaderHostile, ChunkOffsetPastTheFooterIsRefusedBeforeAllocating) {
   // The chunk starts inside the footer (or far past the file) and claims gigabytes: the size
   // check must not underflow into accepting it and sizing a buffer from it.
