@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "jobs/study_provenance.hpp"
 #include "parquet/parquet_writer.hpp"
 
 // The project version, set by jobs/CMakeLists.txt.
@@ -39,6 +40,19 @@ TableSchema study_schema(const StudySpec& spec) {
     if (!spec.random_bins[k]) continue;
     s.push_back(string_column("sites_" + spec.disturbances[k].name,
                               "sites drawn for " + spec.disturbances[k].name + ", joined by '+'"));
+  }
+  for (std::size_t k = 0; k < spec.disturbances.size(); ++k) {
+    if (!disturbance_is_drawn(spec, k)) continue;
+    const std::string& name = spec.disturbances[k].name;
+    for (const char* axis : {"fx", "fy", "fz"}) {
+      s.push_back(
+          double_column("wrench_" + name + "_" + axis, "N", "drawn force of disturbance " + name));
+    }
+    for (const char* axis : {"tx", "ty", "tz"}) {
+      s.push_back(
+          double_column("wrench_" + name + "_" + axis, "N*mm",
+                        "drawn torque of disturbance " + name + " about the torque reference"));
+    }
   }
   for (const StudyFinger& f : spec.fingers) {
     for (const char* axis : {"x", "y", "z"}) {
@@ -92,6 +106,11 @@ void append_sample_row(const StudySpec& spec, const SampleRecord& r, RowBatch& b
       text += spec.random_bins[k]->sites[static_cast<std::size_t>(i)].name;
     }
   }
+  for (std::size_t k = 0; k < d.disturbances.size(); ++k) {
+    if (!disturbance_is_drawn(spec, k)) continue;
+    for (int i = 0; i < 3; ++i) put(d.disturbances[k].force[i]);
+    for (int i = 0; i < 3; ++i) put(d.disturbances[k].torque[i]);
+  }
   for (const Contact& contact : d.contacts) {
     for (int k = 0; k < 3; ++k) put(contact.point[k]);
   }
@@ -109,13 +128,15 @@ void append_sample_row(const StudySpec& spec, const SampleRecord& r, RowBatch& b
 }
 
 std::vector<KeyValue> study_key_value_metadata(const StudySpec& spec) {
-  return {
+  std::vector<KeyValue> out = {
       {"gwsweep.study_file", std::filesystem::absolute(spec.source).lexically_normal().string()},
       {"gwsweep.study_toml", spec.text},
       {"gwsweep.seed", std::to_string(spec.seed)},
       {"gwsweep.total_samples", std::to_string(spec.total_samples())},
       {"gwsweep.version", GWSWEEP_VERSION},
   };
+  for (KeyValue& entry : provenance_key_value_metadata(spec)) out.push_back(std::move(entry));
+  return out;
 }
 
 }  // namespace gwsweep

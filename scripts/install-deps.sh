@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev librandom123-dev libzstd-dev zlib1g-dev libsnappy-dev libtinyobjloader-dev
   libqhull-dev libglpk-dev
+  libssl-dev  # SHA-256 of the inputs a result file records (io/sha256.hpp)
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes, clang's OpenMP, and
   # llvm-symbolizer for readable stacks
   clang-14 libclang-rt-14-dev libomp-14-dev llvm-14

@@ -231,6 +231,11 @@ class RowParser {
                     n.y(), n.z());
       fail(std::string(kNormalField), description);
     }
+    // A normal that is already unit to rounding (as a study's result file records it, or as
+    // shortest-digit output prints it) is used as given: dividing by its computed length would
+    // change it in the last bit about 40% of the time, and a row of a study would then not
+    // evaluate to the numbers the study wrote for it.
+    if (std::abs(length - 1.0) <= kUnitLengthTolerance) return n;
     return n / length;
   }
 

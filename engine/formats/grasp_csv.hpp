@@ -19,6 +19,7 @@
 // The file is read as a stream (GraspCsvReader): memory does not grow with its length except for
 // 8-16 bytes per grasp that remember which grasp ids are finished (GraspIdRegistry).
 
+#include <limits>
 #include <filesystem>
 #include <cstdint>
 #include <iosfwd>
@@ -40,6 +41,10 @@ struct GraspRecord {
 
 /// A normal shorter than this (before normalisation) has no direction: the row is rejected.
 inline constexpr double kMinNormalLength = 1e-12;
+
+/// A normal whose computed length is within this of 1 is unit to rounding and is kept as given
+/// (4 ulp of 1; a normalised double vector's length is within about 2 ulp).
+inline constexpr double kUnitLengthTolerance = 4 * std::numeric_limits<double>::epsilon();
 
 /// Longest line the reader accepts (header or row), in bytes without the line break.
 inline constexpr std::size_t kMaxGraspCsvLineBytes = 1 << 20;

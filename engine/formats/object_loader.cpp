@@ -150,7 +150,8 @@ Gravity read_gravity(const TomlFields& f, const toml::table& root) {
 
 ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
   const TomlFields f(toml_path);
-  const toml::table root = parse_toml_text(read_input_text(toml_path, "object file"), toml_path);
+  std::string text = read_input_text(toml_path, "object file");
+  const toml::table root = parse_toml_text(text, toml_path);
   f.reject_unknown_keys(root, "",
                         {"name", "mass_g", "center_of_mass", "torque_reference", "torque_scale",
                          "gravity", "g", "surface", "sites", "disturbances"});
@@ -191,8 +192,8 @@ ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
   std::vector<DisturbanceSpec> disturbances = read_disturbances(f, root, sites);
 
   return ObjectSpec{
-      toml_path, std::move(name), std::move(*loaded.surface), loaded.mesh_path,       mass_g, com,
-      frame,     gravity,         std::move(sites),           std::move(disturbances)};
+      toml_path, std::move(name),  std::move(*loaded.surface), loaded.mesh_path, mass_g, com, frame,
+      gravity,   std::move(sites), std::move(disturbances),    std::move(text)};
 }
 
 }  // namespace gwsweep

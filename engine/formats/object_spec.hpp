@@ -50,6 +50,7 @@ struct ObjectSpec {
   Gravity gravity;
   std::vector<NamedSite> sites;               ///< in file order
   std::vector<DisturbanceSpec> disturbances;  ///< in file order
+  std::string text;  ///< the TOML file's text as read (studies record it with its SHA-256)
 };
 
 }  // namespace gwsweep

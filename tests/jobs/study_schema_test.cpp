@@ -71,19 +71,19 @@ int index_of(const TableSchema& schema, const std::string& name) {
 TEST(StudySchema, PlainStudyColumnsInOrder) {
   const StudySpec spec = plain_study();
   const TableSchema schema = study_schema(spec);
-  const std::vector<std::string> expected = {"sample",        "grid_point", "grid_marker_sigma",
-                                             "marker_sigma",  "mu_thumb",   "mu_index",
-                                             "mu_middle",     "mass_D1_g",  "mass_D4_g",
-                                             "mass_light_g",  "mass_R2_g",  "sites_R2",
-                                             "thumb_x",       "thumb_y",    "thumb_z",
-                                             "index_x",       "index_y",    "index_z",
-                                             "middle_x",      "middle_y",   "middle_z",
-                                             "thumb_nx",      "thumb_ny",   "thumb_nz",
-                                             "index_nx",      "index_ny",   "index_nz",
-                                             "middle_nx",     "middle_ny",  "middle_nz",
-                                             "force_closure", "q_eps",      "q_eps_signed",
-                                             "n_facets",      "q_w_D1",     "q_w_D4",
-                                             "q_w_light",     "q_w_R2",     "status"};
+  const std::vector<std::string> expected = {
+      "sample",        "grid_point",   "grid_marker_sigma", "marker_sigma",
+      "mu_thumb",      "mu_index",     "mu_middle",         "mass_D1_g",
+      "mass_D4_g",     "mass_light_g", "mass_R2_g",         "sites_R2",
+      "wrench_R2_fx",  "wrench_R2_fy", "wrench_R2_fz",      "wrench_R2_tx",
+      "wrench_R2_ty",  "wrench_R2_tz", "thumb_x",           "thumb_y",
+      "thumb_z",       "index_x",      "index_y",           "index_z",
+      "middle_x",      "middle_y",     "middle_z",          "thumb_nx",
+      "thumb_ny",      "thumb_nz",     "index_nx",          "index_ny",
+      "index_nz",      "middle_nx",    "middle_ny",         "middle_nz",
+      "force_closure", "q_eps",        "q_eps_signed",      "n_facets",
+      "q_w_D1",        "q_w_D4",       "q_w_light",         "q_w_R2",
+      "status"};
   EXPECT_EQ(names_of(schema), expected);
   EXPECT_EQ(index_of(schema, "trial"), -1);
   EXPECT_EQ(index_of(schema, "q_w_applied"), -1);
@@ -230,9 +230,15 @@ TEST(StudySchema, KeyValueMetadata) {
   const std::vector<KeyValue> kv = study_key_value_metadata(spec);
   std::vector<std::string> keys;
   for (const KeyValue& k : kv) keys.push_back(k.key);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"gwsweep.study_file", "gwsweep.study_toml", "gwsweep.seed",
-                                      "gwsweep.total_samples", "gwsweep.version"}));
+  // R2 (random bins) is drawn per sample: its wrench is in the rows, not in the metadata.
+  EXPECT_EQ(
+      keys,
+      (std::vector<std::string>{
+          "gwsweep.study_file", "gwsweep.study_toml", "gwsweep.seed", "gwsweep.total_samples",
+          "gwsweep.version", "gwsweep.study_sha256", "gwsweep.object_file", "gwsweep.object_toml",
+          "gwsweep.object_sha256", "gwsweep.torque_reference_mm", "gwsweep.torque_scale_mm",
+          "gwsweep.contact_model", "gwsweep.eval_arguments", "gwsweep.disturbance.D1",
+          "gwsweep.disturbance.D4", "gwsweep.disturbance.light", "gwsweep.source_commit"}));
   EXPECT_EQ(kv[1].value, spec.text);
   EXPECT_EQ(kv[2].value, "5");
   EXPECT_EQ(kv[3].value, "6");
