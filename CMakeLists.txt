@@ -61,9 +61,6 @@ if(GWSWEEP_SANITIZE)
   add_compile_options(-fsanitize=${GWSWEEP_SANITIZE} -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${GWSWEEP_SANITIZE})
-  # Tests that compare floating-point results bit for bit between two evaluation paths read it
-  # (docs/testing.md: the one test the sanitizer build skips, and why).
-  add_compile_definitions(GWSWEEP_SANITIZED=1)
 endif()
 if(GWSWEEP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

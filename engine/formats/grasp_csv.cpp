@@ -20,6 +20,17 @@
 namespace gwsweep {
 namespace {
 
+// |n| without overflow for huge finite components, computed the same way wherever n lives.
+// (Eigen's stableNorm splits the vector at its first 16-byte-aligned element, so its rounding
+// depended on the stack address of n: the streaming and the serial reader, or a sanitizer build,
+// normalised the same row to normals one ulp apart.)
+double overflow_safe_length(const Vec3& n) {
+  const double m = n.cwiseAbs().maxCoeff();
+  if (!(m > 0.0)) return 0.0;
+  const Vec3 s = n / m;
+  return m * std::sqrt(s.x() * s.x() + s.y() * s.y() + s.z() * s.z());
+}
+
 // The columns the format knows, in the canonical order used for messages.
 enum Column : int { kGrasp, kX, kY, kZ, kNx, kNy, kNz, kMu, kColumnCount };
 constexpr std::array<std::string_view, kColumnCount> kColumnNames = {"grasp", "x",  "y",  "z",
@@ -222,8 +233,7 @@ class RowParser {
 
   Vec3 unit_normal() const {
     const Vec3 n(finite_number(kNx), finite_number(kNy), finite_number(kNz));
-    // stableNorm: no overflow for huge finite components.
-    const double length = n.stableNorm();
+    const double length = overflow_safe_length(n);
     if (!(length >= kMinNormalLength)) {
       char description[128];
       std::snprintf(description, sizeof description,

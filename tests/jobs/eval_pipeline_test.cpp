@@ -44,8 +44,12 @@ std::string random_grasps_csv(int grasps) {
       Vec3 u(gauss(rng), gauss(rng), gauss(rng));
       u.normalize();
       const Vec3 p = 40.0 * u;
-      csv << "g" << g << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << -u.x() << ','
-          << -u.y() << ',' << -u.z() << ',' << mu(rng) << '\n';
+      // Every third grasp has normals of length 2.5, which the readers normalise: the result
+      // must not depend on where in memory either reader holds the normal (it once did, through
+      // Eigen's stableNorm, in the sanitizer build).
+      const Vec3 n = (g % 3 == 0 ? -2.5 : -1.0) * u;
+      csv << "g" << g << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << n.x() << ','
+          << n.y() << ',' << n.z() << ',' << mu(rng) << '\n';
     }
   }
   return csv.str();
@@ -97,14 +101,6 @@ class EvalPipeline : public ::testing::Test {
 };
 
 TEST_F(EvalPipeline, SameBytesAsASerialLoopForAnyBlockSizeAndThreadCount) {
-#ifdef GWSWEEP_SANITIZED
-  // Seen only in the ASan + UBSan build (-O2 -g, 2026-12-17): some q_eps differ in their last
-  // bit between the two paths, for some block sizes. The release build passes, valgrind finds no
-  // uninitialised read there, and the sanitizers report nothing; the suspicion is a reduction
-  // whose order follows the alignment of heap memory, which ASan's allocator changes. Not yet
-  // explained: docs/testing.md.
-  GTEST_SKIP() << "last-bit comparison of two evaluation paths: skipped in the sanitizer build";
-#endif
   const std::string csv = random_grasps_csv(kGrasps);
   const EvalPipelineModel model = tripod_model();
   const std::string expected = serial_table(csv, model);
@@ -123,12 +119,6 @@ TEST_F(EvalPipeline, SameBytesAsASerialLoopForAnyBlockSizeAndThreadCount) {
 // Every number of the table reads back to the bits the evaluator computed (shortest digits lose
 // nothing).
 TEST_F(EvalPipeline, PrintedNumbersReadBackBitForBit) {
-#ifdef GWSWEEP_SANITIZED
-  // Compares with a second, serial evaluation bit for bit: skipped in the sanitizer build for
-  // the reason given in SameBytesAsASerialLoopForAnyBlockSizeAndThreadCount. The formatting's
-  // round trip itself is tested there too, by eval_table_test's NumbersRoundTripBitForBit.
-  GTEST_SKIP() << "last-bit comparison of two evaluation paths: skipped in the sanitizer build";
-#endif
   const std::string csv = random_grasps_csv(kGrasps);
   const EvalPipelineModel model = tripod_model();
   const std::string table = pipeline_table(csv, model, {});
