@@ -36,7 +36,7 @@ void run(benchmark::State& state, gwsweep::BootstrapStatistic statistic) {
   options.threads = static_cast<int>(state.range(0));
   for (auto _ : state) {
     const gwsweep::BootstrapInterval interval =
-        gwsweep::bootstrap_interval(sample(), statistic, options, {0, 0});
+        gwsweep::bootstrap_interval(sample(), statistic, options, {0});
     benchmark::DoNotOptimize(interval);
   }
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(kValues * kResamples));

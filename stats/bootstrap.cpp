@@ -1,6 +1,5 @@
 #include "stats/bootstrap.hpp"
 
-#include <Random123/philox.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -10,20 +9,15 @@
 #include <string>
 
 #include "parallel/first_error.hpp"
-#include "stats/index_stream.hpp"
+#include "stats/median_resample.hpp"
 #include "stats/quantile.hpp"
+#include "stats/resample_sum.hpp"
 
 namespace gwsweep {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxValues = std::numeric_limits<std::uint32_t>::max();
-// Philox key word of the mean's resample indices (stats/index_stream.hpp lists them all).
-constexpr std::uint64_t kMeanIndexKey = 0;
-
-// Indices are drawn in chunks of this many (a multiple of 4, see mean_replicate).
-constexpr std::size_t kChunk = 1024;
-
 void check_resamples(const BootstrapOptions& options) {
   if (options.resamples == 0 || options.resamples > kMaxValues) {
     throw std::invalid_argument(
@@ -94,113 +88,20 @@ Deviations deviations_of(std::span<const double> values) {
   return d;
 }
 
-// Mean of one resample of `values`. Four partial sums (draw i goes to sum i mod 4) keep the adds
-// from waiting on each other; the order is fixed, so the result does not depend on threads.
+// Mean of one resample of `values` (stats/resample_sum.hpp: the index stream and the fixed order
+// of the additions, so the result does not depend on threads or on the instruction set).
 double mean_replicate(std::span<const double> values, std::uint64_t seed, BootstrapStream stream,
                       std::uint32_t b) {
-  const auto n = static_cast<std::uint32_t>(values.size());
-  IndexStream draws(seed, kMeanIndexKey, b, stream.group, stream.metric, n);
-  std::uint32_t index[kChunk];
-  double sum[4] = {0.0, 0.0, 0.0, 0.0};
-  const double* x = values.data();
-  for (std::size_t done = 0; done < n; done += kChunk) {
-    const std::size_t count = std::min<std::size_t>(kChunk, n - done);
-    draws.fill(index, count);
-    std::size_t i = 0;
-    for (; i + 4 <= count; i += 4) {
-      sum[0] += x[index[i]];
-      sum[1] += x[index[i + 1]];
-      sum[2] += x[index[i + 2]];
-      sum[3] += x[index[i + 3]];
-    }
-    for (; i < count; ++i) sum[i % 4] += x[index[i]];
-  }
-  return ((sum[0] + sum[1]) + (sum[2] + sum[3])) / n;
+  return resample_sum(values, seed, stream.id, b) / double(values.size());
 }
 
-// The median of one resample without drawing its n indices. A resample is a multinomial count
-// of draws per rank of the sorted sample, and the median only needs the rank that holds order
-// statistic j. Split the ranks in halves recursively (an implicit binary tree: node 1 is [0, n),
-// node k's children are 2k and 2k + 1): given c draws in a node, the count in its left half is
-// Binomial(c, left size / node size), independent of everything outside the node. Following the
-// half that holds order statistic j draws about log2(n) binomials, exactly the marginal of the
-// multinomial along that path. Each node's binomial uses its own uniform, from Philox4x64-10
-// with key (seed, 1) and counter (node, resample, group, metric), so the two middle order
-// statistics of an even n (two walks that share their first nodes) see the same counts.
-class MedianResampler {
- public:
-  explicit MedianResampler(std::span<const double> sorted) : sorted_(sorted) {}
-
-  double operator()(std::uint64_t seed, BootstrapStream stream, std::uint32_t b) const {
-    const auto n = static_cast<std::uint64_t>(sorted_.size());
-    const std::uint64_t r1 = order_statistic_rank(seed, stream, b, (n - 1) / 2);
-    const std::uint64_t r2 = n % 2 == 1 ? r1 : order_statistic_rank(seed, stream, b, n / 2);
-    return midpoint(sorted_[r1], sorted_[r2]);
-  }
-
- private:
-  std::uint64_t order_statistic_rank(std::uint64_t seed, BootstrapStream stream, std::uint32_t b,
-                                     std::uint64_t j) const {
-    r123::Philox4x64 generator;
-    const r123::Philox4x64::key_type key = {{seed, 1}};
-    std::uint64_t node = 1, low = 0, high = sorted_.size(), count = sorted_.size(), before = 0;
-    while (high - low > 1) {
-      const std::uint64_t middle = low + (high - low) / 2;
-      const r123::Philox4x64::ctr_type counter = {{node, b, stream.group, stream.metric}};
-      const double u = double(generator(counter, key)[0] >> 11) * 0x1p-53;
-      const std::uint64_t left = binomial(count, double(middle - low) / double(high - low), u);
-      if (before + left > j) {
-        high = middle;
-        count = left;
-        node = 2 * node;
-      } else {
-        before += left;
-        low = middle;
-        count -= left;
-        node = 2 * node + 1;
-      }
-    }
-    return low;
-  }
-
-  // A Binomial(c, p) variate from one uniform u in [0, 1), by inversion in the order mode,
-  // mode + 1, mode - 1, mode + 2, ...: exact up to the rounding of the probabilities (relative
-  // 1e-10 for c ~ 10^5, from lgamma), and about 2 sd of steps on average. 0 < p < 1.
-  static std::uint64_t binomial(std::uint64_t c, double p, double u) {
-    if (c == 0) return 0;
-    const double q = 1.0 - p;
-    const double cd = double(c);
-    const auto mode = static_cast<std::uint64_t>(std::min(cd, std::floor((cd + 1.0) * p)));
-    int sign = 0;
-    const double md = double(mode);
-    const double log_pmf = lgamma_r(cd + 1.0, &sign) - lgamma_r(md + 1.0, &sign) -
-                           lgamma_r(cd - md + 1.0, &sign) + md * std::log(p) +
-                           (cd - md) * std::log(q);
-    const double at_mode = std::exp(log_pmf);
-    double total = at_mode;
-    if (u < total) return mode;
-    const double up_ratio = p / q, down_ratio = q / p;
-    double p_up = at_mode, p_down = at_mode;
-    std::uint64_t up = mode, down = mode;
-    while (up < c || down > 0) {
-      if (up < c) {
-        p_up *= double(c - up) / double(up + 1) * up_ratio;
-        ++up;
-        total += p_up;
-        if (u < total) return up;
-      }
-      if (down > 0) {
-        p_down *= double(down) / double(c - down + 1) * down_ratio;
-        --down;
-        total += p_down;
-        if (u < total) return down;
-      }
-    }
-    return mode;  // u above the rounded total (probability ~1e-15)
-  }
-
-  std::span<const double> sorted_;
-};
+// The median of one resample from the ranks of its middle order statistics, drawn directly
+// (stats/median_resample.hpp): a few random numbers per resample, whatever n.
+double median_replicate(std::span<const double> sorted, std::uint64_t seed, BootstrapStream stream,
+                        std::uint32_t b) {
+  const MiddleRanks ranks = resample_middle_ranks(sorted.size(), seed, stream.id, b);
+  return midpoint(sorted[ranks.low], sorted[ranks.high]);
+}
 
 // Efron's acceleration from jackknife (or influence) deviations d; false when it is undefined
 // (zero spread or non-finite deviations), in which case a = 0.
@@ -297,9 +198,9 @@ std::vector<double> sorted_copy(std::span<const double> values) {
 
 std::vector<double> median_replicates(std::span<const double> sorted,
                                       const BootstrapOptions& options, BootstrapStream stream) {
-  const MedianResampler resampler(sorted);
-  return parallel_replicates(options.resamples, options.threads,
-                             [&](std::uint32_t b) { return resampler(options.seed, stream, b); });
+  return parallel_replicates(options.resamples, options.threads, [&](std::uint32_t b) {
+    return median_replicate(sorted, options.seed, stream, b);
+  });
 }
 
 }  // namespace
@@ -316,6 +217,17 @@ std::string_view bca_status_name(BcaStatus status) {
       return "degenerate";
   }
   return "unknown";
+}
+
+BootstrapStream bootstrap_stream(std::string_view identity) {
+  // FNV-1a, 64 bits: any fixed injective-in-practice map will do, since Philox turns distinct
+  // counters into independent words; a collision only makes two intervals share resamples.
+  std::uint64_t hash = 0xcbf29ce484222325u;
+  for (const char c : identity) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3u;
+  }
+  return {hash};
 }
 
 double sample_mean(std::span<const double> values) {

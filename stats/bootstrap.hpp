@@ -1,17 +1,15 @@
 #pragma once
 // Bootstrap confidence intervals (percentile and BCa) for the mean and the median of a sample, and
 // for the difference of two independent means. Pure functions of their inputs: resample b of a
-// stream draws its random numbers from a counter-based generator (Random123 Philox4x64-10, header
-// only) with key (seed, 0) and counter (block, b, stream.group, stream.metric) for the mean's
-// indices, key (seed, 1) and counter (tree node, b, group, metric) for the median's binomials, so
-// every replicate is a pure function of (seed, group, metric, b) and the intervals do not depend
-// on the thread count. The resample loop (OpenMP) is the file's one parallel loop.
+// stream draws its random numbers from counter-based generators (Random123, header only) keyed by
+// the seed, with (b, stream.id) in the counter, so every replicate is a pure function of
+// (seed, stream, b) and the intervals do not depend on the thread count. The resample loop
+// (OpenMP) is the file's one parallel loop.
 //
 // Choices (see docs/summarize.md for the user-facing version):
-// - Index draws: each 64-bit Philox word gives 3 indices in [0, n) (2 when n > 2^21) by batched
-//   multiply-shift with rejection (Lemire), which is exactly uniform; rejections are rare and
-//   consume further words of the same stream. (Philox4x64 gives 12 indices per call against 4 for
-//   Philox4x32 with one 32-bit word per index: 2.7x less generator time, measured.)
+// - The mean's index draws: Philox4x32-10, one index per 32-bit word by multiply-shift with
+//   rejection (Lemire), exactly uniform; 8 Philox blocks at a time in SIMD lanes (AVX-512F or
+//   AVX2, bit-identical to the scalar reference): stats/resample_sum.hpp.
 // - Percentile interval: the alpha/2 and 1-alpha/2 quantiles of the B replicates, with linear
 //   interpolation between order statistics (Hyndman-Fan type 7); +inf endpoints stay +inf.
 // - BCa (Efron 1987): z0 = Phi^-1((#{t* < t} + #{t* = t}/2) / B), the tie-corrected proportion
@@ -27,14 +25,16 @@
 //   z0 infinite (the estimate lies outside all replicates), a non-finite estimate, or an adjusted
 //   level that is undefined (1 - a (z0 + z) <= 0): BCa = percentile (`percentile_fallback`).
 // - Median of an even number of values: the mean of the two middle values (+inf if either is).
-// - Speed: the mean sums n drawn values per replicate (four partial sums in a fixed order). The
-//   median draws no indices: a resample is a multinomial count per rank of the sorted sample, and
-//   the rank of the middle order statistic is found by splitting the ranks in halves with one
-//   conditional binomial per level (about log2(n) draws per replicate, each binomial by exact
-//   inversion from its mode); see MedianResampler in bootstrap.cpp.
+// - Speed: the mean sums n drawn values per replicate (16 partial sums in a fixed order). The
+//   median draws no indices: the ranks of the resample's middle order statistics are drawn
+//   directly (a Beta order statistic of uniforms, from two Gamma variates; about 3 Philox calls
+//   per replicate for any n): stats/median_resample.hpp. (Before: a conditional binomial per
+//   level of a binary split of the ranks, ~17 per replicate at n = 10^5, each with 3 lgamma, 2 log
+//   and an exp; slower per value than the mean for small samples.)
 // - Reproducibility: a replicate depends only on (seed, stream, b) and is computed in a fixed
-//   order, so intervals are bit-identical for any thread count. The median's binomials use
-//   lgamma, so another libm could in principle move a draw that lies within ~1e-10 of a boundary.
+//   order, so intervals are bit-identical for any thread count and instruction set. The median's
+//   draws use log, cos, sqrt and expm1, so another libm could in principle move a rank whose
+//   n u lies within ~1e-16 n of an integer.
 
 #include <cstddef>
 #include <cstdint>
@@ -59,12 +59,16 @@ struct BootstrapOptions {
   int threads = 0;  ///< OpenMP threads for the resample loop; 0 = OpenMP's default
 };
 
-/// Which counter stream a bootstrap uses: two 32-bit words of the Philox counter. Different
-/// (group, metric) pairs give independent resamples under the same seed.
+/// Which counter stream a bootstrap uses: 64 bits of the Philox counter. Different ids give
+/// independent resamples under the same seed.
 struct BootstrapStream {
-  std::uint32_t group = 0;
-  std::uint32_t metric = 0;
+  std::uint64_t id = 0;
 };
+
+/// The stream of a named quantity (summarize: the group's values, the metric and the role), so
+/// that an interval follows what is resampled, not where it stands in a table: a 64-bit FNV-1a
+/// hash of `identity`.
+BootstrapStream bootstrap_stream(std::string_view identity);
 
 struct ConfidenceInterval {
   double lower = 0.0;

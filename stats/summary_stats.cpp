@@ -187,6 +187,27 @@ std::string group_label(const RowBatch& rows, const TableSchema& schema,
   return label.empty() ? "(all rows)" : label;
 }
 
+// The bootstrap stream of a resampled quantity, named by what it is rather than where it stands:
+// the group's columns and values ("mu=0.5"), the metric and the role ("mean", "median",
+// "difference"). Each part is length-prefixed, so different parts never give the same text. A
+// file filtered elsewhere (or with groups added or removed) gives a group the same resamples.
+BootstrapStream stream_of(const RowBatch& rows, const TableSchema& schema,
+                          const std::vector<std::size_t>& columns, std::size_t row,
+                          const std::string& metric, std::string_view role,
+                          const std::string* compare_part = nullptr) {
+  std::string identity;
+  auto add = [&](std::string_view part) {
+    identity += std::to_string(part.size());
+    identity += ':';
+    identity += part;
+  };
+  for (std::size_t c : columns) add(schema[c].name + "=" + format_cell(rows, c, row));
+  if (compare_part) add(*compare_part);
+  add(metric);
+  add(role);
+  return bootstrap_stream(identity);
+}
+
 BootstrapInterval checked_interval(std::span<const double> values, BootstrapStatistic statistic,
                                    const BootstrapOptions& options, BootstrapStream stream,
                                    const std::string& metric) {
@@ -314,7 +335,6 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
   for (std::size_t c : group_columns) summary.key_columns.push_back(schema[c]);
   summary.keys = RowBatch::for_schema(summary.key_columns);
   const GroupRows groups = group_rows(codes_of(group_columns), rows.num_rows());
-  std::uint32_t g = 0;
   for (const auto& [key, members] : groups) {
     for (std::size_t k = 0; k < group_columns.size(); ++k)
       append_cell(summary.keys.columns[k], rows.columns[group_columns[k]], members.front());
@@ -326,6 +346,7 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
       for (std::size_t r : members) closed += fc[r] ? 1 : 0;
       group.force_closure_fraction = double(closed) / double(members.size());
     }
+    const std::size_t first = members.front();
     for (std::uint32_t m = 0; m < summary.metrics.size(); ++m) {
       MetricSummary metric;
       metric.metric = summary.metrics[m];
@@ -333,18 +354,19 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
       metric.description = describe_values(values);
       const std::vector<double> finite = finite_values(values);
       if (!finite.empty()) {
-        metric.mean_ci = checked_interval(finite, BootstrapStatistic::mean, request.bootstrap,
-                                          {g, 4 * m}, metric.metric);
+        metric.mean_ci = checked_interval(
+            finite, BootstrapStatistic::mean, request.bootstrap,
+            stream_of(rows, schema, group_columns, first, metric.metric, "mean"), metric.metric);
       }
-      metric.median_ci = checked_interval(values, BootstrapStatistic::median, request.bootstrap,
-                                          {g, 4 * m + 1}, metric.metric);
+      metric.median_ci = checked_interval(
+          values, BootstrapStatistic::median, request.bootstrap,
+          stream_of(rows, schema, group_columns, first, metric.metric, "median"), metric.metric);
       if (is_q_w_metric(metric.metric)) {
         metric.resisted_fraction = double(metric.description.finite) / double(values.size());
       }
       group.metrics.push_back(std::move(metric));
     }
     summary.groups.push_back(std::move(group));
-    ++g;
   }
 
   // Comparisons: within each --by group, the rows with COLUMN == A against those with == B.
@@ -390,9 +412,15 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
         row.b = describe_values(b);
         if (row.a.mean && row.b.mean) {
           row.difference = *row.b.mean - *row.a.mean;
-          row.difference_ci =
-              bootstrap_mean_difference(finite_values(a), finite_values(b), request.bootstrap,
-                                        {cg, 4 * m + 2}, {cg, 4 * m + 3});
+          // A and B each named by their compare value as it reads in the file.
+          const std::string part_a = spec.name + "=" + format_cell(rows, compare_column, rows_a[0]);
+          const std::string part_b = spec.name + "=" + format_cell(rows, compare_column, rows_b[0]);
+          row.difference_ci = bootstrap_mean_difference(
+              finite_values(a), finite_values(b), request.bootstrap,
+              stream_of(rows, schema, by_columns, members.front(), row.metric, "difference",
+                        &part_a),
+              stream_of(rows, schema, by_columns, members.front(), row.metric, "difference",
+                        &part_b));
         }
         summary.comparisons.push_back(std::move(row));
       }

@@ -113,9 +113,10 @@ struct Summary {
 std::vector<std::string> default_metrics(const TableSchema& schema);
 
 /// Computes the whole summary of `rows` (laid out as `schema`). Groups are sorted by their key
-/// values (numbers numerically, strings bytewise, false before true). Bootstrap streams: group g,
-/// metric m uses stream {g, 4m} for the mean and {g, 4m + 1} for the median; comparison group g
-/// uses {g, 4m + 2} for A and {g, 4m + 3} for B, so every interval is reproducible on its own.
+/// values (numbers numerically, strings bytewise, false before true). Bootstrap streams are named
+/// by the group's columns and values, the metric and the role (mean, median; difference with the
+/// compare value for A and B), never by position, so every interval is reproducible on its own
+/// and a group gets the same intervals in a file filtered to it or with other groups or metrics.
 /// Throws SummaryRequestError for an unknown or non-numeric metric, an unknown group column, a
 /// bad comparison (unknown column, A or B absent from the file or from one --by group), and
 /// std::invalid_argument from the bootstrap for bad options.

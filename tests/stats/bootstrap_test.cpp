@@ -85,7 +85,7 @@ TEST(Bootstrap, MeanOfANormalSampleCoversTheTInterval) {
   const double half = t * sample_sd(x) / std::sqrt(200.0);
   const double lo = sample_mean(x) - half, hi = sample_mean(x) + half;
   const BootstrapInterval ci =
-      bootstrap_interval(x, BootstrapStatistic::mean, options(10000), {0, 0});
+      bootstrap_interval(x, BootstrapStatistic::mean, options(10000), {0});
   EXPECT_EQ(ci.estimate, sample_mean(x));
   EXPECT_NEAR(ci.percentile.lower, lo, kNormalMeanPercentileTolerance * half);
   EXPECT_NEAR(ci.percentile.upper, hi, kNormalMeanPercentileTolerance * half);
@@ -98,7 +98,7 @@ TEST(Bootstrap, MedianIntervalLandsOnTheDistributionFreeRanks) {
   const std::size_t n = 1001;
   std::vector<double> x = normal_sample(n, 0.0, 1.0, 12);
   const BootstrapInterval ci =
-      bootstrap_interval(x, BootstrapStatistic::median, options(10000), {0, 1});
+      bootstrap_interval(x, BootstrapStatistic::median, options(10000), {1});
   std::sort(x.begin(), x.end());
   EXPECT_EQ(ci.estimate, x[n / 2]);
   // 0-based rank of a value of the sample (interpolated ends lie between two ranks).
@@ -127,7 +127,7 @@ TEST(Bootstrap, BcaShiftsRightOfThePercentileIntervalOnRightSkewedData) {
   for (double& v : l) v = lognormal(engine);
   for (const std::vector<double>* x : {&e, &l}) {
     const BootstrapInterval ci =
-        bootstrap_interval(*x, BootstrapStatistic::mean, options(10000), {0, 0});
+        bootstrap_interval(*x, BootstrapStatistic::mean, options(10000), {0});
     EXPECT_EQ(ci.bca_status, BcaStatus::ok);
     EXPECT_GT(ci.acceleration, 0.0);
     EXPECT_GT(ci.bca.lower, ci.percentile.lower);
@@ -137,7 +137,7 @@ TEST(Bootstrap, BcaShiftsRightOfThePercentileIntervalOnRightSkewedData) {
   std::vector<double> mirrored(e.size());
   std::transform(e.begin(), e.end(), mirrored.begin(), [](double v) { return -v; });
   const BootstrapInterval ci =
-      bootstrap_interval(mirrored, BootstrapStatistic::mean, options(10000), {0, 0});
+      bootstrap_interval(mirrored, BootstrapStatistic::mean, options(10000), {0});
   EXPECT_LT(ci.acceleration, 0.0);
   EXPECT_LT(ci.bca.lower, ci.percentile.lower);
   EXPECT_LT(ci.bca.upper, ci.percentile.upper);
@@ -157,7 +157,7 @@ TEST(Bootstrap, NinetyFivePercentIntervalsCoverTheTrueMean) {
     const std::vector<double>* data[2] = {&x, &y};
     for (int k = 0; k < 2; ++k) {
       const BootstrapInterval ci = bootstrap_interval(
-          *data[k], BootstrapStatistic::mean, options(1000, 100 + std::uint64_t(d)), {0, 0});
+          *data[k], BootstrapStatistic::mean, options(1000, 100 + std::uint64_t(d)), {0});
       covered[k][0] += ci.percentile.lower <= truth[k] && truth[k] <= ci.percentile.upper;
       covered[k][1] += ci.bca.lower <= truth[k] && truth[k] <= ci.bca.upper;
     }
@@ -179,7 +179,7 @@ TEST(Bootstrap, MedianReplicatesFollowTheExactBootstrapDistribution) {
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[i] = double((i * 37) % n);  // 0..100, shuffled
   const std::vector<double> reps =
-      bootstrap_replicates(x, BootstrapStatistic::median, options(resamples), {3, 4});
+      bootstrap_replicates(x, BootstrapStatistic::median, options(resamples), {34});
   ASSERT_EQ(reps.size(), resamples);
   for (double r : reps)
     EXPECT_EQ(r, std::floor(r)) << "a resample median of odd n is a sample value";
@@ -208,7 +208,7 @@ TEST(Bootstrap, ResampledIndicesAreUniform) {
     std::vector<double> x(n, 0.0);
     x[0] = 1.0;
     const std::vector<double> reps =
-        bootstrap_replicates(x, BootstrapStatistic::mean, options(resamples), {8, 9});
+        bootstrap_replicates(x, BootstrapStatistic::mean, options(resamples), {89});
     for (std::size_t k = 0; k <= 2; ++k) {
       const double p = 1.0 / double(n);
       const double exact = std::exp(std::lgamma(double(n) + 1) - std::lgamma(double(k) + 1) -
@@ -227,7 +227,7 @@ TEST(Bootstrap, ResampledIndicesAreUniform) {
 TEST(Bootstrap, MeanReplicatesHaveThePlugInVariance) {
   const std::vector<double> x = normal_sample(1000, 3.0, 1.5, 15);
   const std::vector<double> reps =
-      bootstrap_replicates(x, BootstrapStatistic::mean, options(10000), {0, 0});
+      bootstrap_replicates(x, BootstrapStatistic::mean, options(10000), {0});
   double plug_in = 0.0;
   for (double v : x) plug_in += (v - sample_mean(x)) * (v - sample_mean(x));
   plug_in /= double(x.size()) * double(x.size());
@@ -240,32 +240,32 @@ TEST(Bootstrap, SameSeedSameIntervalOnOneAndTwoThreads) {
   const std::vector<double> x = normal_sample(5000, 1.0, 1.0, 16);
   const std::vector<double> y = normal_sample(3000, 1.2, 1.0, 17);
   for (BootstrapStatistic s : {BootstrapStatistic::mean, BootstrapStatistic::median}) {
-    const auto one = bootstrap_replicates(x, s, options(2000, 99, 1), {5, 6});
-    const auto two = bootstrap_replicates(x, s, options(2000, 99, 2), {5, 6});
+    const auto one = bootstrap_replicates(x, s, options(2000, 99, 1), {56});
+    const auto two = bootstrap_replicates(x, s, options(2000, 99, 2), {56});
     EXPECT_EQ(one, two);
-    const BootstrapInterval a = bootstrap_interval(x, s, options(2000, 99, 1), {5, 6});
-    const BootstrapInterval b = bootstrap_interval(x, s, options(2000, 99, 2), {5, 6});
+    const BootstrapInterval a = bootstrap_interval(x, s, options(2000, 99, 1), {56});
+    const BootstrapInterval b = bootstrap_interval(x, s, options(2000, 99, 2), {56});
     EXPECT_EQ(a.percentile, b.percentile);
     EXPECT_EQ(a.bca, b.bca);
   }
   const BootstrapInterval d1 =
-      bootstrap_mean_difference(x, y, options(2000, 99, 1), {0, 2}, {0, 3});
+      bootstrap_mean_difference(x, y, options(2000, 99, 1), {2}, {3});
   const BootstrapInterval d2 =
-      bootstrap_mean_difference(x, y, options(2000, 99, 2), {0, 2}, {0, 3});
+      bootstrap_mean_difference(x, y, options(2000, 99, 2), {2}, {3});
   EXPECT_EQ(d1.percentile, d2.percentile);
   EXPECT_EQ(d1.bca, d2.bca);
   // Another seed or another stream gives other resamples.
-  EXPECT_NE(bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 98), {5, 6}),
-            bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 99), {5, 6}));
-  EXPECT_NE(bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 99), {5, 7}),
-            bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 99), {5, 6}));
+  EXPECT_NE(bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 98), {56}),
+            bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 99), {56}));
+  EXPECT_NE(bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 99), {57}),
+            bootstrap_replicates(x, BootstrapStatistic::mean, options(100, 99), {56}));
 }
 
 TEST(Bootstrap, DifferenceOfMeansIsBMinusA) {
   const std::vector<double> a = normal_sample(400, 2.0, 1.0, 18);
   std::vector<double> b = normal_sample(300, 2.0, 1.0, 19);
   for (double& v : b) v += 1.0;
-  const BootstrapInterval d = bootstrap_mean_difference(a, b, options(5000), {0, 2}, {0, 3});
+  const BootstrapInterval d = bootstrap_mean_difference(a, b, options(5000), {2}, {3});
   EXPECT_DOUBLE_EQ(d.estimate, sample_mean(b) - sample_mean(a));
   // Analytic: sqrt(s_a^2 / n_a + s_b^2 / n_b) * 1.96; bootstrap within 10% of the half-width.
   const double half =
@@ -279,7 +279,7 @@ TEST(Bootstrap, DifferenceOfMeansIsBMinusA) {
 TEST(Bootstrap, ConstantAndSingleValueSamplesAreDegenerate) {
   for (const std::vector<double>& x : {std::vector<double>{0.25}, std::vector<double>(50, 0.25)}) {
     for (BootstrapStatistic s : {BootstrapStatistic::mean, BootstrapStatistic::median}) {
-      const BootstrapInterval ci = bootstrap_interval(x, s, options(200), {0, 0});
+      const BootstrapInterval ci = bootstrap_interval(x, s, options(200), {0});
       EXPECT_EQ(ci.estimate, 0.25);
       EXPECT_EQ(ci.percentile, (ConfidenceInterval{0.25, 0.25}));
       EXPECT_EQ(ci.bca, (ConfidenceInterval{0.25, 0.25}));
@@ -293,7 +293,7 @@ TEST(Bootstrap, MedianWithInfiniteValues) {
   std::vector<double> x(50, kInf);
   for (int i = 0; i < 20; ++i) x[std::size_t(i)] = 1.0 + i;
   const BootstrapInterval ci =
-      bootstrap_interval(x, BootstrapStatistic::median, options(2000), {0, 1});
+      bootstrap_interval(x, BootstrapStatistic::median, options(2000), {1});
   EXPECT_EQ(ci.estimate, kInf);
   EXPECT_EQ(ci.percentile.upper, kInf);
   EXPECT_EQ(ci.bca.upper, kInf);
@@ -304,7 +304,7 @@ TEST(Bootstrap, MedianWithInfiniteValues) {
   std::vector<double> y(50, kInf);
   for (int i = 0; i < 30; ++i) y[std::size_t(i)] = 1.0 + i;
   const BootstrapInterval cy =
-      bootstrap_interval(y, BootstrapStatistic::median, options(2000), {0, 1});
+      bootstrap_interval(y, BootstrapStatistic::median, options(2000), {1});
   EXPECT_EQ(cy.estimate, 25.5);
   for (double v : {cy.percentile.lower, cy.percentile.upper, cy.bca.lower, cy.bca.upper})
     EXPECT_FALSE(std::isnan(v));
@@ -359,7 +359,7 @@ TEST(BootstrapConstantSample, MeanAndIntervalsAreTheValueExactly) {
     EXPECT_EQ(mean.bca.lower, value);
     EXPECT_EQ(mean.bca.upper, value);
     const BootstrapInterval diff =
-        bootstrap_mean_difference(values, values, options, {0, 0}, {1, 0});
+        bootstrap_mean_difference(values, values, options, {0}, {10});
     EXPECT_EQ(diff.percentile.lower, 0.0);
     EXPECT_EQ(diff.percentile.upper, 0.0);
   }
