@@ -51,7 +51,7 @@ double finish_by_words(std::span<const double> values, std::uint32_t super_block
 
 // mulhilo on 8 lanes: the high and low 32-bit halves of a * m per lane.
 inline void mulhilo8(__m256i a, __m256i m, __m256i& hi, __m256i& lo) {
-  const __m256i even = _mm256_mul_epu32(a, m);                         // lanes 0, 2, 4, 6
+  const __m256i even = _mm256_mul_epu32(a, m);                        // lanes 0, 2, 4, 6
   const __m256i odd = _mm256_mul_epu32(_mm256_srli_epi64(a, 32), m);  // lanes 1, 3, 5, 7
   lo = _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xAA);
   hi = _mm256_blend_epi32(_mm256_srli_epi64(even, 32), odd, 0xAA);
@@ -77,10 +77,10 @@ inline void philox_super_block_avx2(std::uint64_t seed, std::uint64_t stream_id,
     __m256i hi0, lo0, hi1, lo1;
     mulhilo8(c0, m0, hi0, lo0);
     mulhilo8(c2, m1, hi1, lo1);
-    const __m256i n0 = _mm256_xor_si256(_mm256_xor_si256(hi1, c1),
-                                        _mm256_set1_epi32(static_cast<int>(k0)));
-    const __m256i n2 = _mm256_xor_si256(_mm256_xor_si256(hi0, c3),
-                                        _mm256_set1_epi32(static_cast<int>(k1)));
+    const __m256i n0 =
+        _mm256_xor_si256(_mm256_xor_si256(hi1, c1), _mm256_set1_epi32(static_cast<int>(k0)));
+    const __m256i n2 =
+        _mm256_xor_si256(_mm256_xor_si256(hi0, c3), _mm256_set1_epi32(static_cast<int>(k1)));
     c0 = n0;
     c1 = lo1;
     c2 = n2;
@@ -96,8 +96,7 @@ void super_block_avx2(std::uint64_t seed, std::uint64_t stream_id, std::uint32_t
                       std::uint32_t super_block, std::uint32_t* words) {
   __m256i w[4];
   philox_super_block_avx2(seed, stream_id, resample, super_block, w);
-  for (int j = 0; j < 4; ++j)
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(words + 8 * j), w[j]);
+  for (int j = 0; j < 4; ++j) _mm256_storeu_si256(reinterpret_cast<__m256i*>(words + 8 * j), w[j]);
 }
 
 // Whole super-blocks while at least 32 indices are still wanted: per 8 words one multiply for
@@ -125,12 +124,13 @@ double resample_sum_avx2(std::span<const double> values, std::uint64_t seed,
       __m256i index, low;
       mulhilo8(w[j], nv, index, low);
       const __m256i rejected = _mm256_cmpgt_epi32(threshold, _mm256_xor_si256(low, sign));
-      rejected_lanes += static_cast<std::uint32_t>(
-          __builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(rejected)))));
+      rejected_lanes += static_cast<std::uint32_t>(__builtin_popcount(
+          static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(rejected)))));
       const __m256i keep = _mm256_xor_si256(rejected, _mm256_set1_epi32(-1));
       const __m128i index_lo = _mm256_castsi256_si128(index);
       const __m128i index_hi = _mm256_extracti128_si256(index, 1);
-      const __m256d keep_lo = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm256_castsi256_si128(keep)));
+      const __m256d keep_lo =
+          _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm256_castsi256_si128(keep)));
       const __m256d keep_hi =
           _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm256_extracti128_si256(keep, 1)));
       // Gathers 2j and 2j + 1 of the super-block: positions 8j .. 8j + 7.
@@ -152,7 +152,6 @@ double resample_sum_avx2(std::span<const double> values, std::uint64_t seed,
 
 #endif
 
-
 #if defined(__x86_64__) && defined(__GNUC__)
 #define GWSWEEP_HAS_AVX512_PATH 1
 // AVX-512F, compiled for this function only and picked at run time: 16 Philox lanes, i.e. two
@@ -172,13 +171,12 @@ GWSWEEP_AVX512 inline void mulhilo16(__m512i a, __m512i m, __m512i& hi, __m512i&
 GWSWEEP_AVX512 inline void philox_two_super_blocks_avx512(std::uint64_t seed,
                                                           std::uint64_t stream_id,
                                                           std::uint32_t resample,
-                                                          std::uint32_t super_block,
-                                                          __m512i w[4]) {
+                                                          std::uint32_t super_block, __m512i w[4]) {
   const __m512i m0 = _mm512_set1_epi32(static_cast<int>(PHILOX_M4x32_0));
   const __m512i m1 = _mm512_set1_epi32(static_cast<int>(PHILOX_M4x32_1));
-  __m512i c0 = _mm512_add_epi32(
-      _mm512_set1_epi32(static_cast<int>(super_block * kBlocksPerSuperBlock)),
-      _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  __m512i c0 =
+      _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(super_block * kBlocksPerSuperBlock)),
+                       _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
   __m512i c1 = _mm512_set1_epi32(static_cast<int>(resample));
   __m512i c2 = _mm512_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(stream_id)));
   __m512i c3 = _mm512_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(stream_id >> 32)));
@@ -227,9 +225,8 @@ GWSWEEP_AVX512 double resample_sum_avx512(std::span<const double> values, std::u
     // A rejected lane gathers +0.0 (see resample_sum_avx2).
     for (int j = 0; j < 4; ++j) {
       acc[j % 2] = _mm512_add_pd(
-          acc[j % 2],
-          _mm512_mask_i32gather_pd(zero, static_cast<__mmask8>(keep[j] & 0xFF),
-                                   _mm512_castsi512_si256(index[j]), values.data(), 8));
+          acc[j % 2], _mm512_mask_i32gather_pd(zero, static_cast<__mmask8>(keep[j] & 0xFF),
+                                               _mm512_castsi512_si256(index[j]), values.data(), 8));
     }
     for (int j = 0; j < 4; ++j) {
       acc[j % 2] = _mm512_add_pd(
@@ -263,9 +260,9 @@ void resample_super_block_reference(std::uint64_t seed, std::uint64_t stream_id,
   const r123::Philox4x32::key_type key = {
       {static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)}};
   for (std::uint32_t lane = 0; lane < kBlocksPerSuperBlock; ++lane) {
-    const r123::Philox4x32::ctr_type counter = {
-        {super_block * kBlocksPerSuperBlock + lane, resample,
-         static_cast<std::uint32_t>(stream_id), static_cast<std::uint32_t>(stream_id >> 32)}};
+    const r123::Philox4x32::ctr_type counter = {{super_block * kBlocksPerSuperBlock + lane,
+                                                 resample, static_cast<std::uint32_t>(stream_id),
+                                                 static_cast<std::uint32_t>(stream_id >> 32)}};
     const r123::Philox4x32::ctr_type block = generator(counter, key);
     for (std::uint32_t j = 0; j < 4; ++j) words[j * kBlocksPerSuperBlock + lane] = block[j];
   }

@@ -415,12 +415,12 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
           // A and B each named by their compare value as it reads in the file.
           const std::string part_a = spec.name + "=" + format_cell(rows, compare_column, rows_a[0]);
           const std::string part_b = spec.name + "=" + format_cell(rows, compare_column, rows_b[0]);
-          row.difference_ci = bootstrap_mean_difference(
-              finite_values(a), finite_values(b), request.bootstrap,
-              stream_of(rows, schema, by_columns, members.front(), row.metric, "difference",
-                        &part_a),
-              stream_of(rows, schema, by_columns, members.front(), row.metric, "difference",
-                        &part_b));
+          row.difference_ci =
+              bootstrap_mean_difference(finite_values(a), finite_values(b), request.bootstrap,
+                                        stream_of(rows, schema, by_columns, members.front(),
+                                                  row.metric, "difference", &part_a),
+                                        stream_of(rows, schema, by_columns, members.front(),
+                                                  row.metric, "difference", &part_b));
         }
         summary.comparisons.push_back(std::move(row));
       }

@@ -81,9 +81,10 @@ fs::path SummarizeForeignParquet::results_;
 TEST_P(SummarizeForeignParquet, SameNumbersAsTheOriginalRows) {
   GWSWEEP_REQUIRE_DUCKDB();
   const fs::path theirs = dir_->path() / "filtered.parquet";
-  // grid_mu = 0.3 is the original's first group, so even the bootstrap intervals (whose streams
-  // follow the group's position) must agree to the last digit.
-  test::write_with_duckdb(theirs, "select * from t where grid_mu = 0.3", GetParam(), results_);
+  // grid_mu = 0.5 holds the original's last two groups, the first two of the filtered file: the
+  // bootstrap intervals agree to the last digit because their streams are named by the group's
+  // values, not by its position (with positions they differed).
+  test::write_with_duckdb(theirs, "select * from t where grid_mu = 0.5", GetParam(), results_);
 
   if (std::string(GetParam()).find("ROW_GROUP_SIZE") != std::string::npos) {
     EXPECT_GT(ParquetReader(theirs.string()).num_row_groups(), 1u);
@@ -98,7 +99,7 @@ TEST_P(SummarizeForeignParquet, SameNumbersAsTheOriginalRows) {
   ASSERT_FALSE(all.empty());
   std::vector<std::string> expected = {all.front()};  // the header
   for (const std::string& row : all) {
-    if (row.rfind("0.3,", 0) == 0) expected.push_back(row);
+    if (row.rfind("0.5,", 0) == 0) expected.push_back(row);
   }
   ASSERT_EQ(expected.size(), 1 + 2 * 4u)
       << "2 groups x 4 metrics (q_eps, q_eps_signed, q_w_D1, q_w_D4)";

@@ -84,8 +84,7 @@ TEST(Bootstrap, MeanOfANormalSampleCoversTheTInterval) {
   const double t = 1.971957;
   const double half = t * sample_sd(x) / std::sqrt(200.0);
   const double lo = sample_mean(x) - half, hi = sample_mean(x) + half;
-  const BootstrapInterval ci =
-      bootstrap_interval(x, BootstrapStatistic::mean, options(10000), {0});
+  const BootstrapInterval ci = bootstrap_interval(x, BootstrapStatistic::mean, options(10000), {0});
   EXPECT_EQ(ci.estimate, sample_mean(x));
   EXPECT_NEAR(ci.percentile.lower, lo, kNormalMeanPercentileTolerance * half);
   EXPECT_NEAR(ci.percentile.upper, hi, kNormalMeanPercentileTolerance * half);
@@ -156,8 +155,8 @@ TEST(Bootstrap, NinetyFivePercentIntervalsCoverTheTrueMean) {
     const double truth[2] = {5.0, 1.0};
     const std::vector<double>* data[2] = {&x, &y};
     for (int k = 0; k < 2; ++k) {
-      const BootstrapInterval ci = bootstrap_interval(
-          *data[k], BootstrapStatistic::mean, options(1000, 100 + std::uint64_t(d)), {0});
+      const BootstrapInterval ci = bootstrap_interval(*data[k], BootstrapStatistic::mean,
+                                                      options(1000, 100 + std::uint64_t(d)), {0});
       covered[k][0] += ci.percentile.lower <= truth[k] && truth[k] <= ci.percentile.upper;
       covered[k][1] += ci.bca.lower <= truth[k] && truth[k] <= ci.bca.upper;
     }
@@ -248,10 +247,8 @@ TEST(Bootstrap, SameSeedSameIntervalOnOneAndTwoThreads) {
     EXPECT_EQ(a.percentile, b.percentile);
     EXPECT_EQ(a.bca, b.bca);
   }
-  const BootstrapInterval d1 =
-      bootstrap_mean_difference(x, y, options(2000, 99, 1), {2}, {3});
-  const BootstrapInterval d2 =
-      bootstrap_mean_difference(x, y, options(2000, 99, 2), {2}, {3});
+  const BootstrapInterval d1 = bootstrap_mean_difference(x, y, options(2000, 99, 1), {2}, {3});
+  const BootstrapInterval d2 = bootstrap_mean_difference(x, y, options(2000, 99, 2), {2}, {3});
   EXPECT_EQ(d1.percentile, d2.percentile);
   EXPECT_EQ(d1.bca, d2.bca);
   // Another seed or another stream gives other resamples.
@@ -358,8 +355,7 @@ TEST(BootstrapConstantSample, MeanAndIntervalsAreTheValueExactly) {
     EXPECT_EQ(mean.estimate, value);
     EXPECT_EQ(mean.bca.lower, value);
     EXPECT_EQ(mean.bca.upper, value);
-    const BootstrapInterval diff =
-        bootstrap_mean_difference(values, values, options, {0}, {10});
+    const BootstrapInterval diff = bootstrap_mean_difference(values, values, options, {0}, {10});
     EXPECT_EQ(diff.percentile.lower, 0.0);
     EXPECT_EQ(diff.percentile.upper, 0.0);
   }

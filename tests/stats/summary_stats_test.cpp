@@ -240,3 +240,34 @@ TEST(FormatDouble, ShortestRoundTrip) {
 }
 
 }  // namespace
+
+namespace {
+
+// A group's intervals are named by its values, the metric and the role, not by its position
+// among the groups or the metrics: the table cut down to the last group (mu = 0.7 becomes the
+// only one), or asked for one metric, gives that group the same intervals to the last bit.
+// With streams keyed by position (group index, metric index) the cut table's intervals differed.
+TEST(SummarizeTable, IntervalsFollowTheGroupNotItsPosition) {
+  Table t;
+  for (int i = 0; i < 30; ++i) {
+    t.add(0.3, 0, true, 0.01 * i, 1.0 + 0.1 * i);
+    t.add(0.5, 1, true, 0.02 * i + 0.001 * (i % 7), 2.0 + 0.3 * (i % 5));
+  }
+  Table last;
+  for (int i = 0; i < 30; ++i)
+    last.add(0.5, 1, true, 0.02 * i + 0.001 * (i % 7), 2.0 + 0.3 * (i % 5));
+  const Summary all = summarize_table(t.schema, t.rows, request({"mu"}, {"q_eps", "q_w_A"}));
+  const Summary cut = summarize_table(last.schema, last.rows, request({"mu"}, {"q_w_A"}));
+  ASSERT_EQ(all.groups.size(), 2u);
+  ASSERT_EQ(cut.groups.size(), 1u);
+  const MetricSummary& from_all = all.groups[1].metrics[1];
+  const MetricSummary& from_cut = cut.groups[0].metrics[0];
+  ASSERT_EQ(from_all.metric, "q_w_A");
+  EXPECT_EQ(from_all.mean_ci->percentile, from_cut.mean_ci->percentile);
+  EXPECT_EQ(from_all.mean_ci->bca, from_cut.mean_ci->bca);
+  EXPECT_EQ(from_all.median_ci->percentile, from_cut.median_ci->percentile);
+  // The guard that the data are not degenerate: the intervals have width.
+  EXPECT_LT(from_cut.mean_ci->percentile.lower, from_cut.mean_ci->percentile.upper);
+}
+
+}  // namespace
