@@ -5,7 +5,7 @@ file(GLOB GWSWEEP_BENCH_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(FILTER GWSWEEP_BENCH_SUPPORT EXCLUDE REGEX "_bench\\.cpp$")
 add_library(gwsweep_bench_support STATIC ${GWSWEEP_BENCH_SUPPORT})
 gwsweep_expose_headers(gwsweep_bench_support bench)
-target_link_libraries(gwsweep_bench_support PUBLIC gwsweep_kernels PRIVATE Qhull::qhull_r)
+target_link_libraries(gwsweep_bench_support PUBLIC gwsweep_kernels PRIVATE Qhull::qhull_r gwsweep_stats)
 
 file(GLOB GWSWEEP_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${GWSWEEP_BENCHES})
@@ -30,3 +30,8 @@ if(GWSWEEP_BUILD_TESTS)
   add_test(NAME kernel_profile_facets_smoke COMMAND kernel_profile facets 4)
   set_tests_properties(kernel_profile_facets_smoke PROPERTIES LABELS bench_smoke TIMEOUT 60)
 endif()
+
+# bench/tools/make_summarize_input: the generated results files of the summarize CLI benchmark
+# (bench/tools/summarize_before_after.sh).
+add_executable(make_summarize_input ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_summarize_input.cpp)
+target_link_libraries(make_summarize_input PRIVATE gwsweep_parquet)

@@ -58,6 +58,10 @@ template <typename Replicate>
 std::vector<double> parallel_replicates(std::size_t resamples, int threads, Replicate replicate) {
   std::vector<double> out(resamples);
   const int team = threads > 0 ? threads : omp_get_max_threads();
+  if (team == 1) {  // no thread team (bootstrap_intervals runs small jobs one per thread)
+    for (std::size_t b = 0; b < resamples; ++b) out[b] = replicate(static_cast<std::uint32_t>(b));
+    return out;
+  }
   const auto count = static_cast<std::int64_t>(resamples);
   FirstError error;  // exceptions never leave the parallel region
 #pragma omp parallel for num_threads(team) schedule(static)
@@ -280,6 +284,42 @@ BootstrapInterval bootstrap_interval(std::span<const double> values, BootstrapSt
   const bool ok = mean_acceleration(values, a);
   return intervals(bootstrap_replicates(values, statistic, options, stream), sample_mean(values), a,
                    ok, options.level);
+}
+
+std::vector<BootstrapInterval> bootstrap_intervals(std::span<const BootstrapJob> jobs,
+                                                   const BootstrapOptions& options) {
+  // Below this many values a job runs on one thread (see the header).
+  constexpr std::size_t kSmallJobValues = std::size_t{1} << 16;
+  std::vector<BootstrapInterval> results(jobs.size());
+  FirstError error;
+  auto run = [&](std::size_t k, const BootstrapOptions& job_options) {
+    run_keeping_errors(error, k, [&] {
+      try {
+        results[k] =
+            bootstrap_interval(jobs[k].values, jobs[k].statistic, job_options, jobs[k].stream);
+      } catch (const std::invalid_argument& e) {
+        if (jobs[k].context.empty()) throw;
+        throw std::invalid_argument(std::string(jobs[k].context) + ": " + e.what());
+      }
+    });
+  };
+  std::vector<std::size_t> small;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (jobs[k].values.size() < kSmallJobValues) {
+      small.push_back(k);
+    } else {
+      run(k, options);
+    }
+  }
+  BootstrapOptions one_thread = options;
+  one_thread.threads = 1;
+  const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const auto count = static_cast<std::int64_t>(small.size());
+  // Every job runs (none is skipped after an error), so the error kept is the first in job order.
+#pragma omp parallel for num_threads(team) schedule(dynamic)
+  for (std::int64_t i = 0; i < count; ++i) run(small[static_cast<std::size_t>(i)], one_thread);
+  error.rethrow_if_any();
+  return results;
 }
 
 BootstrapInterval bootstrap_mean_difference(std::span<const double> a, std::span<const double> b,

@@ -104,6 +104,23 @@ std::vector<double> bootstrap_replicates(std::span<const double> values,
 BootstrapInterval bootstrap_interval(std::span<const double> values, BootstrapStatistic statistic,
                                      const BootstrapOptions& options, BootstrapStream stream);
 
+/// One interval of a batch: `values` must outlive the call; `context` (e.g. "metric 'q_eps'")
+/// prefixes the message of an error from this job.
+struct BootstrapJob {
+  std::span<const double> values;
+  BootstrapStatistic statistic = BootstrapStatistic::mean;
+  BootstrapStream stream;
+  std::string_view context;
+};
+
+/// bootstrap_interval of every job, result k for job k, bit for bit what one call per job gives.
+/// Samples under 2^16 values are run a whole job per thread (one parallel loop over the jobs,
+/// none over their resamples: many small groups would otherwise pay a thread team's start and
+/// barrier per interval), larger ones one at a time with the resample loop in parallel. Errors:
+/// the first failing job's, in job order, as std::invalid_argument "CONTEXT: message".
+std::vector<BootstrapInterval> bootstrap_intervals(std::span<const BootstrapJob> jobs,
+                                                   const BootstrapOptions& options);
+
 /// Percentile and BCa intervals of mean(b) - mean(a), resampling a and b independently (each from
 /// its own stream). Both samples non-empty and finite; errors as for bootstrap_interval.
 BootstrapInterval bootstrap_mean_difference(std::span<const double> a, std::span<const double> b,

@@ -208,16 +208,6 @@ BootstrapStream stream_of(const RowBatch& rows, const TableSchema& schema,
   return bootstrap_stream(identity);
 }
 
-BootstrapInterval checked_interval(std::span<const double> values, BootstrapStatistic statistic,
-                                   const BootstrapOptions& options, BootstrapStream stream,
-                                   const std::string& metric) {
-  try {
-    return bootstrap_interval(values, statistic, options, stream);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("metric '" + metric + "': " + e.what());
-  }
-}
-
 }  // namespace
 
 CompareSpec parse_compare_spec(const std::string& text) {
@@ -335,6 +325,14 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
   for (std::size_t c : group_columns) summary.key_columns.push_back(schema[c]);
   summary.keys = RowBatch::for_schema(summary.key_columns);
   const GroupRows groups = group_rows(codes_of(group_columns), rows.num_rows());
+  struct PendingInterval {
+    std::size_t group;
+    std::uint32_t metric;
+    BootstrapStatistic statistic;
+    BootstrapStream stream;
+    std::vector<double> values;
+  };
+  std::vector<PendingInterval> pending;
   for (const auto& [key, members] : groups) {
     for (std::size_t k = 0; k < group_columns.size(); ++k)
       append_cell(summary.keys.columns[k], rows.columns[group_columns[k]], members.front());
@@ -352,21 +350,39 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
       metric.metric = summary.metrics[m];
       const std::vector<double> values = gather(metric_values[m], members);
       metric.description = describe_values(values);
-      const std::vector<double> finite = finite_values(values);
+      // The intervals are computed below, all at once (bootstrap_intervals).
+      std::vector<double> finite = finite_values(values);
       if (!finite.empty()) {
-        metric.mean_ci = checked_interval(
-            finite, BootstrapStatistic::mean, request.bootstrap,
-            stream_of(rows, schema, group_columns, first, metric.metric, "mean"), metric.metric);
+        pending.push_back({summary.groups.size(), m, BootstrapStatistic::mean,
+                           stream_of(rows, schema, group_columns, first, metric.metric, "mean"),
+                           std::move(finite)});
       }
-      metric.median_ci = checked_interval(
-          values, BootstrapStatistic::median, request.bootstrap,
-          stream_of(rows, schema, group_columns, first, metric.metric, "median"), metric.metric);
+      pending.push_back({summary.groups.size(), m, BootstrapStatistic::median,
+                         stream_of(rows, schema, group_columns, first, metric.metric, "median"),
+                         values});
       if (is_q_w_metric(metric.metric)) {
         metric.resisted_fraction = double(metric.description.finite) / double(values.size());
       }
       group.metrics.push_back(std::move(metric));
     }
     summary.groups.push_back(std::move(group));
+  }
+
+  {
+    std::vector<std::string> contexts;
+    contexts.reserve(pending.size());
+    std::vector<BootstrapJob> jobs;
+    jobs.reserve(pending.size());
+    for (const PendingInterval& p : pending) {
+      contexts.push_back("metric '" + summary.metrics[p.metric] + "'");
+      jobs.push_back({p.values, p.statistic, p.stream, contexts.back()});
+    }
+    std::vector<BootstrapInterval> intervals = bootstrap_intervals(jobs, request.bootstrap);
+    for (std::size_t k = 0; k < pending.size(); ++k) {
+      MetricSummary& metric = summary.groups[pending[k].group].metrics[pending[k].metric];
+      (pending[k].statistic == BootstrapStatistic::mean ? metric.mean_ci : metric.median_ci) =
+          std::move(intervals[k]);
+    }
   }
 
   // Comparisons: within each --by group, the rows with COLUMN == A against those with == B.

@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -358,6 +359,53 @@ TEST(BootstrapConstantSample, MeanAndIntervalsAreTheValueExactly) {
     const BootstrapInterval diff = bootstrap_mean_difference(values, values, options, {0}, {10});
     EXPECT_EQ(diff.percentile.lower, 0.0);
     EXPECT_EQ(diff.percentile.upper, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace gwsweep
+
+namespace gwsweep {
+namespace {
+
+// A batch gives each job what a call of its own gives, bit for bit, for small jobs (one thread
+// per job) and a large one (parallel resamples), on 1 and 2 threads; an error names its job.
+TEST(BootstrapIntervals, BatchEqualsOneCallPerJob) {
+  std::mt19937_64 engine(31);
+  std::lognormal_distribution<double> lognormal(0.0, 1.0);
+  std::vector<std::vector<double>> samples;
+  for (std::size_t n : {1u, 2u, 7u, 200u, 70000u}) {
+    samples.emplace_back(n);
+    for (double& v : samples.back()) v = lognormal(engine);
+  }
+  std::vector<BootstrapJob> jobs;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    jobs.push_back({samples[k], BootstrapStatistic::mean, {k}, "mean"});
+    jobs.push_back({samples[k], BootstrapStatistic::median, {100 + k}, "median"});
+  }
+  for (int threads : {1, 2}) {
+    BootstrapOptions o;
+    o.resamples = 500;
+    o.threads = threads;
+    const std::vector<BootstrapInterval> batch = bootstrap_intervals(jobs, o);
+    ASSERT_EQ(batch.size(), jobs.size());
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      const BootstrapInterval one =
+          bootstrap_interval(jobs[k].values, jobs[k].statistic, o, jobs[k].stream);
+      EXPECT_EQ(batch[k].percentile, one.percentile) << k;
+      EXPECT_EQ(batch[k].bca, one.bca) << k;
+    }
+  }
+  const std::vector<double> bad = {1.0, std::nan("")};
+  jobs.push_back({bad, BootstrapStatistic::mean, {9}, "metric 'q_x'"});
+  jobs.push_back({{}, BootstrapStatistic::mean, {9}, "metric 'q_y'"});
+  BootstrapOptions o;
+  o.resamples = 100;
+  try {
+    bootstrap_intervals(jobs, o);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "metric 'q_x': bootstrap: NaN in the sample");
   }
 }
 
