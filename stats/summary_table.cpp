@@ -13,7 +13,8 @@ namespace gwsweep {
 namespace {
 
 constexpr const char* kMethods = "percentile,bca";
-constexpr const char* kGenerator = "philox4x64-10";
+// Which generators drew the resamples, so that files from another scheme can be told apart.
+constexpr const char* kGenerator = "philox4x32-10 (mean), philox4x64-10 (median)";
 
 SummaryCell optional_cell(const std::optional<double>& value) {
   if (value) return *value;
