@@ -2,7 +2,9 @@
 
 // GCC 12 warns that its own AVX-512 intrinsics read an uninitialised variable (their
 // `__Y = __Y` placeholders, GCC bug 105593); the code here initialises every vector it uses.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <Random123/philox.h>
 
