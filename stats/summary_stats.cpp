@@ -187,14 +187,25 @@ std::string group_label(const RowBatch& rows, const TableSchema& schema,
   return label.empty() ? "(all rows)" : label;
 }
 
-BootstrapInterval checked_interval(std::span<const double> values, BootstrapStatistic statistic,
-                                   const BootstrapOptions& options, BootstrapStream stream,
-                                   const std::string& metric) {
-  try {
-    return bootstrap_interval(values, statistic, options, stream);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("metric '" + metric + "': " + e.what());
-  }
+// The bootstrap stream of a resampled quantity, named by what it is rather than where it stands:
+// the group's columns and values ("mu=0.5"), the metric and the role ("mean", "median",
+// "difference"). Each part is length-prefixed, so different parts never give the same text. A
+// file filtered elsewhere (or with groups added or removed) gives a group the same resamples.
+BootstrapStream stream_of(const RowBatch& rows, const TableSchema& schema,
+                          const std::vector<std::size_t>& columns, std::size_t row,
+                          const std::string& metric, std::string_view role,
+                          const std::string* compare_part = nullptr) {
+  std::string identity;
+  auto add = [&](std::string_view part) {
+    identity += std::to_string(part.size());
+    identity += ':';
+    identity += part;
+  };
+  for (std::size_t c : columns) add(schema[c].name + "=" + format_cell(rows, c, row));
+  if (compare_part) add(*compare_part);
+  add(metric);
+  add(role);
+  return bootstrap_stream(identity);
 }
 
 }  // namespace
@@ -314,7 +325,14 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
   for (std::size_t c : group_columns) summary.key_columns.push_back(schema[c]);
   summary.keys = RowBatch::for_schema(summary.key_columns);
   const GroupRows groups = group_rows(codes_of(group_columns), rows.num_rows());
-  std::uint32_t g = 0;
+  struct PendingInterval {
+    std::size_t group;
+    std::uint32_t metric;
+    BootstrapStatistic statistic;
+    BootstrapStream stream;
+    std::vector<double> values;
+  };
+  std::vector<PendingInterval> pending;
   for (const auto& [key, members] : groups) {
     for (std::size_t k = 0; k < group_columns.size(); ++k)
       append_cell(summary.keys.columns[k], rows.columns[group_columns[k]], members.front());
@@ -326,25 +344,45 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
       for (std::size_t r : members) closed += fc[r] ? 1 : 0;
       group.force_closure_fraction = double(closed) / double(members.size());
     }
+    const std::size_t first = members.front();
     for (std::uint32_t m = 0; m < summary.metrics.size(); ++m) {
       MetricSummary metric;
       metric.metric = summary.metrics[m];
       const std::vector<double> values = gather(metric_values[m], members);
       metric.description = describe_values(values);
-      const std::vector<double> finite = finite_values(values);
+      // The intervals are computed below, all at once (bootstrap_intervals).
+      std::vector<double> finite = finite_values(values);
       if (!finite.empty()) {
-        metric.mean_ci = checked_interval(finite, BootstrapStatistic::mean, request.bootstrap,
-                                          {g, 4 * m}, metric.metric);
+        pending.push_back({summary.groups.size(), m, BootstrapStatistic::mean,
+                           stream_of(rows, schema, group_columns, first, metric.metric, "mean"),
+                           std::move(finite)});
       }
-      metric.median_ci = checked_interval(values, BootstrapStatistic::median, request.bootstrap,
-                                          {g, 4 * m + 1}, metric.metric);
+      pending.push_back({summary.groups.size(), m, BootstrapStatistic::median,
+                         stream_of(rows, schema, group_columns, first, metric.metric, "median"),
+                         values});
       if (is_q_w_metric(metric.metric)) {
         metric.resisted_fraction = double(metric.description.finite) / double(values.size());
       }
       group.metrics.push_back(std::move(metric));
     }
     summary.groups.push_back(std::move(group));
-    ++g;
+  }
+
+  {
+    std::vector<std::string> contexts;
+    contexts.reserve(pending.size());
+    std::vector<BootstrapJob> jobs;
+    jobs.reserve(pending.size());
+    for (const PendingInterval& p : pending) {
+      contexts.push_back("metric '" + summary.metrics[p.metric] + "'");
+      jobs.push_back({p.values, p.statistic, p.stream, contexts.back()});
+    }
+    std::vector<BootstrapInterval> intervals = bootstrap_intervals(jobs, request.bootstrap);
+    for (std::size_t k = 0; k < pending.size(); ++k) {
+      MetricSummary& metric = summary.groups[pending[k].group].metrics[pending[k].metric];
+      (pending[k].statistic == BootstrapStatistic::mean ? metric.mean_ci : metric.median_ci) =
+          std::move(intervals[k]);
+    }
   }
 
   // Comparisons: within each --by group, the rows with COLUMN == A against those with == B.
@@ -390,9 +428,15 @@ Summary summarize_table(const TableSchema& schema, const RowBatch& rows,
         row.b = describe_values(b);
         if (row.a.mean && row.b.mean) {
           row.difference = *row.b.mean - *row.a.mean;
+          // A and B each named by their compare value as it reads in the file.
+          const std::string part_a = spec.name + "=" + format_cell(rows, compare_column, rows_a[0]);
+          const std::string part_b = spec.name + "=" + format_cell(rows, compare_column, rows_b[0]);
           row.difference_ci =
               bootstrap_mean_difference(finite_values(a), finite_values(b), request.bootstrap,
-                                        {cg, 4 * m + 2}, {cg, 4 * m + 3});
+                                        stream_of(rows, schema, by_columns, members.front(),
+                                                  row.metric, "difference", &part_a),
+                                        stream_of(rows, schema, by_columns, members.front(),
+                                                  row.metric, "difference", &part_b));
         }
         summary.comparisons.push_back(std::move(row));
       }
