@@ -8,8 +8,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(GWSWEEP_BUILD_TESTS "Build the test suite (needs GTest, Qhull, GLPK)" ON)
-option(GWSWEEP_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, Qhull, GLPK)" ON)
+# Tests and benchmarks are built when gwsweep is the project being built, not when another
+# project includes it with add_subdirectory or FetchContent (docs/cmake-package.md).
+option(GWSWEEP_BUILD_TESTS "Build the test suite (needs GTest, Qhull, GLPK)" ${PROJECT_IS_TOP_LEVEL})
+option(GWSWEEP_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, Qhull, GLPK)"
+  ${PROJECT_IS_TOP_LEVEL})
+option(GWSWEEP_INSTALL "Add the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 option(GWSWEEP_WERROR "Treat warnings as errors" OFF)
 option(GWSWEEP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 set(GWSWEEP_SANITIZE "" CACHE STRING
@@ -23,7 +27,8 @@ add_compile_options(-ffp-contract=off -Wall -Wextra)
 # the same operations lane by lane as the SSE2 ones, so results are bit-identical). "auto" uses
 # AVX2 when the machine that configures the build runs it; the binaries then need an AVX2 CPU.
 # "sse2" builds for any x86-64 (and is what other architectures get). The flag is project-wide:
-# Eigen's fixed-size types must be laid out alike in every translation unit.
+# Eigen's fixed-size types must be laid out alike in every translation unit; for the same reason
+# it is a usage requirement of gwsweep_kernels for other projects (kernels/CMakeLists.txt).
 set(GWSWEEP_SIMD "auto" CACHE STRING "Kernel instruction set: auto, avx2 or sse2")
 set_property(CACHE GWSWEEP_SIMD PROPERTY STRINGS auto avx2 sse2)
 set(gwsweep_use_avx2 OFF)
@@ -75,7 +80,10 @@ endif()
 # Each module (a top-level folder) exposes only its own headers: its target's include directory
 # is a folder in the build tree holding one link, <module> -> the module's source folder, so
 # `#include "parquet/parquet_writer.hpp"` compiles only in targets that link gwsweep_parquet, and
-# an include against the layering (kernels/ including engine/, say) fails the build.
+# an include against the layering (kernels/ including engine/, say) fails the build. Installed,
+# every module's headers sit side by side under include/gwsweep/ (cmake/gwsweep_package.cmake).
+include(GNUInstallDirs)
+set(GWSWEEP_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/gwsweep)
 function(gwsweep_expose_headers target module)
   set(dir ${PROJECT_BINARY_DIR}/include/${module})
   file(MAKE_DIRECTORY ${dir})
@@ -83,18 +91,21 @@ function(gwsweep_expose_headers target module)
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${dir}/${module} SYMBOLIC)
   endif()
   get_target_property(type ${target} TYPE)
+  set(dirs $<BUILD_INTERFACE:${dir}> $<INSTALL_INTERFACE:${GWSWEEP_INSTALL_INCLUDEDIR}>)
   if(type STREQUAL "INTERFACE_LIBRARY")
-    target_include_directories(${target} INTERFACE ${dir})
+    target_include_directories(${target} INTERFACE ${dirs})
   elseif(type STREQUAL "EXECUTABLE")
-    target_include_directories(${target} PRIVATE ${dir})
+    target_include_directories(${target} PRIVATE ${dirs})
   else()
-    target_include_directories(${target} PUBLIC ${dir})
+    target_include_directories(${target} PUBLIC ${dirs})
   endif()
 endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
+# gwsweep_build_info: gwsweep/version.hpp and gwsweep/kernels_abi.hpp, written at configure time.
+include(${PROJECT_SOURCE_DIR}/cmake/gwsweep_build_info.cmake)
 
 # The layers, bottom up (docs/architecture.md): each links only what is listed before it.
 add_subdirectory(io)        # durable output files
@@ -125,3 +136,5 @@ endif()
 if(GWSWEEP_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# The gwsweep::<module> names, the install rules and the package (docs/cmake-package.md).
+include(${PROJECT_SOURCE_DIR}/cmake/gwsweep_package.cmake)

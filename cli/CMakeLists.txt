@@ -2,7 +2,6 @@
 file(GLOB GWSWEEP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(gwsweep ${GWSWEEP_CLI_SOURCES})
 gwsweep_expose_headers(gwsweep cli)
+# `gwsweep --version` prints the project version (gwsweep/version.hpp: gwsweep_build_info).
 target_link_libraries(gwsweep PRIVATE gwsweep_engine gwsweep_io gwsweep_parquet gwsweep_stats
-  gwsweep_jobs CLI11::CLI11)
-# `gwsweep --version` prints the project version.
-target_compile_definitions(gwsweep PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")
+  gwsweep_jobs CLI11::CLI11 gwsweep_build_info)

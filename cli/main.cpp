@@ -7,6 +7,7 @@
 #include "cli/run_command.hpp"
 #include "cli/summarize_command.hpp"
 #include "cli/synthesize_command.hpp"
+#include "gwsweep/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"gwsweep: grasp-quality metrics (force closure, Q_eps, Q_w) in batch", "gwsweep"};

@@ -13,6 +13,7 @@ target_link_libraries(gwsweep_engine PUBLIC gwsweep_kernels
 # toml++ is compiled here, once, in formats/toml_checked.cpp, with its assertions as checks
 # (formats/toml_checked.hpp). Not through tomlplusplus::tomlplusplus: that target links Debian's
 # prebuilt parser, whose assertions are optimiser assumptions. Only its headers are used, and
-# modules that read TOML get them through gwsweep_engine.
+# modules that read TOML get them through gwsweep_engine. (The installed package finds toml++
+# again and adds its headers to gwsweep::engine: cmake/gwsweepConfig.cmake.in.)
 get_target_property(GWSWEEP_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(gwsweep_engine SYSTEM PUBLIC ${GWSWEEP_TOML_INCLUDE})
+target_include_directories(gwsweep_engine SYSTEM PUBLIC $<BUILD_INTERFACE:${GWSWEEP_TOML_INCLUDE}>)

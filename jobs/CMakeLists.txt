@@ -6,8 +6,8 @@ file(GLOB GWSWEEP_JOBS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(gwsweep_jobs STATIC ${GWSWEEP_JOBS_SOURCES})
 gwsweep_expose_headers(gwsweep_jobs jobs)
 target_include_directories(gwsweep_jobs SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
-# The results' metadata records the version (gwsweep.version, study_schema.cpp).
-target_compile_definitions(gwsweep_jobs PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")
+# The results' metadata records the version (gwsweep.version, study_schema.cpp, from
+# gwsweep/version.hpp: gwsweep_build_info).
 target_link_libraries(gwsweep_jobs PUBLIC gwsweep_engine gwsweep_parquet gwsweep_stats gwsweep_table gwsweep_io
   gwsweep_parallel
-  PRIVATE OpenMP::OpenMP_CXX)  # toml++: through gwsweep_engine
+  PRIVATE OpenMP::OpenMP_CXX gwsweep_build_info)  # toml++: through gwsweep_engine

@@ -2,12 +2,8 @@
 
 #include <filesystem>
 
+#include "gwsweep/version.hpp"
 #include "parquet/parquet_writer.hpp"
-
-// The project version, set by jobs/CMakeLists.txt.
-#ifndef GWSWEEP_VERSION
-#error "GWSWEEP_VERSION must be defined by the build (the file records it)"
-#endif
 
 namespace gwsweep {
 

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "kernels/simd_abi_check.hpp"
+
 namespace gwsweep {
 
 template <int D>

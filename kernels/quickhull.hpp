@@ -55,6 +55,7 @@
 #include <Eigen/Core>
 
 #include "kernels/affine_basis.hpp"
+#include "kernels/simd_abi_check.hpp"
 #include "kernels/small_hull3.hpp"
 
 namespace gwsweep {

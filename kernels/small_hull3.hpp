@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "kernels/hull/constants.hpp"
+#include "kernels/simd_abi_check.hpp"
 
 namespace gwsweep {
 

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "kernels/simd_abi_check.hpp"
+
 namespace gwsweep {
 
 using Vec3 = Eigen::Vector3d;

@@ -7,7 +7,6 @@ find_package(Snappy REQUIRED)  # SNAPPY pages of files from other writers (read 
 file(GLOB GWSWEEP_PARQUET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gwsweep_parquet STATIC ${GWSWEEP_PARQUET_SOURCES})
 gwsweep_expose_headers(gwsweep_parquet parquet)
-# The writer records the version in each file's created_by.
-target_compile_definitions(gwsweep_parquet PRIVATE GWSWEEP_VERSION="${PROJECT_VERSION}")
+# The writer records the version (gwsweep/version.hpp: gwsweep_build_info) in each file's created_by.
 target_link_libraries(gwsweep_parquet PUBLIC gwsweep_table gwsweep_io PRIVATE zstd::libzstd_shared
-  ZLIB::ZLIB Snappy::snappy)
+  ZLIB::ZLIB Snappy::snappy gwsweep_build_info)

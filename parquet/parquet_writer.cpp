@@ -5,10 +5,7 @@
 #include <unordered_set>
 #include <utility>
 
-// The project version, set by jobs/CMakeLists.txt.
-#ifndef GWSWEEP_VERSION
-#error "GWSWEEP_VERSION must be defined by the build (the file records it)"
-#endif
+#include "gwsweep/version.hpp"
 
 namespace gwsweep {
 namespace {

@@ -6,6 +6,8 @@ bash scripts/install-deps.sh
 bash scripts/install-node-deps.sh
 bash scripts/build.sh
 ctest --test-dir "${GWSWEEP_BUILD_DIR:-build}" -j "$(nproc)" --output-on-failure
+# gwsweep as a CMake package: installed, then used by examples/cmake-consumer (docs/cmake-package.md).
+bash scripts/test-install.sh "${GWSWEEP_BUILD_DIR:-build}"
 # The kernels again without AVX2 (GWSWEEP_SIMD=sse2; the build above uses it where the machine
 # runs it): their SSE2 code paths must pass the same tests. (No benchmarks in this build.)
 sse2_dir="${GWSWEEP_SSE2_BUILD_DIR:-build-sse2}"

@@ -13,7 +13,6 @@ function(gwsweep_add_test_dir dir)
       GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       GWSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      GWSWEEP_VERSION="${PROJECT_VERSION}"
       GWSWEEP_BINARY="$<TARGET_FILE:gwsweep>")
     # Tests that run the program end to end need it built first.
     if(dir STREQUAL "cli" OR dir STREQUAL "jobs")

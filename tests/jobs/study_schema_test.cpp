@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "gwsweep/version.hpp"
 #include "jobs/study_sample.hpp"
 #include "jobs/study_spec.hpp"
 
