@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Checks gwsweep as a CMake package (docs/cmake-package.md) from a built Release folder
 # (argument 1, default ${GWSWEEP_BUILD_DIR:-build}; scripts/test.sh runs it after the suite):
-#  1. `cmake --install` into a fresh prefix: the config files, headers and program are there;
+#  1. `cmake --install` into a fresh prefix: the config files, headers and program are there, and
+#     the recorded source commit is this checkout's;
 #  2. examples/cmake-consumer configured with find_package against that prefix, built and run
 #     (its programs check Q_eps of a known grasp and the version);
 #  3. a file compiled with another instruction set than the installed kernels is refused by
@@ -58,6 +59,11 @@ for f in "$libdir"/cmake/gwsweep/gwsweepConfig.cmake "$libdir"/cmake/gwsweep/gws
   [ -e "$prefix/$f" ] || fail "$prefix/$f is not installed"
 done
 [ "$("$prefix/bin/gwsweep" --version)" = "gwsweep $version" ] || fail "installed gwsweep --version"
+# The commit recorded at configure time: this checkout's HEAD, or an ancestor of it when commits
+# were made since.
+commit=$(sed -n 's/^#define GWSWEEP_SOURCE_COMMIT "\(.*\)"$/\1/p' "$prefix/include/gwsweep/gwsweep/version.hpp")
+git merge-base --is-ancestor "$commit" HEAD 2>/dev/null ||
+  fail "GWSWEEP_SOURCE_COMMIT '$commit' is not a commit of this checkout's history"
 
 step "2. the consumer against the installed package"
 build_and_run_consumer "$work/consumer" "-DCMAKE_PREFIX_PATH=$prefix"
@@ -97,9 +103,13 @@ grep -q '^GWSWEEP_BUILD_TESTS:BOOL=OFF' "$work/subdirectory/CMakeCache.txt" || f
 grep -q '^GWSWEEP_BUILD_BENCH:BOOL=OFF' "$work/subdirectory/CMakeCache.txt" || fail "bench on"
 
 step "5. the source commit of a copy that is no git checkout"
-copy="$work/outer/gwsweep-src"
+# Outside the build folder, which is inside gwsweep's own checkout.
+copy_root=$(mktemp -d "${TMPDIR:-/tmp}/gwsweep-test-install.XXXXXX")
+trap 'rm -rf "$copy_root"' EXIT
+copy="$copy_root/gwsweep-src"
 mkdir -p "$copy"
 git ls-files -z --cached --others --exclude-standard | xargs -0 cp --parents -t "$copy"
+! git -C "$copy" rev-parse 2>/dev/null || fail "$copy is inside a git checkout"
 configure_copy() {
   rm -rf "$work/copy-build"
   cmake -S "$copy" -B "$work/copy-build" -G Ninja -DGWSWEEP_BUILD_TESTS=OFF \
@@ -110,8 +120,8 @@ configure_copy() {
   echo "copy $1: commit unknown"
 }
 configure_copy "alone"
-git -C "$work/outer" init -q
-git -C "$work/outer" -c user.name=t -c user.email=t@t commit -q --allow-empty -m outer
+git -C "$copy_root" init -q
+git -C "$copy_root" -c user.name=t -c user.email=t@t commit -q --allow-empty -m outer
 configure_copy "inside another repository"
 
 step "6. the Debian package"
