@@ -3,13 +3,9 @@
 #include <filesystem>
 
 #include "engine/formats/eval_table.hpp"
+#include "gwsweep/version.hpp"
 #include "io/sha256.hpp"
 
-// The source commit, set by jobs/CMakeLists.txt from git at configure time ("unknown" outside a
-// checkout).
-#ifndef GWSWEEP_SOURCE_COMMIT
-#error "GWSWEEP_SOURCE_COMMIT must be defined by the build (the file records it)"
-#endif
 
 namespace gwsweep {
 namespace {
