@@ -12,6 +12,7 @@ option(GWSWEEP_BUILD_TESTS "Build the test suite (needs GTest, Qhull, GLPK)" ON)
 option(GWSWEEP_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, Qhull, GLPK)" ON)
 option(GWSWEEP_WERROR "Treat warnings as errors" OFF)
 option(GWSWEEP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
+option(GWSWEEP_BUILD_PYTHON "Build the Python module (python/; needs pybind11-dev, python3-dev, python3-numpy)" ON)
 set(GWSWEEP_SANITIZE "" CACHE STRING
   "Sanitizers for every target, e.g. address,undefined (scripts/test-sanitizers.sh); empty: none")
 
@@ -92,6 +93,12 @@ function(gwsweep_expose_headers target module)
   endif()
 endfunction()
 
+# The Python module is a shared library that links the static modules, so their code must be
+# position-independent.
+if(GWSWEEP_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -106,6 +113,9 @@ add_subdirectory(parquet)   # the Parquet file format
 add_subdirectory(stats)     # bootstrap and summaries
 add_subdirectory(jobs)      # studies and the parallel runner
 add_subdirectory(cli)       # the gwsweep program
+if(GWSWEEP_BUILD_PYTHON)
+  add_subdirectory(python)  # the gwsweep Python module (docs/python.md)
+endif()
 
 if(GWSWEEP_BUILD_TESTS OR GWSWEEP_BUILD_BENCH)
   find_package(Qhull REQUIRED)

@@ -30,3 +30,13 @@ if(GWSWEEP_BUILD_TESTS)
   add_test(NAME kernel_profile_facets_smoke COMMAND kernel_profile facets 4)
   set_tests_properties(kernel_profile_facets_smoke PROPERTIES LABELS bench_smoke TIMEOUT 60)
 endif()
+
+# bench/tools/grasp_loop: a C++ OpenMP loop over the grasps of a grasps CSV, the baseline of the
+# Python module's batch call (bench/tools/python_batch_vs_cpp.py, results/python.md).
+add_executable(grasp_loop ${CMAKE_CURRENT_SOURCE_DIR}/tools/grasp_loop.cpp)
+target_link_libraries(grasp_loop PRIVATE gwsweep_engine OpenMP::OpenMP_CXX)
+if(GWSWEEP_BUILD_TESTS)
+  add_test(NAME grasp_loop_smoke
+    COMMAND grasp_loop ${PROJECT_SOURCE_DIR}/examples/grasps/tripod_sphere.csv 2 1)
+  set_tests_properties(grasp_loop_smoke PROPERTIES LABELS bench_smoke TIMEOUT 60)
+endif()

@@ -262,6 +262,7 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     if (options.test_kill_after_rows != 0 && end >= options.test_kill_after_rows)
       std::raise(SIGKILL);
     progress.update(end);
+    if (options.on_progress) options.on_progress(end, total);
     if (end % options.row_group_rows != 0 || end == total) return false;
     if (streamed) return g_stop_requested.load();
     writer.checkpoint();

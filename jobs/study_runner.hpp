@@ -32,6 +32,7 @@
 // signal kills the process the default way (the last checkpoint still resumes).
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "jobs/study_spec.hpp"
@@ -70,6 +71,10 @@ struct RunOptions {
   /// the new journal's temporary file is on disk and before it is renamed into place, for K > 1
   /// after half of the K-th record is appended (a torn record). GWSWEEP_TEST_KILL_IN_CHECKPOINT.
   std::uint64_t test_kill_in_checkpoint = 0;
+  /// Called with (rows written, total rows) each time a chunk of rows has been handed to the
+  /// writer, in order, from whichever thread writes (one call at a time; the Python module's
+  /// progress bar). An exception it throws ends the run as a write error would. Empty: none.
+  std::function<void(std::uint64_t done, std::uint64_t total)> on_progress;
 };
 
 struct RunOutcome {

@@ -24,7 +24,7 @@ fi
 # -O1 -g with assertions on (no NDEBUG): fast enough to fuzz, and an assert is a finding too.
 cmake -S . -B "$dir" -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DGWSWEEP_FUZZ=ON -DGWSWEEP_SANITIZE=address,undefined \
-  -DGWSWEEP_BUILD_TESTS=OFF -DGWSWEEP_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+  -DGWSWEEP_BUILD_TESTS=OFF -DGWSWEEP_BUILD_BENCH=OFF -DGWSWEEP_BUILD_PYTHON=OFF "${launcher[@]}" >/dev/null
 cmake --build "$dir" --target gwsweep_fuzzers -j "$(nproc)"
 
 # Seeds: the committed corpus (fuzz/corpus/<harness>/), the examples of each format (small ones

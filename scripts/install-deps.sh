@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev librandom123-dev libzstd-dev zlib1g-dev libsnappy-dev libtinyobjloader-dev
   libqhull-dev libglpk-dev
+  # the Python module (python/) and its tests; pandas is optional (read_results(as_frame=True))
+  pybind11-dev python3-dev python3-numpy python3-pytest
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes, clang's OpenMP, and
   # llvm-symbolizer for readable stacks
   clang-14 libclang-rt-14-dev libomp-14-dev llvm-14

@@ -222,16 +222,15 @@ class RowParser {
 
   Vec3 unit_normal() const {
     const Vec3 n(finite_number(kNx), finite_number(kNy), finite_number(kNz));
-    // stableNorm: no overflow for huge finite components.
-    const double length = n.stableNorm();
-    if (!(length >= kMinNormalLength)) {
+    const std::optional<Vec3> unit = unit_inward_normal(n);
+    if (!unit) {
       char description[128];
       std::snprintf(description, sizeof description,
                     "the normal (%g, %g, %g) has zero length; it must point into the object", n.x(),
                     n.y(), n.z());
       fail(std::string(kNormalField), description);
     }
-    return n / length;
+    return *unit;
   }
 
   double friction(double default_mu) const {
@@ -444,6 +443,12 @@ std::vector<GraspRecord> parse_grasps_csv(std::istream& in, const std::string& s
   while (const std::size_t n = reader.read(block))
     for (std::size_t i = 0; i < n; ++i) grasps.push_back(std::move(block[i]));
   return grasps;
+}
+
+std::optional<Vec3> unit_inward_normal(const Vec3& n) {
+  const double length = n.stableNorm();
+  if (!(length >= kMinNormalLength) || !std::isfinite(length)) return std::nullopt;
+  return Vec3(n / length);
 }
 
 std::vector<GraspRecord> read_grasps_csv(const std::filesystem::path& path, double default_mu) {

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -40,6 +41,12 @@ struct GraspRecord {
 
 /// A normal shorter than this (before normalisation) has no direction: the row is rejected.
 inline constexpr double kMinNormalLength = 1e-12;
+
+/// The unit inward normal the reader makes of a row's nx,ny,nz: n / |n| (stableNorm: no overflow
+/// for huge finite components), or nullopt when |n| < kMinNormalLength (or n is not finite).
+/// Every other source of contacts (the Python module) normalises with it, so the same numbers
+/// give the same contact, bit for bit.
+std::optional<Vec3> unit_inward_normal(const Vec3& n);
 
 /// Longest line the reader accepts (header or row), in bytes without the line break.
 inline constexpr std::size_t kMaxGraspCsvLineBytes = 1 << 20;

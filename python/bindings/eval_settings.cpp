@@ -1,0 +1,150 @@
+#include "bindings/eval_settings.hpp"
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include "bindings/array_args.hpp"
+#include "engine/formats/input_limits.hpp"
+
+namespace py = pybind11;
+
+namespace gwsweep::python {
+namespace {
+
+constexpr std::array<const char*, kWrenchDim> kCoordinateNames = {"fx", "fy", "fz",
+                                                                  "tx", "ty", "tz"};
+
+bool given(const py::object& value) { return !value.is_none(); }
+
+ContactModel contact_model(const EvalKeywords& k) {
+  ContactModel model;
+  const std::string kind =
+      given(k.model) ? choice_arg(k.model, "model", {"frictionless", "pcwf", "sfc"}) : "pcwf";
+  if (kind == "frictionless") model.kind = ContactModelKind::frictionless;
+  if (kind == "sfc") model.kind = ContactModelKind::sfc;
+  if (given(k.edges) && model.kind != ContactModelKind::pcwf)
+    throw py::value_error("edges applies only to model='pcwf'");
+  if (given(k.torsion_length) && model.kind != ContactModelKind::sfc)
+    throw py::value_error("torsion_length applies only to model='sfc'");
+  if (given(k.sampling) && model.kind != ContactModelKind::sfc)
+    throw py::value_error("sampling applies only to model='sfc'");
+  if (given(k.edges)) model.edges = integer_arg(k.edges, "edges", 3, kMaxFrictionEdges);
+  if (given(k.torsion_length))
+    model.torsion_length =
+        number_arg(k.torsion_length, "torsion_length", 0.0, input_limits::kMaxTorsionLengthMm);
+  if (given(k.sampling) &&
+      choice_arg(k.sampling, "sampling", {"parametric", "graspit"}) == "graspit")
+    model.sampling = SfcSampling::graspit;
+  return model;
+}
+
+TorqueFrame torque_frame(const EvalKeywords& k) {
+  // Required, as --torque-scale is: rho scales every torque coordinate, so a guess would silently
+  // change Q_eps.
+  if (!given(k.torque_scale))
+    throw py::type_error(
+        "torque_scale is required: the torque scale rho (mm) that divides torques into wrench "
+        "coordinates, e.g. the object's largest radius about ref (40 for a sphere of radius 40 mm "
+        "about its centre; load_object(path)['torque_scale'] for an object file)");
+  TorqueFrame frame;
+  frame.torque_scale = number_arg(k.torque_scale, "torque_scale", input_limits::kMinLengthMm,
+                                  input_limits::kMaxLengthMm);
+  if (given(k.ref)) frame.reference = triple_arg(k.ref, "ref", input_limits::kMaxCoordinateMm);
+  return frame;
+}
+
+// `free`: "fz,tx,ty" (as on the command line) or a sequence of three names; any order, sorted.
+std::array<int, 3> free_coordinates(const py::object& value) {
+  std::vector<std::string> names;
+  if (py::isinstance<py::str>(value)) {
+    std::string text = value.cast<std::string>();
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t comma = std::min(text.find(',', start), text.size());
+      names.push_back(text.substr(start, comma - start));
+      start = comma + 1;
+    }
+  } else {
+    for (py::handle item : value) {
+      if (!py::isinstance<py::str>(item))
+        throw py::type_error("free: expected coordinate names among fx fy fz tx ty tz");
+      names.push_back(item.cast<std::string>());
+    }
+  }
+  if (names.size() != 3)
+    throw py::value_error("free: expected three coordinate names among fx fy fz tx ty tz, got " +
+                          std::to_string(names.size()));
+  std::array<int, 3> free{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto* found = std::find(kCoordinateNames.begin(), kCoordinateNames.end(), names[i]);
+    if (found == kCoordinateNames.end())
+      throw py::value_error("free: '" + names[i] + "' is not one of fx fy fz tx ty tz");
+    free[i] = static_cast<int>(found - kCoordinateNames.begin());
+  }
+  std::sort(free.begin(), free.end());
+  if (free[0] == free[1] || free[1] == free[2])
+    throw py::value_error("free: the three coordinates must differ");
+  return free;
+}
+
+Space metric_space(const EvalKeywords& k) {
+  Space space;
+  const std::string kind =
+      given(k.space) ? choice_arg(k.space, "space", {"6d", "slice", "projection"}) : "6d";
+  if (kind == "slice") space.kind = SpaceKind::slice;
+  if (kind == "projection") space.kind = SpaceKind::projection;
+  if (given(k.free) && space.kind == SpaceKind::full6d)
+    throw py::value_error("free applies only to space='slice' or 'projection'");
+  if (given(k.slice_at) && space.kind != SpaceKind::slice)
+    throw py::value_error("slice_at applies only to space='slice'");
+  if (given(k.free)) space.free = free_coordinates(k.free);
+  if (given(k.slice_at)) {
+    const Vec3 v = triple_arg(k.slice_at, "slice_at", input_limits::kMaxWrenchComponent);
+    space.fixed_values = {v.x(), v.y(), v.z()};
+  }
+  return space;
+}
+
+// (k, 6) or (6,): force (N) and torque (N*mm about ref) acting on the object, one per Q_w column,
+// named by position as eval names numeric disturbances.
+std::vector<Disturbance> disturbance_list(const py::object& value) {
+  std::vector<Disturbance> out;
+  if (!given(value)) return out;
+  const auto a = numeric_array(value, "disturbances");
+  const bool one = a.ndim() == 1 && a.shape(0) == 6;
+  if (!one && !(a.ndim() == 2 && a.shape(1) == 6))
+    throw py::value_error(
+        "disturbances: expected shape (k, 6) (fx, fy, fz in N, tx, ty, tz in N*mm), got " +
+        shape_text(shape_of(a)));
+  require_finite_within(a, "disturbances", input_limits::kMaxWrenchComponent, "");
+  const double* v = a.data();
+  const std::size_t k = one ? 1 : static_cast<std::size_t>(a.shape(0));
+  for (std::size_t i = 0; i < k; ++i, v += 6)
+    out.push_back(Disturbance{std::to_string(i), Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])});
+  return out;
+}
+
+}  // namespace
+
+EvalSettings eval_settings(const EvalKeywords& k) {
+  // The L-infinity metrics are issue 16, not implemented: refuse rather than compute L1 under
+  // another name.
+  if (given(k.norm) && choice_arg(k.norm, "norm", {"l1", "linf"}) != "l1")
+    throw py::value_error(
+        "norm: only 'l1' is implemented (the total normal force of the contacts is bounded, "
+        "docs/semantics.md); 'linf' is planned (issue 16), not available yet");
+  EvalSettings settings;
+  settings.options.model = contact_model(k);
+  settings.options.frame = torque_frame(k);
+  settings.options.space = metric_space(k);
+  if (given(k.count_facets)) {
+    if (!py::isinstance<py::bool_>(k.count_facets))
+      throw py::type_error("count_facets: expected True or False");
+    settings.options.quality.count_facets = k.count_facets.cast<bool>();
+  }
+  settings.disturbances = disturbance_list(k.disturbances);
+  return settings;
+}
+
+}  // namespace gwsweep::python

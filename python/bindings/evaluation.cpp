@@ -1,0 +1,234 @@
+// gwsweep.evaluate (one grasp) and gwsweep.evaluate_batch (N grasps of C contacts each, on all
+// threads with the GIL released). Contacts are checked and built as the grasps CSV reader builds
+// them (coordinates within +-1e6 mm, normals normalised by unit_inward_normal, mu in [0, 1000]),
+// and evaluated by GraspEvaluator, as `gwsweep eval` evaluates them, so a grasp gets the doubles
+// that eval prints for it.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bindings/array_args.hpp"
+#include "bindings/bindings.hpp"
+#include "bindings/eval_settings.hpp"
+#include "engine/formats/grasp_csv.hpp"
+#include "engine/formats/input_limits.hpp"
+#include "jobs/grasp_batch.hpp"
+
+namespace py = pybind11;
+
+namespace gwsweep::python {
+namespace {
+
+using DoubleArray = py::array_t<double, py::array::c_style>;
+
+// How far from 1 the length of a normal may be with normalize=False: a few ulps of rounding in
+// a normal that was computed as unit (project_markers' normals), nothing a real mistake gives.
+constexpr double kUnitNormalTolerance = 1e-12;
+
+// Contacts per grasp from a points array of `grasp_dims` leading grasp dimensions (0: one grasp
+// (C, 3); 1: a batch (N, C, 3)), checked with its normals and mu.
+struct ContactArrays {
+  std::size_t grasps = 1;
+  std::size_t per_grasp = 0;
+  std::vector<Contact> contacts;
+};
+
+ContactArrays contact_arrays(py::handle points_arg, py::handle normals_arg, py::handle mu_arg,
+                             int grasp_dims, bool normalize) {
+  const DoubleArray points = numeric_array(points_arg, "points");
+  const DoubleArray normals = numeric_array(normals_arg, "normals");
+  const char* expected = grasp_dims == 0 ? "(C, 3)" : "(N, C, 3)";
+  const auto shape = shape_of(points);
+  if (points.ndim() != grasp_dims + 2 || shape.back() != 3)
+    throw py::value_error(std::string("points: expected shape ") + expected +
+                          " (contact points in mm), got " + shape_text(shape));
+  if (shape_of(normals) != shape)
+    throw py::value_error("normals: expected the shape of points " + shape_text(shape) + ", got " +
+                          shape_text(shape_of(normals)));
+  ContactArrays out;
+  out.grasps = grasp_dims == 0 ? 1 : shape[0];
+  out.per_grasp = shape[shape.size() - 2];
+  if (out.per_grasp == 0) throw py::value_error("points: a grasp needs at least one contact");
+  if (out.per_grasp > input_limits::kMaxContactsPerGrasp)
+    throw py::value_error(
+        "points: " + std::to_string(out.per_grasp) + " contacts per grasp; at most " +
+        std::to_string(input_limits::kMaxContactsPerGrasp) + " are allowed (docs/input-limits.md)");
+  require_finite_within(points, "points", input_limits::kMaxCoordinateMm, "mm");
+  require_finite_within(normals, "normals", std::numeric_limits<double>::max(), "");
+
+  // mu: one number for every contact, or one per contact (the shape of points without its 3).
+  const DoubleArray mu = numeric_array(mu_arg, "mu");
+  const std::vector<std::size_t> contact_shape(shape.begin(), shape.end() - 1);
+  const bool scalar_mu = mu.ndim() == 0;
+  if (!scalar_mu && shape_of(mu) != contact_shape)
+    throw py::value_error("mu: expected a number or an array of shape " +
+                          shape_text(contact_shape) + " (one per contact), got shape " +
+                          shape_text(shape_of(mu)));
+  const double* m = mu.data();
+  const auto mu_count = static_cast<std::size_t>(mu.size());
+  for (std::size_t i = 0; i < mu_count; ++i) {
+    const std::string problem = input_limits::range_problem(m[i], 0.0, input_limits::kMaxMu);
+    if (!problem.empty() || !std::isfinite(m[i]))
+      throw py::value_error((scalar_mu ? std::string("mu") : element_name("mu", i, contact_shape)) +
+                            " " + (std::isfinite(m[i]) ? problem : "is not finite"));
+  }
+
+  const std::size_t count = out.grasps * out.per_grasp;
+  out.contacts.resize(count);
+  const double* p = points.data();
+  const double* n = normals.data();
+  for (std::size_t i = 0; i < count; ++i) {
+    Contact& c = out.contacts[i];
+    c.point = Vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+    const Vec3 given(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
+    const std::optional<Vec3> unit = unit_inward_normal(given);
+    if (!unit)
+      throw py::value_error(element_name("normals", i, contact_shape) +
+                            ": the normal has zero length; it must point into the object");
+    if (!normalize && std::abs(given.stableNorm() - 1.0) > kUnitNormalTolerance)
+      throw py::value_error(element_name("normals", i, contact_shape) +
+                            ": not a unit vector (length " + std::to_string(given.stableNorm()) +
+                            "), which normalize=False requires");
+    c.normal = normalize ? *unit : given;
+    c.mu = scalar_mu ? m[0] : m[i];
+  }
+  return out;
+}
+
+EvalKeywords keywords(py::object torque_scale, py::object model, py::object edges,
+                      py::object torsion_length, py::object sampling, py::object space,
+                      py::object free, py::object slice_at, py::object ref, py::object disturbances,
+                      py::object count_facets, py::object norm) {
+  return EvalKeywords{torque_scale, model,    edges, torsion_length, sampling,     space,
+                      free,         slice_at, ref,   disturbances,   count_facets, norm};
+}
+
+py::dict evaluate_one(py::handle points, py::handle normals, py::handle mu, bool normalize,
+                      const EvalKeywords& k) {
+  const EvalSettings settings = eval_settings(k);
+  const ContactArrays grasp = contact_arrays(points, normals, mu, 0, normalize);
+  GraspEvaluator evaluator(settings.options, settings.disturbances);
+  py::array_t<double> q_w(static_cast<py::ssize_t>(settings.disturbances.size()));
+  const QualityResult r = evaluator.evaluate(
+      grasp.contacts, std::span<double>(q_w.mutable_data(), settings.disturbances.size()));
+  py::dict out;
+  out["force_closure"] = r.force_closure;
+  out["q_eps"] = r.q_eps;
+  out["q_eps_signed"] = r.q_eps_signed;
+  out["n_facets"] = r.n_facets;
+  out["q_w"] = q_w;
+  return out;
+}
+
+py::dict evaluate_many(py::handle points, py::handle normals, py::handle mu, bool normalize,
+                       py::handle threads_arg, const EvalKeywords& k) {
+  const EvalSettings settings = eval_settings(k);
+  const int threads = integer_arg(threads_arg, "threads", 0, 1024);
+  const ContactArrays batch = contact_arrays(points, normals, mu, 1, normalize);
+  const std::size_t n = batch.grasps;
+  const std::size_t d = settings.disturbances.size();
+  std::vector<std::size_t> offsets(n + 1);
+  for (std::size_t g = 0; g <= n; ++g) offsets[g] = g * batch.per_grasp;
+
+  py::array_t<bool> force_closure(static_cast<py::ssize_t>(n));
+  DoubleArray q_eps(static_cast<py::ssize_t>(n)), q_eps_signed(static_cast<py::ssize_t>(n));
+  py::array_t<std::int64_t> n_facets(static_cast<py::ssize_t>(n));
+  DoubleArray q_w({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(d)});
+  static_assert(sizeof(bool) == sizeof(std::uint8_t));
+  const GraspBatchResults results{
+      {reinterpret_cast<std::uint8_t*>(force_closure.mutable_data()), n},
+      {q_eps.mutable_data(), n},
+      {q_eps_signed.mutable_data(), n},
+      {n_facets.mutable_data(), n},
+      {q_w.mutable_data(), n * d}};
+  {
+    // The arrays are owned here and nothing below touches a Python object.
+    py::gil_scoped_release release;
+    evaluate_grasp_batch(GraspBatch{batch.contacts, offsets}, settings.options,
+                         settings.disturbances, results, threads);
+  }
+  py::dict out;
+  out["force_closure"] = force_closure;
+  out["q_eps"] = q_eps;
+  out["q_eps_signed"] = q_eps_signed;
+  out["n_facets"] = n_facets;
+  out["q_w"] = q_w;
+  return out;
+}
+
+constexpr const char* kEvaluateDoc = R"(Force closure, Q_eps and Q_w of one grasp.
+
+points, normals: arrays of shape (C, 3): contact points (mm) and INWARD normals (any nonzero
+length; normalised as the grasps CSV reader does, unless normalize=False, which takes unit
+normals as they are, e.g. project_markers' normals, exactly as `eval --markers` does).
+mu: friction coefficient, one number or one per contact (shape (C,)), in [0, 1000].
+torque_scale (required): rho in mm; torque coordinates are torque / rho.
+ref: torque reference point c (mm), default (0, 0, 0).
+model: 'pcwf' (default; edges, default 8), 'sfc' (torsion_length in mm, sampling 'parametric' or
+'graspit') or 'frictionless'. space: '6d' (default), 'slice' (free, slice_at) or 'projection'
+(free); free: three of fx fy fz tx ty tz (default 'fz,tx,ty'). disturbances: shape (k, 6), force
+(N) and torque (N*mm about ref) acting on the object, one Q_w each. count_facets: False skips the
+merged facet count (n_facets = -1), as --no-facet-count. norm: 'l1' only (the L-infinity
+metrics are not implemented; 'linf' raises ValueError).
+
+Returns a dict: force_closure (bool), q_eps, q_eps_signed (float), n_facets (int), q_w (array of
+k floats; inf where the grasp cannot resist the disturbance). The numbers are those `gwsweep
+eval` prints for the same grasp and options, to the last bit. Raises TypeError or ValueError
+naming the argument (and element) that is wrong.)";
+
+constexpr const char* kEvaluateBatchDoc =
+    R"(evaluate() over N grasps of C contacts each, on all threads.
+
+points, normals: shape (N, C, 3); mu: a number or shape (N, C); threads: 0 for OpenMP's default
+(all cores, or OMP_NUM_THREADS). Other keywords as evaluate(). The GIL is released while the
+grasps are evaluated. Returns a dict of arrays: force_closure (bool, N), q_eps and q_eps_signed
+(float64, N), n_facets (int64, N), q_w (float64, (N, k)); row g equals evaluate() of grasp g, bit
+for bit, for any number of threads.)";
+
+}  // namespace
+
+void bind_evaluation(py::module_& m) {
+  m.def(
+      "evaluate",
+      [](py::object points, py::object normals, py::object mu, py::object torque_scale,
+         py::object ref, py::object model, py::object edges, py::object torsion_length,
+         py::object sampling, py::object space, py::object free, py::object slice_at,
+         py::object disturbances, py::object count_facets, py::object norm, bool normalize) {
+        return evaluate_one(points, normals, mu, normalize,
+                            keywords(torque_scale, model, edges, torsion_length, sampling, space,
+                                     free, slice_at, ref, disturbances, count_facets, norm));
+      },
+      kEvaluateDoc, py::arg("points"), py::arg("normals"), py::kw_only(), py::arg("mu") = 0.5,
+      py::arg("torque_scale") = py::none(), py::arg("ref") = py::none(),
+      py::arg("model") = py::none(), py::arg("edges") = py::none(),
+      py::arg("torsion_length") = py::none(), py::arg("sampling") = py::none(),
+      py::arg("space") = py::none(), py::arg("free") = py::none(), py::arg("slice_at") = py::none(),
+      py::arg("disturbances") = py::none(), py::arg("count_facets") = py::none(),
+      py::arg("norm") = py::none(), py::arg("normalize") = true);
+  m.def(
+      "evaluate_batch",
+      [](py::object points, py::object normals, py::object mu, py::object torque_scale,
+         py::object ref, py::object model, py::object edges, py::object torsion_length,
+         py::object sampling, py::object space, py::object free, py::object slice_at,
+         py::object disturbances, py::object count_facets, py::object norm, bool normalize,
+         py::object threads) {
+        return evaluate_many(points, normals, mu, normalize, threads,
+                             keywords(torque_scale, model, edges, torsion_length, sampling, space,
+                                      free, slice_at, ref, disturbances, count_facets, norm));
+      },
+      kEvaluateBatchDoc, py::arg("points"), py::arg("normals"), py::kw_only(), py::arg("mu") = 0.5,
+      py::arg("torque_scale") = py::none(), py::arg("ref") = py::none(),
+      py::arg("model") = py::none(), py::arg("edges") = py::none(),
+      py::arg("torsion_length") = py::none(), py::arg("sampling") = py::none(),
+      py::arg("space") = py::none(), py::arg("free") = py::none(), py::arg("slice_at") = py::none(),
+      py::arg("disturbances") = py::none(), py::arg("count_facets") = py::none(),
+      py::arg("norm") = py::none(), py::arg("normalize") = true, py::arg("threads") = 0);
+}
+
+}  // namespace gwsweep::python
