@@ -224,10 +224,14 @@ class RowParser {
     const Vec3 n(finite_number(kNx), finite_number(kNy), finite_number(kNz));
     const std::optional<Vec3> unit = unit_inward_normal(n);
     if (!unit) {
-      char description[128];
-      std::snprintf(description, sizeof description,
-                    "the normal (%g, %g, %g) has zero length; it must point into the object", n.x(),
-                    n.y(), n.z());
+      // Components near the largest double give an infinite length (n / inf would be a zero
+      // normal): refused too, and said apart from a zero normal.
+      const char* problem = std::isinf(n.stableNorm())
+                                ? "is too long to normalise (its length overflows a double)"
+                                : "has zero length; it must point into the object";
+      char description[160];
+      std::snprintf(description, sizeof description, "the normal (%g, %g, %g) %s", n.x(), n.y(),
+                    n.z(), problem);
       fail(std::string(kNormalField), description);
     }
     return *unit;

@@ -90,7 +90,9 @@ ContactArrays contact_arrays(py::handle points_arg, py::handle normals_arg, py::
     const std::optional<Vec3> unit = unit_inward_normal(given);
     if (!unit)
       throw py::value_error(element_name("normals", i, contact_shape) +
-                            ": the normal has zero length; it must point into the object");
+                            (std::isinf(given.stableNorm())
+                                 ? ": the normal is too long to normalise (its length overflows)"
+                                 : ": the normal has zero length; it must point into the object"));
     if (!normalize && std::abs(given.stableNorm() - 1.0) > kUnitNormalTolerance)
       throw py::value_error(element_name("normals", i, contact_shape) +
                             ": not a unit vector (length " + std::to_string(given.stableNorm()) +

@@ -33,6 +33,7 @@ def evaluate(**changes):
     ({"points": POINTS * 1e5}, ValueError, r"points\[0, 0\]: 4e\+06 mm must be in \[-1e\+06, 1e\+06\]"),
     ({"normals": np.array([[-1, 0, 0], [0, 0, 0], [1, 0, 0]])}, ValueError,
      r"normals\[1\]: the normal has zero length"),
+    ({"normals": np.full((3, 3), 1.7e308)}, ValueError, r"normals\[0\]: the normal is too long"),
     ({"mu": -0.1}, ValueError, r"mu must be in \[0, 1000\], got -0.1"),
     ({"mu": [0.5, 0.5]}, ValueError, r"mu: expected a number or an array of shape \(3,\)"),
     ({"mu": [0.5, float("inf"), 0.5]}, ValueError, r"mu\[1\] is not finite"),

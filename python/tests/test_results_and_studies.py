@@ -167,3 +167,25 @@ def test_not_a_parquet_file_raises_the_cli_message(tmp_path):
     with pytest.raises(RuntimeError) as error:
         gwsweep.read_results(text)
     assert str(error.value) == expected
+
+
+def test_ctrl_c_stops_at_a_checkpoint_and_resume_finishes_the_same_file(study, tmp_path):
+    import signal
+    import threading
+
+    path, cli_out = study
+    out = tmp_path / "interrupted.parquet"
+
+    def interrupt_once(done, total):
+        # SIGINT to the calling thread (the one that writes), delivered before pthread_kill
+        # returns: the run stops at the checkpoint that ends this row group.
+        if done == ROW_GROUP_ROWS:
+            signal.pthread_kill(threading.get_ident(), signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt, match="interrupted after %d of %d samples" %
+                       (ROW_GROUP_ROWS, ROWS)):
+        gwsweep.run_study(path, out, progress=interrupt_once, row_group_rows=ROW_GROUP_ROWS)
+    assert not out.exists() and (tmp_path / "interrupted.parquet.partial").exists()
+    result = gwsweep.run_study(path, out, resume=True, row_group_rows=ROW_GROUP_ROWS)
+    assert result["resumed_from"] == ROW_GROUP_ROWS
+    assert out.read_bytes() == cli_out.read_bytes()

@@ -227,6 +227,9 @@ TEST(GraspCsvErrors, TooManyFields) {
 TEST(GraspCsvErrors, ZeroNormal) {
   expect_input_error(std::string(kHeader) + "g,1,2,3,0,0,0\n", 2, "nx,ny,nz", "zero length");
   expect_input_error(std::string(kHeader) + "g,1,2,3,1e-13,0,0\n", 2, "nx,ny,nz", "zero length");
+  // Finite components whose length overflows: once divided into a zero normal, now refused.
+  expect_input_error(std::string(kHeader) + "g,1,2,3,1.7e308,1.7e308,1.7e308\n", 2, "nx,ny,nz",
+                     "too long to normalise");
 }
 
 TEST(GraspCsvErrors, NegativeMu) {
