@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -13,14 +14,11 @@
 
 namespace gwsweep {
 
-/// The grasps: grasp g is contacts[offsets[g], offsets[g + 1]). offsets has one more element
-/// than there are grasps, starts at 0, never decreases and ends at contacts.size().
-struct GraspBatch {
-  std::span<const Contact> contacts;
-  std::span<const std::size_t> offsets;
-
-  std::size_t size() const { return offsets.empty() ? 0 : offsets.size() - 1; }
-};
+/// Writes grasp `index`'s contacts into `contacts` (resizing it; its storage is the thread's and
+/// reused from grasp to grasp). Called on the evaluating threads, several at a time, so it must
+/// only read shared data. The Python module builds each grasp's contacts from its arrays here,
+/// in parallel, rather than all of them first.
+using FillGrasp = std::function<void(std::size_t index, std::vector<Contact>& contacts)>;
 
 /// Where the results go, one element per grasp (q_w: one row of disturbance_count values per
 /// grasp, row-major). Every span must have exactly that length.
@@ -32,11 +30,13 @@ struct GraspBatchResults {
   std::span<double> q_w;
 };
 
-/// Evaluates every grasp of `batch` with `options` and `disturbances` on `threads` threads
-/// (<= 0: OpenMP's default) into `results`. Throws std::invalid_argument, before any work, when
-/// the offsets or the result spans do not fit the batch. Never lets an exception out of the
-/// parallel region: the first by grasp index is rethrown after it.
-void evaluate_grasp_batch(const GraspBatch& batch, const GraspEvalOptions& options,
+/// Evaluates grasps 0..count-1, made by `fill`, with `options` and `disturbances` on `threads`
+/// threads (<= 0: OpenMP's default) into `results`. Throws std::invalid_argument, before any
+/// work, when the result spans do not have `count` elements (q_w: count x disturbances). Never
+/// lets an exception out of the parallel region: one from `fill` or the evaluation is rethrown
+/// after it (of several, the one of the lowest grasp among those that ran; once one is kept,
+/// the remaining grasps are skipped).
+void evaluate_grasp_batch(std::size_t count, const FillGrasp& fill, const GraspEvalOptions& options,
                           const std::vector<Disturbance>& disturbances,
                           const GraspBatchResults& results, int threads = 0);
 

@@ -48,6 +48,9 @@ add_custom_target(gwsweep_python_package ALL DEPENDS ${copied})
 add_dependencies(gwsweep_python gwsweep_python_package)
 
 if(GWSWEEP_BUILD_TESTS)
+  # This folder is configured before the top level enables testing (after the layers), and
+  # add_test is ignored where testing is not enabled yet.
+  enable_testing()
   # pytest on python/tests/, against the module in the build tree and the gwsweep program (the
   # tests compare the module's numbers and messages with the program's).
   add_test(NAME python_tests

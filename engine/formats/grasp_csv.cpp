@@ -224,9 +224,10 @@ class RowParser {
     const Vec3 n(finite_number(kNx), finite_number(kNy), finite_number(kNz));
     const std::optional<Vec3> unit = unit_inward_normal(n);
     if (!unit) {
-      // Components near the largest double give an infinite length (n / inf would be a zero
-      // normal): refused too, and said apart from a zero normal.
-      const char* problem = std::isinf(n.stableNorm())
+      // Components near the largest double overflow the length (n / inf would be a zero
+      // normal): refused too, and told apart from a zero normal. A normal with a component of
+      // magnitude 1 or more is never too short, so that is the overflow.
+      const char* problem = n.cwiseAbs().maxCoeff() >= 1.0
                                 ? "is too long to normalise (its length overflows a double)"
                                 : "has zero length; it must point into the object";
       char description[160];

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,27 +33,77 @@ using DoubleArray = py::array_t<double, py::array::c_style>;
 // a normal that was computed as unit (project_markers' normals), nothing a real mistake gives.
 constexpr double kUnitNormalTolerance = 1e-12;
 
-// Contacts per grasp from a points array of `grasp_dims` leading grasp dimensions (0: one grasp
-// (C, 3); 1: a batch (N, C, 3)), checked with its normals and mu.
+// The contacts of one call: checked arrays of `grasps` x `per_grasp` contacts, read grasp by
+// grasp (on the evaluating threads for a batch) by fill().
 struct ContactArrays {
   std::size_t grasps = 1;
   std::size_t per_grasp = 0;
-  std::vector<Contact> contacts;
+  DoubleArray points, normals, mu;  // kept alive: fill() reads their memory
+  bool scalar_mu = true;
+  bool normalize = true;
+
+  // Grasp g's contacts as the grasps CSV reader makes them. Only reads the arrays, so it runs
+  // without the GIL, on several threads at once.
+  void fill(std::size_t g, std::vector<Contact>& contacts) const {
+    contacts.resize(per_grasp);
+    const double* p = points.data() + 3 * g * per_grasp;
+    const double* n = normals.data() + 3 * g * per_grasp;
+    const double* m = mu.data() + (scalar_mu ? 0 : g * per_grasp);
+    for (std::size_t c = 0; c < per_grasp; ++c, p += 3, n += 3) {
+      const Vec3 given(n[0], n[1], n[2]);
+      Contact& contact = contacts[c];
+      contact.point = Vec3(p[0], p[1], p[2]);
+      if (normalize) {
+        const std::optional<Vec3> unit = unit_inward_normal(given);
+        if (!unit)
+          throw std::logic_error("evaluate: a normal passed its check but has no direction");
+        contact.normal = *unit;
+      } else {
+        contact.normal = given;
+      }
+      contact.mu = scalar_mu ? m[0] : m[c];
+    }
+  }
 };
+
+// The shapes, and every value against the limits the grasps CSV reader applies, before
+// anything is evaluated: a ValueError names the first bad element.
+void check_normals(const ContactArrays& a, const std::vector<std::size_t>& contact_shape) {
+  const double* n = a.normals.data();
+  const std::size_t count = a.grasps * a.per_grasp;
+  for (std::size_t i = 0; i < count; ++i, n += 3) {
+    const Vec3 given(n[0], n[1], n[2]);
+    const double largest = given.cwiseAbs().maxCoeff();
+    // Most normals are plainly long enough and far from overflow (the length lies in
+    // [largest, sqrt(3) largest]); only the others need unit_inward_normal's verdict.
+    const bool plainly_fine = largest >= 2 * kMinNormalLength && largest <= 1e300;
+    if (!plainly_fine && !unit_inward_normal(given))
+      throw py::value_error(element_name("normals", i, contact_shape) +
+                            // As the grasps reader tells them apart.
+                            (largest >= 1.0
+                                 ? ": the normal is too long to normalise (its length overflows)"
+                                 : ": the normal has zero length; it must point into the object"));
+    if (!a.normalize && std::abs(given.stableNorm() - 1.0) > kUnitNormalTolerance)
+      throw py::value_error(element_name("normals", i, contact_shape) +
+                            ": not a unit vector (length " + std::to_string(given.stableNorm()) +
+                            "), which normalize=False requires");
+  }
+}
 
 ContactArrays contact_arrays(py::handle points_arg, py::handle normals_arg, py::handle mu_arg,
                              int grasp_dims, bool normalize) {
-  const DoubleArray points = numeric_array(points_arg, "points");
-  const DoubleArray normals = numeric_array(normals_arg, "normals");
+  ContactArrays out;
+  out.normalize = normalize;
+  out.points = numeric_array(points_arg, "points");
+  out.normals = numeric_array(normals_arg, "normals");
   const char* expected = grasp_dims == 0 ? "(C, 3)" : "(N, C, 3)";
-  const auto shape = shape_of(points);
-  if (points.ndim() != grasp_dims + 2 || shape.back() != 3)
+  const auto shape = shape_of(out.points);
+  if (out.points.ndim() != grasp_dims + 2 || shape.back() != 3)
     throw py::value_error(std::string("points: expected shape ") + expected +
                           " (contact points in mm), got " + shape_text(shape));
-  if (shape_of(normals) != shape)
+  if (shape_of(out.normals) != shape)
     throw py::value_error("normals: expected the shape of points " + shape_text(shape) + ", got " +
-                          shape_text(shape_of(normals)));
-  ContactArrays out;
+                          shape_text(shape_of(out.normals)));
   out.grasps = grasp_dims == 0 ? 1 : shape[0];
   out.per_grasp = shape[shape.size() - 2];
   if (out.per_grasp == 0) throw py::value_error("points: a grasp needs at least one contact");
@@ -59,47 +111,28 @@ ContactArrays contact_arrays(py::handle points_arg, py::handle normals_arg, py::
     throw py::value_error(
         "points: " + std::to_string(out.per_grasp) + " contacts per grasp; at most " +
         std::to_string(input_limits::kMaxContactsPerGrasp) + " are allowed (docs/input-limits.md)");
-  require_finite_within(points, "points", input_limits::kMaxCoordinateMm, "mm");
-  require_finite_within(normals, "normals", std::numeric_limits<double>::max(), "");
+  require_finite_within(out.points, "points", input_limits::kMaxCoordinateMm, "mm");
+  require_finite_within(out.normals, "normals", std::numeric_limits<double>::max(), "");
 
   // mu: one number for every contact, or one per contact (the shape of points without its 3).
-  const DoubleArray mu = numeric_array(mu_arg, "mu");
+  out.mu = numeric_array(mu_arg, "mu");
   const std::vector<std::size_t> contact_shape(shape.begin(), shape.end() - 1);
-  const bool scalar_mu = mu.ndim() == 0;
-  if (!scalar_mu && shape_of(mu) != contact_shape)
+  out.scalar_mu = out.mu.ndim() == 0;
+  if (!out.scalar_mu && shape_of(out.mu) != contact_shape)
     throw py::value_error("mu: expected a number or an array of shape " +
                           shape_text(contact_shape) + " (one per contact), got shape " +
-                          shape_text(shape_of(mu)));
-  const double* m = mu.data();
-  const auto mu_count = static_cast<std::size_t>(mu.size());
+                          shape_text(shape_of(out.mu)));
+  const double* m = out.mu.data();
+  const auto mu_count = static_cast<std::size_t>(out.mu.size());
   for (std::size_t i = 0; i < mu_count; ++i) {
-    const std::string problem = input_limits::range_problem(m[i], 0.0, input_limits::kMaxMu);
-    if (!problem.empty() || !std::isfinite(m[i]))
-      throw py::value_error((scalar_mu ? std::string("mu") : element_name("mu", i, contact_shape)) +
-                            " " + (std::isfinite(m[i]) ? problem : "is not finite"));
+    if (std::isfinite(m[i]) && m[i] >= 0.0 && m[i] <= input_limits::kMaxMu) continue;
+    const std::string where = out.scalar_mu ? "mu" : element_name("mu", i, contact_shape);
+    throw py::value_error(where + " " +
+                          (std::isfinite(m[i])
+                               ? input_limits::range_problem(m[i], 0.0, input_limits::kMaxMu)
+                               : std::string("is not finite")));
   }
-
-  const std::size_t count = out.grasps * out.per_grasp;
-  out.contacts.resize(count);
-  const double* p = points.data();
-  const double* n = normals.data();
-  for (std::size_t i = 0; i < count; ++i) {
-    Contact& c = out.contacts[i];
-    c.point = Vec3(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-    const Vec3 given(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
-    const std::optional<Vec3> unit = unit_inward_normal(given);
-    if (!unit)
-      throw py::value_error(element_name("normals", i, contact_shape) +
-                            (std::isinf(given.stableNorm())
-                                 ? ": the normal is too long to normalise (its length overflows)"
-                                 : ": the normal has zero length; it must point into the object"));
-    if (!normalize && std::abs(given.stableNorm() - 1.0) > kUnitNormalTolerance)
-      throw py::value_error(element_name("normals", i, contact_shape) +
-                            ": not a unit vector (length " + std::to_string(given.stableNorm()) +
-                            "), which normalize=False requires");
-    c.normal = normalize ? *unit : given;
-    c.mu = scalar_mu ? m[0] : m[i];
-  }
+  check_normals(out, contact_shape);
   return out;
 }
 
@@ -111,19 +144,31 @@ EvalKeywords keywords(py::object torque_scale, py::object model, py::object edge
                       free,         slice_at, ref,   disturbances,   count_facets, norm};
 }
 
+// One grasp through the batch's code (one grasp, one thread), so that evaluate() and a row of
+// evaluate_batch() are computed alike, down to the kernel's buffers.
 py::dict evaluate_one(py::handle points, py::handle normals, py::handle mu, bool normalize,
                       const EvalKeywords& k) {
   const EvalSettings settings = eval_settings(k);
   const ContactArrays grasp = contact_arrays(points, normals, mu, 0, normalize);
-  GraspEvaluator evaluator(settings.options, settings.disturbances);
-  py::array_t<double> q_w(static_cast<py::ssize_t>(settings.disturbances.size()));
-  const QualityResult r = evaluator.evaluate(
-      grasp.contacts, std::span<double>(q_w.mutable_data(), settings.disturbances.size()));
+  const std::size_t d = settings.disturbances.size();
+  std::uint8_t force_closure = 0;
+  double q_eps = 0, q_eps_signed = 0;
+  std::int64_t n_facets = 0;
+  DoubleArray q_w(static_cast<py::ssize_t>(d));
+  evaluate_grasp_batch(
+      1, [&grasp](std::size_t g, std::vector<Contact>& contacts) { grasp.fill(g, contacts); },
+      settings.options, settings.disturbances,
+      GraspBatchResults{{&force_closure, 1},
+                        {&q_eps, 1},
+                        {&q_eps_signed, 1},
+                        {&n_facets, 1},
+                        {q_w.mutable_data(), d}},
+      1);
   py::dict out;
-  out["force_closure"] = r.force_closure;
-  out["q_eps"] = r.q_eps;
-  out["q_eps_signed"] = r.q_eps_signed;
-  out["n_facets"] = r.n_facets;
+  out["force_closure"] = force_closure != 0;
+  out["q_eps"] = q_eps;
+  out["q_eps_signed"] = q_eps_signed;
+  out["n_facets"] = n_facets;
   out["q_w"] = q_w;
   return out;
 }
@@ -135,8 +180,6 @@ py::dict evaluate_many(py::handle points, py::handle normals, py::handle mu, boo
   const ContactArrays batch = contact_arrays(points, normals, mu, 1, normalize);
   const std::size_t n = batch.grasps;
   const std::size_t d = settings.disturbances.size();
-  std::vector<std::size_t> offsets(n + 1);
-  for (std::size_t g = 0; g <= n; ++g) offsets[g] = g * batch.per_grasp;
 
   py::array_t<bool> force_closure(static_cast<py::ssize_t>(n));
   DoubleArray q_eps(static_cast<py::ssize_t>(n)), q_eps_signed(static_cast<py::ssize_t>(n));
@@ -152,8 +195,9 @@ py::dict evaluate_many(py::handle points, py::handle normals, py::handle mu, boo
   {
     // The arrays are owned here and nothing below touches a Python object.
     py::gil_scoped_release release;
-    evaluate_grasp_batch(GraspBatch{batch.contacts, offsets}, settings.options,
-                         settings.disturbances, results, threads);
+    evaluate_grasp_batch(
+        n, [&batch](std::size_t g, std::vector<Contact>& contacts) { batch.fill(g, contacts); },
+        settings.options, settings.disturbances, results, threads);
   }
   py::dict out;
   out["force_closure"] = force_closure;

@@ -1,12 +1,14 @@
 // The in-memory batch (the Python module's evaluate_batch): every grasp gets the numbers a serial
 // loop of one GraspEvaluator gives, bit for bit, on any number of threads and for grasps of
-// different sizes; bad offsets or result spans are refused before any work.
+// different sizes; result spans that do not fit are refused before any work; an exception from
+// the grasp source comes out after the parallel loop (not as std::terminate).
 
 #include "jobs/grasp_batch.hpp"
 
 #include <cstring>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,6 +23,16 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 struct Grasps {
   std::vector<Contact> contacts;
   std::vector<std::size_t> offsets{0};
+
+  std::size_t size() const { return offsets.size() - 1; }
+  std::span<const Contact> grasp(std::size_t g) const {
+    return std::span(contacts).subspan(offsets[g], offsets[g + 1] - offsets[g]);
+  }
+  FillGrasp filler() const {
+    return [this](std::size_t g, std::vector<Contact>& out) {
+      out.assign(grasp(g).begin(), grasp(g).end());
+    };
+  }
 };
 
 // Random grasps of 1 to 5 contacts on a sphere of radius 40 mm, inward normals.
@@ -61,15 +73,13 @@ const std::vector<Disturbance> kLoads = {{"0", Vec3(0, 0, -1.962), Vec3::Zero()}
 
 TEST(GraspBatch, EqualsASerialEvaluatorLoopOnAnyThreadCount) {
   const Grasps grasps = random_grasps(500);
-  const std::size_t n = grasps.offsets.size() - 1, k = kLoads.size();
+  const std::size_t n = grasps.size(), k = kLoads.size();
   GraspEvaluator serial(options(), kLoads);
   Results expected(n, k);
   int closures = 0;
   for (std::size_t g = 0; g < n; ++g) {
     const QualityResult r =
-        serial.evaluate(std::span(grasps.contacts)
-                            .subspan(grasps.offsets[g], grasps.offsets[g + 1] - grasps.offsets[g]),
-                        std::span(expected.q_w).subspan(g * k, k));
+        serial.evaluate(grasps.grasp(g), std::span(expected.q_w).subspan(g * k, k));
     expected.fc[g] = r.force_closure;
     expected.q_eps[g] = r.q_eps;
     expected.q_eps_signed[g] = r.q_eps_signed;
@@ -80,8 +90,7 @@ TEST(GraspBatch, EqualsASerialEvaluatorLoopOnAnyThreadCount) {
   ASSERT_LT(closures, static_cast<int>(n));  // both outcomes are exercised
   for (int threads : {1, 2, 3}) {
     Results got(n, k);
-    evaluate_grasp_batch(GraspBatch{grasps.contacts, grasps.offsets}, options(), kLoads,
-                         got.spans(), threads);
+    evaluate_grasp_batch(n, grasps.filler(), options(), kLoads, got.spans(), threads);
     for (std::size_t g = 0; g < n; ++g) {
       EXPECT_EQ(got.fc[g], expected.fc[g]) << g;
       EXPECT_TRUE(same_bits(got.q_eps[g], expected.q_eps[g])) << g;
@@ -93,27 +102,34 @@ TEST(GraspBatch, EqualsASerialEvaluatorLoopOnAnyThreadCount) {
   }
 }
 
-TEST(GraspBatch, RefusesOffsetsAndSpansThatDoNotFit) {
+TEST(GraspBatch, RefusesResultSpansThatDoNotFit) {
   const Grasps grasps = random_grasps(4);
-  Results ok(4, kLoads.size());
-  std::vector<std::size_t> short_end = grasps.offsets;
-  short_end.back() -= 1;
-  EXPECT_THROW(
-      evaluate_grasp_batch(GraspBatch{grasps.contacts, short_end}, options(), kLoads, ok.spans()),
-      std::invalid_argument);
-  std::vector<std::size_t> decreasing = grasps.offsets;
-  decreasing[1] = decreasing[2] + 1;
-  EXPECT_THROW(
-      evaluate_grasp_batch(GraspBatch{grasps.contacts, decreasing}, options(), kLoads, ok.spans()),
-      std::invalid_argument);
   Results wrong(3, kLoads.size());
-  EXPECT_THROW(evaluate_grasp_batch(GraspBatch{grasps.contacts, grasps.offsets}, options(), kLoads,
-                                    wrong.spans()),
+  EXPECT_THROW(evaluate_grasp_batch(4, grasps.filler(), options(), kLoads, wrong.spans()),
                std::invalid_argument);
-  // An empty batch (offsets {0}) is valid and does nothing.
-  const std::vector<std::size_t> none{0};
+  Results no_q_w(4, 0);
+  EXPECT_THROW(evaluate_grasp_batch(4, grasps.filler(), options(), kLoads, no_q_w.spans()),
+               std::invalid_argument);
+  // An empty batch is valid and does nothing.
   Results empty(0, kLoads.size());
-  EXPECT_NO_THROW(evaluate_grasp_batch(GraspBatch{{}, none}, options(), kLoads, empty.spans()));
+  EXPECT_NO_THROW(evaluate_grasp_batch(0, grasps.filler(), options(), kLoads, empty.spans()));
+}
+
+TEST(GraspBatch, AnErrorOfTheGraspSourceComesOutAfterTheLoop) {
+  const Grasps grasps = random_grasps(300);
+  const FillGrasp failing = [&](std::size_t g, std::vector<Contact>& out) {
+    if (g == 123) throw std::runtime_error("grasp " + std::to_string(g));
+    grasps.filler()(g, out);
+  };
+  Results got(300, kLoads.size());
+  for (int threads : {1, 2}) {
+    try {
+      evaluate_grasp_batch(300, failing, options(), kLoads, got.spans(), threads);
+      ADD_FAILURE() << "no error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "grasp 123");
+    }
+  }
 }
 
 }  // namespace
