@@ -233,20 +233,20 @@ class RowParser {
 
   Vec3 unit_normal() const {
     const Vec3 n(finite_number(kNx), finite_number(kNy), finite_number(kNz));
-    const double length = overflow_safe_length(n);
-    if (!(length >= kMinNormalLength)) {
-      char description[128];
-      std::snprintf(description, sizeof description,
-                    "the normal (%g, %g, %g) has zero length; it must point into the object", n.x(),
-                    n.y(), n.z());
+    const std::optional<Vec3> unit = unit_inward_normal(n);
+    if (!unit) {
+      // Components near the largest double overflow the length (n / inf would be a zero
+      // normal): refused too, and told apart from a zero normal. A normal with a component of
+      // magnitude 1 or more is never too short, so that is the overflow.
+      const char* problem = n.cwiseAbs().maxCoeff() >= 1.0
+                                ? "is too long to normalise (its length overflows a double)"
+                                : "has zero length; it must point into the object";
+      char description[160];
+      std::snprintf(description, sizeof description, "the normal (%g, %g, %g) %s", n.x(), n.y(),
+                    n.z(), problem);
       fail(std::string(kNormalField), description);
     }
-    // A normal that is already unit to rounding (as a study's result file records it, or as
-    // shortest-digit output prints it) is used as given: dividing by its computed length would
-    // change it in the last bit about 40% of the time, and a row of a study would then not
-    // evaluate to the numbers the study wrote for it.
-    if (std::abs(length - 1.0) <= kUnitLengthTolerance) return n;
-    return n / length;
+    return *unit;
   }
 
   double friction(double default_mu) const {
@@ -459,6 +459,17 @@ std::vector<GraspRecord> parse_grasps_csv(std::istream& in, const std::string& s
   while (const std::size_t n = reader.read(block))
     for (std::size_t i = 0; i < n; ++i) grasps.push_back(std::move(block[i]));
   return grasps;
+}
+
+std::optional<Vec3> unit_inward_normal(const Vec3& n) {
+  const double length = overflow_safe_length(n);
+  if (!(length >= kMinNormalLength) || !std::isfinite(length)) return std::nullopt;
+  // A normal that is already unit to rounding (as a study's result file records it, or as
+  // shortest-digit output prints it) is used as given: dividing by its computed length would
+  // change it in the last bit about 40% of the time, and a row of a study would then not
+  // evaluate to the numbers the study wrote for it.
+  if (std::abs(length - 1.0) <= kUnitLengthTolerance) return n;
+  return Vec3(n / length);
 }
 
 std::vector<GraspRecord> read_grasps_csv(const std::filesystem::path& path, double default_mu) {

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -45,6 +46,12 @@ inline constexpr double kMinNormalLength = 1e-12;
 /// A normal whose computed length is within this of 1 is unit to rounding and is kept as given
 /// (4 ulp of 1; a normalised double vector's length is within about 2 ulp).
 inline constexpr double kUnitLengthTolerance = 4 * std::numeric_limits<double>::epsilon();
+
+/// The unit inward normal the reader makes of a row's nx,ny,nz: n / |n| (an overflow-safe length,
+/// computed alike wherever n lives), n itself when already unit to rounding, or nullopt when |n| < kMinNormalLength (or n is not finite).
+/// Every other source of contacts (the Python module) normalises with it, so the same numbers
+/// give the same contact, bit for bit.
+std::optional<Vec3> unit_inward_normal(const Vec3& n);
 
 /// Longest line the reader accepts (header or row), in bytes without the line break.
 inline constexpr std::size_t kMaxGraspCsvLineBytes = 1 << 20;
