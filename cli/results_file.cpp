@@ -18,8 +18,11 @@ void require_finished_results(const std::string& path) {
                              "STUDY.toml --out " +
                              final_path + " --resume, then read " + final_path);
   }
-  if (!std::filesystem::exists(path) &&
-      std::filesystem::exists(PartialFile::partial_path_for(path))) {
+  // The error_code forms: a name too long or a permission problem is left to the reader's own
+  // message instead of escaping as a filesystem_error here.
+  std::error_code absent, partial;
+  if (!std::filesystem::exists(path, absent) &&
+      std::filesystem::exists(PartialFile::partial_path_for(path), partial)) {
     throw std::runtime_error(
         path + ": not there yet: its run is unfinished (" + PartialFile::partial_path_for(path) +
         " exists); finish it with: gwsweep run STUDY.toml --out " + path + " --resume");

@@ -176,8 +176,13 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   outcome.total_samples = total;
   if (!streamed) outcome.partial_path = PartialFile::partial_path_for(target.path);
   bool resume = options.resume;
-  if (resume && !std::filesystem::exists(checkpoint_path)) {
-    if (!std::filesystem::exists(outcome.partial_path) && std::filesystem::exists(target.path)) {
+  // error_code forms: what cannot be looked at counts as absent (the open that follows names it).
+  const auto exists = [](const std::filesystem::path& p) {
+    std::error_code ignored;
+    return std::filesystem::exists(p, ignored);
+  };
+  if (resume && !exists(checkpoint_path)) {
+    if (!exists(outcome.partial_path) && exists(target.path)) {
       // Finished earlier: the partial file was renamed and the checkpoint removed.
       outcome.already_complete = true;
       outcome.completed = true;

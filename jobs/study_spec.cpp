@@ -134,16 +134,12 @@ QualityOptions read_output(const TomlFields& f, const toml::table& root) {
 }
 
 // [grasp] trials = "FILE": the fingers are the trials file's; each trial's markers are its own.
-void read_trials(const TomlFields& f, const toml::table& t, const std::filesystem::path& source,
-                 StudySpec& spec) {
+void read_trials(const TomlFields& f, const toml::table& t, StudySpec& spec) {
   f.reject_unknown_keys(t, "grasp", {"trials", "replicates", "applied"});
   const toml::node& node = *t.get("trials");
-  const std::filesystem::path path = source.parent_path() / f.as_string(node, "grasp.trials");
-  if (!std::filesystem::exists(path)) {
-    f.fail(node, "grasp.trials", "no such file: " + path.string());
-  }
-  require_readable_file(path, "trials file");  // a directory, a FIFO...: named as the trials file
-  spec.trials = read_trials_csv(path);         // its errors name the trials file
+  // A missing file, a directory, a FIFO, a name too long...: reported at the line that names it.
+  const std::filesystem::path path = f.as_readable_file(node, "grasp.trials");
+  spec.trials = read_trials_csv(path);  // its errors name the trials file
   spec.markers = true;
   if (const toml::node* n = t.get("replicates")) {
     spec.replicates = as_integer_at_least(f, *n, "grasp.replicates", 1);
@@ -170,11 +166,10 @@ void read_trials(const TomlFields& f, const toml::table& t, const std::filesyste
   }
 }
 
-void read_grasp(const TomlFields& f, const toml::table& root, const std::filesystem::path& source,
-                StudySpec& spec) {
+void read_grasp(const TomlFields& f, const toml::table& root, StudySpec& spec) {
   const toml::table& t = f.as_table(f.required(root, "", "grasp"), "grasp");
   if (t.get("trials")) {
-    read_trials(f, t, source, spec);
+    read_trials(f, t, spec);
     return;
   }
   f.reject_unknown_keys(t, "grasp", {"markers", "contacts", "trials"});
@@ -481,11 +476,7 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
         as_integer_at_least(f, f.required(root, "", "samples_per_point"), "samples_per_point", 1);
   }
   const toml::node& object_node = f.required(root, "", "object");
-  const std::filesystem::path object_path =
-      source.parent_path() / f.as_string(object_node, "object");
-  if (!std::filesystem::exists(object_path)) {
-    f.fail(object_node, "object", "no such file: " + object_path.string());
-  }
+  const std::filesystem::path object_path = f.as_readable_file(object_node, "object");
   StudySpec spec(load_object_spec(object_path));
   spec.source = source;
   spec.text = text;
@@ -495,7 +486,7 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   spec.eval.frame = spec.object.torque_frame;
   spec.eval.space = read_space_section(f, root);
   spec.eval.quality = read_output(f, root);
-  read_grasp(f, root, source, spec);
+  read_grasp(f, root, spec);
   // The analyses run later (gwsweep analyze), but a malformed [analysis] fails the run now.
   if (root.get("analysis")) {
     if (!grasp_node->as_table()->get("trials"))

@@ -297,11 +297,7 @@ TrialDesign parse_trial_design(const std::string& text, const std::filesystem::p
   const auto seed = static_cast<std::uint64_t>(
       as_integer_in(f, seed_node, "seed", 0, std::numeric_limits<std::int64_t>::max()));
   const toml::node& object_node = required_top(f, root, "object");
-  const std::filesystem::path object_path =
-      source.parent_path() / f.as_string(object_node, "object");
-  if (!std::filesystem::exists(object_path)) {
-    f.fail(object_node, "object", "no such file: " + object_path.string());
-  }
+  const std::filesystem::path object_path = f.as_readable_file(object_node, "object");
   TrialDesign design(load_object_spec(object_path));
   if (design.object.surface.sphere() == nullptr) {
     f.fail(object_node, "object",

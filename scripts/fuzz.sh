@@ -92,8 +92,22 @@ for h in "${harnesses[@]}"; do
 done
 if [ "$failed" -ne 0 ]; then
   for h in "${harnesses[@]}"; do
-    grep -qE '^(==[0-9]+==ERROR|SUMMARY|.*runtime error:|.*deadly signal|.*fuzz harness:)' \
-      "$dir/logs/$h.log" && { echo "--- $h:"; grep -E -m 8 'ERROR|SUMMARY|runtime error|deadly signal|fuzz harness:|Test unit written' "$dir/logs/$h.log"; }
+    log="$dir/logs/$h.log"
+    grep -qE '^(==[0-9]+==ERROR|SUMMARY|.*runtime error:|.*deadly signal|.*fuzz harness:)' "$log" ||
+      continue
+    echo "--- $h:"
+    # The cause (an uncaught exception's what(), a failed assert, a sanitizer report) and the
+    # frames in our own code, so that a CI log alone says what broke.
+    grep -E -m 12 'ERROR|SUMMARY|runtime error|deadly signal|fuzz harness:|terminate called|what\(\)|Assertion|Test unit written' "$log"
+    grep -E '^ +#[0-9]+ .* /[^ ]*/(cli|jobs|engine|io|parquet|stats|table|kernels|fuzz)/' "$log" | head -n 8
+    # The input itself, when small, so that it can be replayed without the CI machine's files:
+    #   echo '...' | base64 -d > crash && build-fuzz/fuzz/<harness>_fuzzer crash
+    for crash in "$dir/artifacts/$h/"*; do
+      [ -f "$crash" ] || continue
+      if [ "$(stat -c %s "$crash")" -le 4096 ]; then
+        echo "input $(basename "$crash") (base64): $(base64 -w 0 "$crash")"
+      fi
+    done
   done
   exit 1
 fi

@@ -54,15 +54,21 @@ std::string reason_for_type(mode_t mode) {
 
 }  // namespace
 
-void require_readable_file(const std::filesystem::path& path, std::string_view kind) {
+std::string unreadable_file_reason(const std::filesystem::path& path) {
+  // A NUL byte (a TOML string may hold \u0000) would cut the name short for the system calls
+  // below, which would then look at another file than the one named.
+  if (path.native().find('\0') != std::string::npos) return "the path holds a NUL byte";
   // stat (not lstat): a symbolic link is followed, and a loop reports ELOOP.
   struct stat info {};
-  if (::stat(path.c_str(), &info) != 0)
-    throw InputError(path.string(), cannot_open(kind, reason_for_errno(errno)));
-  if (const std::string reason = reason_for_type(info.st_mode); !reason.empty())
+  if (::stat(path.c_str(), &info) != 0) return reason_for_errno(errno);
+  if (std::string reason = reason_for_type(info.st_mode); !reason.empty()) return reason;
+  if (::access(path.c_str(), R_OK) != 0) return reason_for_errno(errno);
+  return {};
+}
+
+void require_readable_file(const std::filesystem::path& path, std::string_view kind) {
+  if (const std::string reason = unreadable_file_reason(path); !reason.empty())
     throw InputError(path.string(), cannot_open(kind, reason));
-  if (::access(path.c_str(), R_OK) != 0)
-    throw InputError(path.string(), cannot_open(kind, reason_for_errno(errno)));
 }
 
 std::ifstream open_input_file(const std::filesystem::path& path, std::string_view kind) {

@@ -22,6 +22,14 @@ inline constexpr std::uintmax_t kMaxTextInputBytes = std::uintmax_t{64} << 20;
 /// symbolic link loop, permission denied, a parent that is not a directory, a name too long.
 void require_readable_file(const std::filesystem::path& path, std::string_view kind);
 
+/// Why `path` cannot be read as an input file ("no such file", "the file name is too long", "it is
+/// a directory, not a file", "the path holds a NUL byte", ...), or "" when require_readable_file
+/// would accept it. For a reader that reports a file named inside another (a study's `object = `)
+/// at the line that names it. Never throws for what is at the path (std::filesystem::exists
+/// throws filesystem_error for a name too long or a permission problem: never use it on a path
+/// from an input).
+std::string unreadable_file_reason(const std::filesystem::path& path);
+
 /// An input stream on `path` after require_readable_file: for readers that go line by line.
 std::ifstream open_input_file(const std::filesystem::path& path, std::string_view kind);
 

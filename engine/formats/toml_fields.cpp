@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
 #include "engine/formats/toml_text_check.hpp"
 
 namespace gwsweep {
@@ -156,6 +157,16 @@ const toml::array& TomlFields::as_array(const toml::node& node, std::string_view
 std::string TomlFields::as_string(const toml::node& node, std::string_view path) const {
   if (const auto* s = node.as_string()) return s->get();
   fail(node, path, "must be a string" + got(node));
+}
+
+std::filesystem::path TomlFields::as_readable_file(const toml::node& node,
+                                                  std::string_view path) const {
+  const std::string name = as_string(node, path);
+  if (name.empty()) fail(node, path, "must not be empty");
+  const std::filesystem::path named = file_.parent_path() / name;
+  if (const std::string reason = unreadable_file_reason(named); !reason.empty())
+    fail(node, path, reason + ": " + named.string());
+  return named;
 }
 
 bool TomlFields::as_bool(const toml::node& node, std::string_view path) const {

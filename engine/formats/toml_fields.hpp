@@ -57,6 +57,9 @@ class TomlFields {
   double as_non_negative(const toml::node& node, std::string_view path) const;
   /// A number in [lo, hi] (input_limits.hpp), else `must be in [lo, hi], got v`.
   double as_in_range(const toml::node& node, std::string_view path, double lo, double hi) const;
+  /// A string naming another input file, relative to this file's folder, checked to be a readable
+  /// regular file (unreadable_file_reason): else `FILE:LINE: field 'PATH': REASON: NAMED_PATH`.
+  std::filesystem::path as_readable_file(const toml::node& node, std::string_view path) const;
   /// 3 finite numbers, each within +-max_abs (by default a coordinate's limit, in mm).
   Vec3 as_vec3(const toml::node& node, std::string_view path,
                double max_abs = input_limits::kMaxCoordinateMm) const;

@@ -97,9 +97,11 @@ TEST(StudySpecLimits, ADirectoryAsStudyOrTrialsFileIsNamedAsOne) {
     parse_study_spec(study, dir.file("study.toml"));
     ADD_FAILURE() << "a directory was accepted as the trials file";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), dir.file("trials.csv").string() +
-                                         ": cannot open trials file: it is a directory, not a "
-                                         "file");
+    // Named at the study's line that names it.
+    EXPECT_EQ(std::string(e.what()), dir.file("study.toml").string() +
+                                         ":4: field 'grasp.trials': it is a directory, not a "
+                                         "file: " +
+                                         dir.file("trials.csv").string());
   }
 }
 

@@ -256,5 +256,25 @@ TEST(StudySpec, MissingObjectFileIsNamed) {
       << message;
 }
 
+// Found by fuzzing the trial-design reader, which shared the pattern: std::filesystem::exists
+// threw filesystem_error for a name too long, and nothing caught it.
+TEST(StudySpec, ObjectAndTrialsFilesThatCannotBeOpenedAreNamedAtTheirLine) {
+  const std::string long_name(300, 'b');
+  std::string message =
+      error_of("seed = 1\nobject = \"" + long_name + "\"\nsamples_per_point = 1\n");
+  EXPECT_NE(message.find("study.toml:2: field 'object': the file name is too long: "),
+            std::string::npos)
+      << message;
+  message = error_of("seed = 1\nobject = \"" + kObject + "\"\n[grasp]\ntrials = \"" + long_name +
+                     "\"\n");
+  EXPECT_NE(message.find("study.toml:4: field 'grasp.trials': the file name is too long: "),
+            std::string::npos)
+      << message;
+  message = error_of("seed = 1\nobject = \"" + kObject + "\"\n[grasp]\ntrials = \"/\"\n");
+  EXPECT_NE(message.find("study.toml:4: field 'grasp.trials': it is a directory, not a file: /"),
+            std::string::npos)
+      << message;
+}
+
 }  // namespace
 }  // namespace gwsweep

@@ -618,6 +618,15 @@ INSTANTIATE_TEST_SUITE_P(
                     "azimuth and latitude on it)"},
         BadCase{"missing_object_file", "seed = 1\nobject = \"no/such/object.toml\"\n",
                 "2: field 'object': no such file: no/such/object.toml"},
+        // Found by fuzzing (std::filesystem::exists threw filesystem_error: std::terminate).
+        BadCase{"object_name_too_long", "seed = 1\nobject = \"" + std::string(300, 'a') + "\"\n",
+                "2: field 'object': the file name is too long: " + std::string(300, 'a')},
+        BadCase{"object_is_a_directory", "seed = 1\nobject = \".\"\n",
+                "2: field 'object': it is a directory, not a file: ."},
+        BadCase{"object_with_a_nul_byte",
+                "seed = 1\nobject = \"" + kSource + "/examples/objects/sphere.toml\\u0000\"\n",
+                "2: field 'object': the path holds a NUL byte: " + kSource +
+                    "/examples/objects/sphere.toml\\x00"},
         BadCase{"invalid_toml", "seed = = 1\n", "1: invalid TOML: ", true}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 

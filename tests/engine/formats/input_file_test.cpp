@@ -58,6 +58,22 @@ TEST(InputFile, EachKindOfNonFileIsNamed) {
                                             "not a directory");
 }
 
+// Found by fuzzing: a name too long made std::filesystem::exists throw filesystem_error, which
+// escaped as std::terminate. The reason function never throws and names each case.
+TEST(InputFile, UnreadableFileReasonNamesLongNamesAndNulBytesWithoutThrowing) {
+  TempDir dir;
+  const std::filesystem::path file = dir.write("f.txt", "x");
+  EXPECT_EQ(unreadable_file_reason(file), "");
+  EXPECT_EQ(unreadable_file_reason(dir.path()), "it is a directory, not a file");
+  EXPECT_EQ(unreadable_file_reason(dir.file("absent")), "no such file");
+  EXPECT_EQ(unreadable_file_reason(dir.file(std::string(300, 'a'))), "the file name is too long");
+  // A NUL cuts the name short for the system: "f.txt\0junk" must not read f.txt.
+  EXPECT_EQ(unreadable_file_reason(file.string() + std::string(1, '\0') + "junk"),
+            "the path holds a NUL byte");
+  EXPECT_EQ(read_error(file.string() + std::string(1, '\0') + "junk"),
+            file.string() + "\\x00junk: cannot open test file: the path holds a NUL byte");
+}
+
 TEST(InputFile, ASymbolicLinkIsFollowedAndALoopIsNamed) {
   TempDir dir;
   const std::filesystem::path target = dir.write("target.txt", "content");
