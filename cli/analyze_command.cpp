@@ -15,7 +15,6 @@
 #include "engine/formats/input_file.hpp"
 #include "io/durable_file.hpp"
 #include "io/output_target.hpp"
-#include "parquet/parquet_reader.hpp"
 #include "stats/analysis_spec.hpp"
 #include "stats/trial_analyses.hpp"
 
@@ -23,7 +22,7 @@ namespace gwsweep::cli {
 namespace {
 
 struct AnalyzeArguments {
-  std::string results_path;
+  std::vector<std::string> results_paths;
   std::string analyses_path;
   std::string out;
   std::string resamples;
@@ -32,12 +31,6 @@ struct AnalyzeArguments {
   std::string threads = "0";
   bool verdicts = false;
 };
-
-std::string metadata_value(const ParquetReader& reader, const std::string& key) {
-  for (const KeyValue& kv : reader.key_value_metadata())
-    if (kv.key == key) return kv.value;
-  return "";
-}
 
 std::string file_text(const std::string& path) { return read_input_text(path, "analyses file"); }
 
@@ -54,20 +47,19 @@ void run_analyze(const AnalyzeArguments& args) {
   std::optional<OutputTarget> out;
   if (!args.out.empty()) out = resolve_output_target(args.out);
 
-  require_finished_results(args.results_path);
-  ParquetReader reader(args.results_path);
+  const LoadedResults results = load_results(args.results_paths);
   // The analyses: the study's own (its text is in the file), or another file's [analysis].
   AnalysisSpec spec;
   if (!args.analyses_path.empty()) {
     spec = parse_analysis_spec(file_text(args.analyses_path), args.analyses_path);
   } else {
-    const std::string text = metadata_value(reader, "gwsweep.study_toml");
+    const std::string text = metadata_value(results.metadata, "gwsweep.study_toml");
     if (text.empty())
-      throw std::runtime_error(args.results_path +
+      throw std::runtime_error(results.label +
                                ": records no study (not written by gwsweep run?); "
                                "give the analyses with --analyses FILE.toml");
-    const std::string study = metadata_value(reader, "gwsweep.study_file");
-    spec = parse_analysis_spec(text, study.empty() ? args.results_path : study);
+    const std::string study = metadata_value(results.metadata, "gwsweep.study_file");
+    spec = parse_analysis_spec(text, study.empty() ? results.label : study);
   }
   if (spec.empty())
     throw usage_error(args.analyses_path.empty()
@@ -80,17 +72,16 @@ void run_analyze(const AnalyzeArguments& args) {
   if (permutations) spec.permutations = *permutations;
   if (seed) spec.seed = *seed;
 
-  const RowBatch rows = reader.read_all();
   AnalysisReport report;
   try {
-    report = run_analyses(spec, reader.schema(), rows, threads);
+    report = run_analyses(spec, results.schema, results.rows, threads);
   } catch (const std::invalid_argument& e) {
     throw usage_error(e.what());
   }
   // Everything is computed: write the file, then print (a failed write shows no table).
-  if (out) write_output(*out, format_analysis_csv(report, args.results_path));
+  if (out) write_output(*out, format_analysis_csv(report, results.label));
   if (out && out->kind == OutputKind::standard_output) return;
-  std::cout << format_analysis_text(report, args.results_path, args.verdicts) << std::flush;
+  std::cout << format_analysis_text(report, results.label, args.verdicts) << std::flush;
   if (!std::cout) throw std::runtime_error("standard output: write failed");
 }
 
@@ -102,7 +93,8 @@ void add_analyze_command(CLI::App& app) {
       "analyze",
       "Run a study's analyses of trials (contact spread, comparisons of levels with "
       "trial-bootstrap intervals and permutation p-values) at every grid point");
-  cmd->add_option("results", args->results_path, "Results file (Parquet) of a study of trials")
+  cmd->add_option("results", args->results_paths,
+                  "Results file (Parquet) of a study of trials, or all the shards of one run")
       ->required();
   cmd->add_option("--analyses", args->analyses_path,
                   "A TOML file whose [analysis] section replaces the study's")

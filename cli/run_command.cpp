@@ -12,6 +12,7 @@
 #include "cli/option_values.hpp"
 #include "cli/run_cli.hpp"
 #include "jobs/study_runner.hpp"
+#include "jobs/study_shards.hpp"
 #include "jobs/study_spec.hpp"
 
 namespace gwsweep::cli {
@@ -22,6 +23,7 @@ struct RunArguments {
   std::string out;
   std::string threads = "0";
   std::string row_group_rows = "16384";
+  std::string shard;
   bool resume = false;
   bool quiet = false;
 };
@@ -45,6 +47,17 @@ void run(const RunArguments& args) {
   options.row_group_rows =
       static_cast<std::uint64_t>(parse_integer(args.row_group_rows, "--row-group-rows"));
   options.resume = args.resume;
+  if (!args.shard.empty()) {
+    try {
+      options.shard = parse_shard_id(args.shard);
+    } catch (const std::invalid_argument& e) {
+      throw usage_error(std::string("--shard: ") + e.what());
+    }
+    // A shard needs a name of its own: the default name is the whole study's.
+    if (args.out.empty())
+      throw usage_error(
+          "--shard needs --out (each shard is its own file; gwsweep merge joins them)");
+  }
   options.progress = !args.quiet && ::isatty(STDERR_FILENO);
 
   // Test hooks of the resume tests (docs/testing.md): never set them in production.
@@ -60,12 +73,12 @@ void run(const RunArguments& args) {
     return;
   }
   if (!outcome.completed) {
-    throw std::runtime_error("interrupted after " + std::to_string(outcome.samples_written) +
-                             " of " + std::to_string(outcome.total_samples) + " samples; " +
-                             outcome.partial_path + " is kept; continue with: gwsweep run " +
-                             shell_word(args.study) + " --out " + shell_word(options.out) +
-                             " --row-group-rows " + std::to_string(options.row_group_rows) +
-                             " --resume");
+    throw std::runtime_error(
+        "interrupted after " + std::to_string(outcome.samples_written) + " of " +
+        std::to_string(outcome.total_samples) + " samples; " + outcome.partial_path +
+        " is kept; continue with: gwsweep run " + shell_word(args.study) + " --out " +
+        shell_word(options.out) + " --row-group-rows " + std::to_string(options.row_group_rows) +
+        (options.shard ? " --shard " + shard_id_text(*options.shard) : "") + " --resume");
   }
 }
 
@@ -85,6 +98,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--row-group-rows", args->row_group_rows,
                   "Rows per Parquet row group, and samples between checkpoints (default 16384)")
       ->check(integer_at_least(1));
+  cmd->add_option("--shard", args->shard,
+                  "Compute only shard K of N (K = 1..N: whole row groups, sizes within one row "
+                  "group of each other) into --out; gwsweep merge joins the N files into the "
+                  "single run's file, byte for byte");
   cmd->add_flag("--resume", args->resume,
                 "Continue FILE.partial from its last checkpoint (same study and options)");
   cmd->add_flag("--quiet", args->quiet, "No progress line (it is shown only on a terminal)");

@@ -15,7 +15,6 @@
 #include "io/durable_file.hpp"
 #include "io/output_set.hpp"
 #include "io/output_target.hpp"
-#include "parquet/parquet_reader.hpp"
 #include "stats/summary_stats.hpp"
 #include "stats/summary_table.hpp"
 
@@ -26,7 +25,7 @@ constexpr int kMinResamples = 100;
 
 // Option values as typed; converted after parsing.
 struct SummarizeArguments {
-  std::string results_path;
+  std::vector<std::string> results_paths;
   std::string by;
   std::string metrics;
   std::string ci = "0.95";
@@ -138,19 +137,17 @@ void run_summarize(const SummarizeArguments& args) {
     }
   }
 
-  require_finished_results(args.results_path);
-  ParquetReader reader(args.results_path);  // a foreign file fails here, with the reader's message
-  const RowBatch rows = reader.read_all();
+  const LoadedResults results = load_results(args.results_paths);
   Summary summary;
   try {
-    summary = summarize_table(reader.schema(), rows, request);
+    summary = summarize_table(results.schema, results.rows, request);
   } catch (const SummaryRequestError& e) {
     throw usage_error(e.what());
   }
 
   // Everything is computed: write the files, then print (so a failed write shows no table).
   if (!args.out.empty()) {
-    const std::vector<KeyValue> provenance = summary_provenance(summary, args.results_path);
+    const std::vector<KeyValue> provenance = summary_provenance(summary, results.label);
     if (summary.compare) {
       // Two tables: both or neither (io/output_set.hpp).
       OutputSet outputs;
@@ -164,7 +161,7 @@ void run_summarize(const SummarizeArguments& args) {
     }
   }
   if (out && out->kind == OutputKind::standard_output) return;  // the CSV went there instead
-  std::cout << format_summary_text(summary, args.results_path) << std::flush;
+  std::cout << format_summary_text(summary, results.label) << std::flush;
   if (!std::cout) throw std::runtime_error("standard output: write failed");
 }
 
@@ -177,7 +174,8 @@ void add_summarize_command(CLI::App& app) {
                          "Per-group statistics of a result file's Q metrics (count, force-closure "
                          "fraction, mean, sd, median, resisted fraction) with bootstrap percentile "
                          "and BCa confidence intervals");
-  cmd->add_option("RESULTS.parquet", args->results_path, "A result file written by gwsweep")
+  cmd->add_option("RESULTS.parquet", args->results_paths,
+                  "A result file written by gwsweep, or all the shards of one run (run --shard)")
       ->required();
   cmd->add_option("--by", args->by, "Group by these columns (comma-separated); default: all rows")
       ->type_name("COL,...");

@@ -154,7 +154,12 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   if (options.row_group_rows == 0) throw std::invalid_argument("row_group_rows must be > 0");
   if (options.out.empty()) throw std::invalid_argument("no output path");
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  const std::uint64_t total = spec.total_samples();
+  // The samples of this file: the whole study, or one shard's whole row groups.
+  const SampleRange range =
+      options.shard
+          ? shard_sample_range(spec.total_samples(), options.row_group_rows, *options.shard)
+          : SampleRange{0, spec.total_samples()};
+  const std::uint64_t total = range.size();
   // Before any work: where the file goes, and whether it can be created there.
   const OutputTarget target = resolve_output_target(options.out);
   // A stream (device, FIFO, standard output) is written straight: no partial file, no
@@ -168,6 +173,10 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
 
   TableSchema schema = study_schema(spec);
   std::vector<KeyValue> metadata = study_key_value_metadata(spec);
+  if (options.shard) {
+    for (KeyValue& kv : shard_key_value_metadata(*options.shard, range, options.row_group_rows))
+      metadata.push_back(std::move(kv));
+  }
   ParquetWriterOptions writer_options;
   writer_options.row_group_rows = options.row_group_rows;
 
@@ -257,18 +266,21 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
                                           std::vector<SampleRecord>(chunk_capacity)};
   RowBatch batch = RowBatch::for_schema(schema);
 
-  // Appends a computed chunk [begin, end) in sample order; at a row-group boundary (the writer
-  // has just flushed the group) checkpoints. Returns true when the run is to stop there.
+  // Appends a computed chunk of samples [begin, end) in sample order; at a row-group boundary
+  // (the writer has just flushed the group) checkpoints. Returns true when the run is to stop
+  // there. Sample indices are the study's; `done` counts this file's rows.
   const auto write_chunk = [&](const std::vector<SampleRecord>& chunk, std::uint64_t begin,
                                std::uint64_t end) {
     batch.clear();
     for (std::uint64_t s = begin; s < end; ++s) append_sample_row(spec, chunk[s - begin], batch);
     writer.append(batch);
-    if (options.test_kill_after_rows != 0 && end >= options.test_kill_after_rows)
+    const std::uint64_t done = end - range.first;
+    if (options.test_kill_after_rows != 0 && done >= options.test_kill_after_rows)
       std::raise(SIGKILL);
-    progress.update(end);
-    if (options.on_progress) options.on_progress(end, total);
-    if (end % options.row_group_rows != 0 || end == total) return false;
+    progress.update(done);
+    if (options.on_progress) options.on_progress(done, total);
+    // (range.first is a row-group boundary, so the study's sample index tells where groups end.)
+    if (end % options.row_group_rows != 0 || end == range.end) return false;
     if (streamed) return g_stop_requested.load();
     writer.checkpoint();
     ++checkpoints_written;
@@ -284,13 +296,13 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     int buffer = 0;
   };
   std::optional<Chunk> pending;  // computed, not yet written
-  std::uint64_t next = writer.num_rows();
+  std::uint64_t next = range.first + writer.num_rows();
   int buffer = 0;
-  while (next < total || pending) {
+  while (next < range.end || pending) {
     Chunk compute{next, next, buffer};
-    if (next < total) {
+    if (next < range.end) {
       const std::uint64_t to_group_end = options.row_group_rows - next % options.row_group_rows;
-      compute.end = std::min({total, next + chunk_samples, next + to_group_end});
+      compute.end = std::min({range.end, next + chunk_samples, next + to_group_end});
     }
     const auto count = static_cast<std::int64_t>(compute.end - compute.begin);
     std::vector<SampleRecord>& out = records[buffer];
@@ -319,12 +331,13 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
     compute_error.rethrow_if_any();
     if (stop && streamed) {
       throw std::runtime_error(target.named + ": interrupted after " +
-                               std::to_string(pending->end) + " of " + std::to_string(total) +
+                               std::to_string(pending->end - range.first) + " of " +
+                               std::to_string(total) +
                                " samples; what was written there is an incomplete file");
     }
     if (stop) {
       // Stopped at a checkpoint: the chunk computed meanwhile is dropped (resume recomputes it).
-      const std::uint64_t written = pending->end;
+      const std::uint64_t written = pending->end - range.first;
       writer.suspend();
       progress.update(written, true);
       outcome.samples_written = written;
@@ -338,9 +351,9 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   writer.close();
   journal.close();
   if (!streamed) std::filesystem::remove(checkpoint_path);
-  progress.update(next, true);
+  progress.update(next - range.first, true);
   outcome.completed = true;
-  outcome.samples_written = next;
+  outcome.samples_written = next - range.first;
   return outcome;
 }
 

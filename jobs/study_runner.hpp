@@ -26,6 +26,9 @@
 // ("<out>.partial.checkpoint.tmp.PID.N", from creating the journal) are removed once the run
 // holds the partial file.
 //
+// Shards (RunOptions::shard, jobs/study_shards.hpp): the same loop over one shard's samples
+// only, which start at a row-group boundary, so its file's row groups are the single run's.
+//
 // Signals: while run_study runs, the first SIGINT or SIGTERM asks it to stop; it finishes the
 // current row group, checkpoints, keeps the partial file, and returns completed = false (the
 // chunk of the next row group computed meanwhile is dropped). A second
@@ -33,8 +36,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
+#include "jobs/study_shards.hpp"
 #include "jobs/study_spec.hpp"
 
 namespace gwsweep {
@@ -64,8 +69,11 @@ struct RunOptions {
   bool progress = false;                 ///< a progress line on stderr (the CLI sets it for a tty)
   std::uint64_t row_group_rows = 16384;  ///< > 0
   bool handle_signals = true;            ///< install the SIGINT/SIGTERM handlers for the run
+  /// Compute and write only this shard's samples (jobs/study_shards.hpp), with the shard in the
+  /// file's metadata; resumable like a whole run. nullopt: the whole study.
+  std::optional<ShardId> shard;
   /// Test hook (the resume tests): the process kills itself with SIGKILL once this many rows
-  /// have been handed to the writer (0: never). Set from GWSWEEP_TEST_KILL_AFTER_ROWS by the CLI.
+  /// (of this file) have been handed to the writer (0: never). Set from GWSWEEP_TEST_KILL_AFTER_ROWS by the CLI.
   std::uint64_t test_kill_after_rows = 0;
   /// Test hook: SIGKILL while writing checkpoint number K (1-based) (0: never); for K = 1 after
   /// the new journal's temporary file is on disk and before it is renamed into place, for K > 1
@@ -80,10 +88,10 @@ struct RunOptions {
 struct RunOutcome {
   bool completed = false;             ///< false: stopped by a signal, partial file kept
   std::uint64_t samples_written = 0;  ///< rows in the file (or in its complete row groups)
-  std::uint64_t total_samples = 0;
-  std::uint64_t resumed_from = 0;  ///< rows already there when resuming
-  bool already_complete = false;   ///< --resume found the finished file and nothing to resume
-  std::string partial_path;        ///< the partial file kept when not completed ("" for a stream)
+  std::uint64_t total_samples = 0;    ///< rows the file has when complete (the shard's, for one)
+  std::uint64_t resumed_from = 0;     ///< rows already there when resuming
+  bool already_complete = false;      ///< --resume found the finished file and nothing to resume
+  std::string partial_path;  ///< the partial file kept when not completed ("" for a stream)
 };
 
 /// The checkpoint file that goes with the output `out`.

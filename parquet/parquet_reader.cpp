@@ -358,14 +358,7 @@ RowBatch ParquetReader::read_all() {
   RowBatch group;
   for (std::size_t g = 0; g < row_groups_.size(); ++g) {
     read_row_group(g, group);
-    for (std::size_t c = 0; c < schema_.size(); ++c) {
-      std::visit(
-          [&](auto& into) {
-            const auto& from = std::get<std::decay_t<decltype(into)>>(group.columns[c]);
-            into.insert(into.end(), from.begin(), from.end());
-          },
-          all.columns[c]);
-    }
+    append_rows(all, group);
   }
   return all;
 }

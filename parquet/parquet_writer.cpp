@@ -164,6 +164,58 @@ void ParquetWriter::flush_row_group() {
   rows_buffered_ = 0;
 }
 
+void ParquetWriter::append_encoded_row_group(std::string_view bytes,
+                                             parquet_format::RowGroupMetaData group) {
+  require_open("append_encoded_row_group()");
+  if (rows_buffered_ != 0) {
+    throw std::logic_error("parquet writer: append_encoded_row_group() with rows buffered");
+  }
+  const auto bad = [](const std::string& what) {
+    throw std::invalid_argument("parquet writer: an encoded row group " + what);
+  };
+  if (group.columns.size() != schema_.size()) {
+    bad("has " + std::to_string(group.columns.size()) + " columns, the schema " +
+        std::to_string(schema_.size()));
+  }
+  if (group.num_rows <= 0) bad("has no rows");
+  // The chunks must follow one another from file_offset, as flush_row_group() writes them, so that
+  // moving the bytes moves every chunk by the same amount.
+  std::int64_t expected_offset = group.file_offset;
+  std::int64_t total_uncompressed = 0;
+  for (std::size_t c = 0; c < schema_.size(); ++c) {
+    const parquet_format::ColumnChunkMetaData& chunk = group.columns[c];
+    if (chunk.path != schema_[c].name || chunk.type != schema_[c].type) {
+      bad("has column " + std::to_string(c) + " '" + chunk.path + "' where the schema has '" +
+          schema_[c].name + "'");
+    }
+    if (chunk.num_values != group.num_rows) bad("has chunks of unequal length");
+    if (chunk.dictionary_page_offset || chunk.data_page_offset != expected_offset ||
+        chunk.total_compressed_size <= 0) {
+      bad("is not laid out as this writer writes (contiguous chunks, no dictionary)");
+    }
+    expected_offset += chunk.total_compressed_size;
+    total_uncompressed += chunk.total_uncompressed_size;
+  }
+  if (expected_offset - group.file_offset != group.total_compressed_size ||
+      static_cast<std::int64_t>(bytes.size()) != group.total_compressed_size ||
+      total_uncompressed != group.total_byte_size) {
+    bad("has " + std::to_string(bytes.size()) + " bytes, its metadata says " +
+        std::to_string(group.total_compressed_size));
+  }
+  const std::int64_t shift = static_cast<std::int64_t>(file_.size()) - group.file_offset;
+  try {
+    file_.write(bytes);
+  } catch (...) {
+    abandon();
+    throw;
+  }
+  group.file_offset += shift;
+  for (parquet_format::ColumnChunkMetaData& chunk : group.columns) chunk.data_page_offset += shift;
+  group.ordinal = static_cast<std::int32_t>(row_groups_.size());
+  rows_flushed_ += static_cast<std::uint64_t>(group.num_rows);
+  row_groups_.push_back(std::move(group));
+}
+
 void ParquetWriter::checkpoint() {
   require_open("checkpoint()");
   try {
@@ -192,7 +244,7 @@ parquet_format::FileMetaData ParquetWriter::file_metadata(bool with_row_groups) 
     metadata.row_groups = row_groups_;
   }
   metadata.key_value_metadata = key_value_metadata_;
-  metadata.created_by = parquet_created_by();
+  metadata.created_by = options_.created_by.empty() ? parquet_created_by() : options_.created_by;
   return metadata;
 }
 

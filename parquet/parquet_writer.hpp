@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "parquet/column_chunk_writer.hpp"
@@ -47,6 +48,8 @@ struct ParquetWriterOptions {
   /// Target uncompressed size of a data page (1 KiB .. 512 MiB); chunks larger than this are
   /// split into several pages so a reader can decode a page at a time.
   std::size_t page_bytes = std::size_t{1} << 20;
+  /// The footer's created_by; empty: parquet_created_by(). `gwsweep merge` keeps its shards'.
+  std::string created_by;
 };
 
 /// created_by of the files we write: "gwsweep version <project version>", the form the Parquet
@@ -99,6 +102,16 @@ class ParquetWriter {
               std::vector<KeyValue> key_value_metadata,
               std::vector<parquet_format::RowGroupMetaData> row_groups,
               std::uint64_t checkpoint_bytes);
+
+  /// Appends a row group that another writer encoded with the same schema and options (a shard's,
+  /// for `gwsweep merge`): `bytes` are its column chunks exactly as stored, from `group`'s
+  /// file_offset on, and `group` its metadata from that file's footer. The bytes are copied
+  /// as they are (pages hold no file offsets); the metadata is moved to where the bytes land
+  /// here, with this file's ordinal. Precondition: no rows buffered (call it only between whole
+  /// row groups). Throws std::invalid_argument when the group does not match the schema (column
+  /// count, names, types), its chunks are not contiguous from file_offset, or the byte count is
+  /// not total_compressed_size; std::logic_error with rows buffered; write errors as append().
+  void append_encoded_row_group(std::string_view bytes, parquet_format::RowGroupMetaData group);
 
   /// The Thrift compact FileMetaData of the row groups written so far (not of buffered rows): the
   /// footer the file would get if it ended here. Precondition: open. Its size grows with the row

@@ -58,6 +58,19 @@ void RowBatch::clear() {
   for (ColumnValues& values : columns) std::visit([](auto& v) { v.clear(); }, values);
 }
 
+void append_rows(RowBatch& to, const RowBatch& from) {
+  if (to.columns.size() != from.columns.size())
+    throw std::invalid_argument("append_rows: batches with different column counts");
+  for (std::size_t c = 0; c < to.columns.size(); ++c) {
+    std::visit(
+        [&](auto& into) {
+          const auto& values = std::get<std::decay_t<decltype(into)>>(from.columns[c]);
+          into.insert(into.end(), values.begin(), values.end());
+        },
+        to.columns[c]);
+  }
+}
+
 namespace {
 
 std::string where(const ColumnSpec& column, std::uint64_t row) {

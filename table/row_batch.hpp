@@ -52,6 +52,11 @@ struct RowBatch {
   }
 };
 
+/// Appends the rows of `from` to `to`. Precondition: the same column types in the same order.
+/// Throws std::bad_variant_access when a column's type differs, std::invalid_argument when the
+/// column counts do.
+void append_rows(RowBatch& to, const RowBatch& from);
+
 /// Checks `batch` against `schema` before anything is written: one column per schema column,
 /// matching types, equal lengths, no NaN in float64 columns, valid UTF-8 in string columns, and
 /// byte_array values of at most 1 GiB. `first_row` (the file row of the batch's first row) only
