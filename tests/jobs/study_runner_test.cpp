@@ -21,6 +21,7 @@
 
 #include "tests/support/duckdb_reader.hpp"
 #include "tests/support/file_bytes.hpp"
+#include "tests/support/study_text.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "engine/evaluation/grasp_evaluation.hpp"
@@ -50,24 +51,9 @@ class ScratchDir {
   testing_support::TempDir temp_{"run"};
 };
 
-// A 6-D tripod study on the reference apparatus with every kind of perturbation: mu drawn per
-// finger, marker noise swept, disturbance masses perturbed, two weights in random bins.
+// A 6-D tripod study with every kind of perturbation (tests/support/study_text.hpp).
 std::string study_text(std::uint64_t samples_per_point, std::uint64_t seed = 5) {
-  return "seed = " + std::to_string(seed) + "\nobject = \"" + std::string(GWSWEEP_SOURCE_DIR) +
-         "/examples/objects/reference_apparatus.toml\"\nsamples_per_point = " +
-         std::to_string(samples_per_point) +
-         "\n[contact]\nmodel = \"pcwf\"\n[space]\nkind = \"6d\"\n"
-         "[grasp]\nmarkers = [{finger = \"thumb\", position = [-41.35, 0, -15.05]},\n"
-         "  {finger = \"index\", position = [20.67, 35.81, -15.05]},\n"
-         "  {finger = \"middle\", position = [20.67, -35.81, -15.05]}]\n"
-         "[disturbances]\nnames = [\"D1\", \"D4\"]\n"
-         "[disturbances.extra.light]\nmasses = [{site = \"bin2\", mass_g = 50}]\n"
-         "[disturbances.random.R2]\nsites = [\"bin0\", \"bin1\", \"bin2\", \"bin3\", \"bin4\", "
-         "\"bin5\"]\ncount = 2\nmass_g = 100\n"
-         "[perturb]\nmass_rel_sd = 0.05\nmu = {dist = \"uniform\", lo = 0.3, hi = 0.9}\n"
-         "[perturb.mu_per_finger]\n"
-         "thumb = {dist = \"truncated_normal\", mean = 0.6, sd = 0.2, lo = 0.2, hi = 1.2}\n"
-         "[sweep]\nmarker_sigma = [0, 2]\n";
+  return testing_support::rich_study_text(samples_per_point, seed);
 }
 
 std::string write_study(const ScratchDir& dir, std::uint64_t samples_per_point,
