@@ -15,6 +15,7 @@ option(GWSWEEP_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, Qhull,
   ${PROJECT_IS_TOP_LEVEL})
 option(GWSWEEP_INSTALL "Add the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 option(GWSWEEP_WERROR "Treat warnings as errors" OFF)
+option(GWSWEEP_MPI "Let `gwsweep run` split a study over mpirun's ranks (OpenMPI: libopenmpi-dev)" OFF)
 option(GWSWEEP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 option(GWSWEEP_BUILD_PYTHON "Build the Python module (python/; needs pybind11-dev, python3-dev, python3-numpy)" ${PROJECT_IS_TOP_LEVEL})
 set(GWSWEEP_SANITIZE "" CACHE STRING
@@ -120,6 +121,9 @@ add_subdirectory(table)     # in-memory column tables and their schema
 add_subdirectory(parquet)   # the Parquet file format
 add_subdirectory(stats)     # bootstrap and summaries
 add_subdirectory(jobs)      # studies and the parallel runner
+if(GWSWEEP_MPI)
+  add_subdirectory(mpi)     # `gwsweep run` under mpirun: a shard per rank, merged by rank 0
+endif()
 add_subdirectory(cli)       # the gwsweep program
 if(GWSWEEP_BUILD_PYTHON)
   add_subdirectory(python)  # the gwsweep Python module (docs/python.md)

@@ -14,6 +14,9 @@
 #include "jobs/study_runner.hpp"
 #include "jobs/study_shards.hpp"
 #include "jobs/study_spec.hpp"
+#ifdef GWSWEEP_WITH_MPI
+#include "mpi/mpi_study_run.hpp"
+#endif
 
 namespace gwsweep::cli {
 namespace {
@@ -67,6 +70,25 @@ void run(const RunArguments& args) {
     options.test_kill_in_checkpoint = std::strtoull(k, nullptr, 10);
 
   const StudySpec spec = load_study_spec(args.study);
+#ifdef GWSWEEP_WITH_MPI
+  // Under mpirun: one shard per rank, merged by rank 0 (mpi/mpi_study_run.hpp).
+  if (started_by_mpirun()) {
+    if (options.shard) throw usage_error("--shard cannot be used under mpirun (each rank is a shard)");
+    const MpiRunOutcome mpi = run_study_under_mpi(spec, options);
+    if (mpi.rank == 0 && mpi.shard.already_complete && !args.quiet)
+      std::cerr << "gwsweep: " << options.out << " is complete: nothing to resume\n";
+    if (mpi.merged && !args.quiet)
+      std::cerr << "gwsweep: " << mpi.ranks << " ranks; shards merged into " << options.out << "\n";
+    if (!mpi.shard.completed && !mpi.shard.already_complete)
+      throw std::runtime_error("rank " + std::to_string(mpi.rank) + " of " +
+                               std::to_string(mpi.ranks) + ": interrupted after " +
+                               std::to_string(mpi.shard.samples_written) + " of " +
+                               std::to_string(mpi.shard.total_samples) +
+                               " samples of its shard; continue with the same mpirun command "
+                               "and --resume");
+    return;
+  }
+#endif
   const RunOutcome outcome = run_study(spec, options);
   if (outcome.already_complete) {
     std::cerr << "gwsweep: " << options.out << " is complete: nothing to resume\n";

@@ -9,6 +9,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev librandom123-dev libzstd-dev zlib1g-dev libsnappy-dev libtinyobjloader-dev
   libqhull-dev libglpk-dev
   libssl-dev  # SHA-256 of the inputs a result file records (io/sha256.hpp)
+  openmpi-bin libopenmpi-dev  # `gwsweep run` under mpirun (-DGWSWEEP_MPI=ON, mpi/)
   # the Python module (python/) and its tests; pandas is optional (read_results(as_frame=True))
   pybind11-dev python3-dev python3-numpy python3-pytest
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes, clang's OpenMP, and

@@ -4,7 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/install-node-deps.sh
-bash scripts/build.sh
+# The MPI build (mpi/: `gwsweep run` under mpirun) is a superset of the default one: the same
+# tests, plus the mpirun test.
+bash scripts/build.sh -DGWSWEEP_MPI=ON
 ctest --test-dir "${GWSWEEP_BUILD_DIR:-build}" -j "$(nproc)" --output-on-failure
 # gwsweep as a CMake package: installed, then used by examples/cmake-consumer (docs/cmake-package.md).
 bash scripts/test-install.sh "${GWSWEEP_BUILD_DIR:-build}"

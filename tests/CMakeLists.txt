@@ -38,3 +38,11 @@ gwsweep_add_test_dir(parquet gwsweep_parquet)
 gwsweep_add_test_dir(stats gwsweep_stats)
 gwsweep_add_test_dir(jobs gwsweep_jobs gwsweep_parquet gwsweep_io)
 gwsweep_add_test_dir(cli gwsweep_engine gwsweep_parquet gwsweep_io)
+
+# `gwsweep run` under mpirun: only in an MPI build (-DGWSWEEP_MPI=ON; scripts/test.sh builds one).
+if(GWSWEEP_MPI)
+  add_test(NAME MpiRun.RanksGiveTheSingleRunAndAKilledRankResumes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_run_test.sh $<TARGET_FILE:gwsweep>
+      ${PROJECT_SOURCE_DIR})
+  set_tests_properties(MpiRun.RanksGiveTheSingleRunAndAKilledRankResumes PROPERTIES LABELS mpi)
+endif()
