@@ -45,3 +45,14 @@ if(GWSWEEP_BUILD_TESTS)
     COMMAND grasp_loop ${PROJECT_SOURCE_DIR}/examples/grasps/tripod_sphere.csv 2 1)
   set_tests_properties(grasp_loop_smoke PROPERTIES LABELS bench_smoke TIMEOUT 60)
 endif()
+
+# bench/tools/make_merge_shards: synthetic shard files for timing `gwsweep merge` on a gigabyte
+# (bench/tools/merge_speed.sh, results/cluster-scaling.md).
+add_executable(make_merge_shards ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_merge_shards.cpp)
+target_link_libraries(make_merge_shards PRIVATE gwsweep_jobs gwsweep_parquet)
+if(GWSWEEP_BUILD_TESTS)
+  add_test(NAME make_merge_shards_smoke
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/merge_speed.sh 3000 3 100)
+  set_tests_properties(make_merge_shards_smoke PROPERTIES LABELS bench_smoke TIMEOUT 120
+    ENVIRONMENT "GWSWEEP=$<TARGET_FILE:gwsweep>;MAKE_MERGE_SHARDS=$<TARGET_FILE:make_merge_shards>")
+endif()
