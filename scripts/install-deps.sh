@@ -15,6 +15,9 @@ packages=(
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes, clang's OpenMP, and
   # llvm-symbolizer for readable stacks
   clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
+  # scripts/test-slurm.sh: a single-node Slurm cluster (controller, node daemon, client commands)
+  # and the munge authentication daemon it needs
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do
