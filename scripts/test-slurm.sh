@@ -69,6 +69,11 @@ stop_daemons() {
     kill -0 "$pid" 2>/dev/null && kill -KILL "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
   done
+  # slurmstepd (one per job) detaches to PID 1, so an ended job's stepd is reaped by PID 1, not
+  # by us; wait for that, so that a check right after the test sees no Slurm process at all.
+  until=$((SECONDS + 30))
+  while pgrep -x slurmstepd >/dev/null && [ $SECONDS -lt $until ]; do sleep 0.1; done
+  pgrep -ax slurmstepd >&2 && echo "test-slurm: warning: slurmstepd processes remain" >&2
   if [ "$status" -eq 0 ]; then
     rm -rf "$work"
   else
