@@ -10,7 +10,8 @@
 #      touched) and merges the same bytes again.
 # Every daemon it started is stopped on exit, pass or fail.
 #
-#   bash scripts/test-slurm.sh            # GWSWEEP=path/to/gwsweep to test another build
+#   bash scripts/test-slurm.sh   # GWSWEEP=path/to/gwsweep: another build; GWSWEEP_SLURM_KEEP=1:
+#                                # keep the cluster's folder (logs, shard files) after a pass
 #
 # Needs root (the cluster runs its jobs as SlurmUser root) and the packages of
 # scripts/install-deps.sh (slurm-wlm, munge). Takes about 30 s.
@@ -74,8 +75,10 @@ stop_daemons() {
   until=$((SECONDS + 30))
   while pgrep -x slurmstepd >/dev/null && [ $SECONDS -lt $until ]; do sleep 0.1; done
   pgrep -ax slurmstepd >&2 && echo "test-slurm: warning: slurmstepd processes remain" >&2
-  if [ "$status" -eq 0 ]; then
+  if [ "$status" -eq 0 ] && [ -z "${GWSWEEP_SLURM_KEEP:-}" ]; then
     rm -rf "$work"
+  elif [ "$status" -eq 0 ]; then
+    echo "test-slurm: GWSWEEP_SLURM_KEEP is set: everything is kept in $work"
   else
     for f in "$work"/log/*; do
       echo "---- last lines of $f" >&2
