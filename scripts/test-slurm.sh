@@ -107,6 +107,31 @@ check_daemons_alive() {
   done
 }
 
+# ---- 0. the scripts' own errors, before any daemon: each is one clear line, and nothing runs
+# Runs "$@" expecting it to fail with $1 in its stderr.
+expect_error() {
+  local want=$1 err
+  shift
+  if err=$("$@" 2>&1 >/dev/null); then fail "$* succeeded"; fi
+  grep -qF -- "$want" <<<"$err" || fail "$*: expected '$want' in: $err"
+}
+nowhere="$work/errors"
+mkdir "$nowhere"
+no_slurm=(env -u SLURM_ARRAY_TASK_ID -u SLURM_CPUS_PER_TASK -u STUDY -u SHARDS -u OUTDIR -u NAME -u OUT)
+task_env=("${no_slurm[@]}" STUDY="$study" SHARDS=3 OUTDIR="$nowhere" NAME=x SLURM_CPUS_PER_TASK=1)
+expect_error "STUDY is not set" "${no_slurm[@]}" bash examples/slurm/shard.sbatch
+expect_error "array task 4 is outside 1..3" "${task_env[@]}" SLURM_ARRAY_TASK_ID=4 bash examples/slurm/shard.sbatch
+expect_error "OUT is not set" "${no_slurm[@]}" SHARDS=3 OUTDIR="$nowhere" NAME=x bash examples/slurm/merge.sbatch
+expect_error "shard 1 of 3 is missing" "${task_env[@]}" OUT="$nowhere/x.parquet" bash examples/slurm/merge.sbatch
+expect_error "SHARDS must be a whole number >= 1, not '0'" examples/slurm/submit.sh "$study" 0 "$nowhere/x.parquet"
+expect_error "its folder $nowhere/missing does not exist" examples/slurm/submit.sh "$study" 3 "$nowhere/missing/x.parquet"
+expect_error "no such readable study file" examples/slurm/submit.sh "$nowhere/none.toml" 3 "$nowhere/x.parquet"
+expect_error "is not on PATH" env GWSWEEP=no-such-gwsweep examples/slurm/submit.sh "$study" 3 "$nowhere/x.parquet"
+expect_error "cannot pass a value with a comma" env GWSWEEP="$GWSWEEP" examples/slurm/submit.sh "$study" 3 "$nowhere/a,b.parquet"
+[ -z "$(ls -A "$nowhere")" ] || fail "a refused command left files in $nowhere: $(ls -A "$nowhere")"
+rmdir "$nowhere"
+echo "test-slurm: the scripts' errors are named"
+
 # ---- munge: the authentication every Slurm message carries
 mungekey --create --keyfile="$work/munge-key/munge.key"
 munge_socket="$work/munge-run/munge.socket"
