@@ -47,10 +47,11 @@ out="$OUTDIR/$NAME.shard-$k-of-$SHARDS.parquet"
 cmd=("$GWSWEEP" run "$STUDY" --shard "$k/$SHARDS" --out "$out" --resume
   --threads "$SLURM_CPUS_PER_TASK" "${run_args[@]}")
 # Said in the log because it is the first thing to know about a task that was run before.
-if [ -f "$out" ]; then
-  start="$out exists: nothing to do"
-elif [ -f "$out.partial.checkpoint" ]; then
+# (The checkpoint first: while it exists gwsweep resumes, whatever else is there.)
+if [ -f "$out.partial.checkpoint" ]; then
   start="continuing $out.partial from its last checkpoint"
+elif [ -f "$out" ]; then
+  start="$out exists: nothing to do"
 else
   start="starting shard $k of $SHARDS"
 fi
