@@ -14,7 +14,7 @@
 #                                # keep the cluster's folder (logs, shard files) after a pass
 #
 # Needs root (the cluster runs its jobs as SlurmUser root) and the packages of
-# scripts/install-deps.sh (slurm-wlm, munge). Takes about 30 s.
+# scripts/install-deps.sh (slurm-wlm, munge). Takes 30 to 50 s on a 2-core machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
