@@ -90,6 +90,12 @@ void run(const RunArguments& args) {
   }
 #endif
   const RunOutcome outcome = run_study(spec, options);
+  // Where a resume continued (printed even with --quiet, as "is complete" is: a batch system's
+  // log then shows that a requeued task did not start over).
+  if (outcome.resumed_from > 0) {
+    std::cerr << "gwsweep: resumed " << options.out << " from its checkpoint at row "
+              << outcome.resumed_from << " of " << outcome.total_samples << "\n";
+  }
   if (outcome.already_complete) {
     std::cerr << "gwsweep: " << options.out << " is complete: nothing to resume\n";
     return;

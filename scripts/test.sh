@@ -8,6 +8,9 @@ bash scripts/install-node-deps.sh
 # tests, plus the mpirun test.
 bash scripts/build.sh -DGWSWEEP_MPI=ON
 ctest --test-dir "${GWSWEEP_BUILD_DIR:-build}" -j "$(nproc)" --output-on-failure
+# examples/slurm on a real one-node Slurm (munged, slurmctld, slurmd started and stopped by the
+# script; needs root, about 40 s): docs/slurm.md.
+GWSWEEP="${GWSWEEP_BUILD_DIR:-build}/cli/gwsweep" bash scripts/test-slurm.sh
 # gwsweep as a CMake package: installed, then used by examples/cmake-consumer (docs/cmake-package.md).
 bash scripts/test-install.sh "${GWSWEEP_BUILD_DIR:-build}"
 # The kernels again without AVX2 (GWSWEEP_SIMD=sse2; the build above uses it where the machine

@@ -140,6 +140,9 @@ TEST_F(ShardMerge, AKilledShardResumesToTheSameMerge) {
   resume.push_back("--resume");
   EXPECT_EQ(testing_support::wait_exit(testing_support::spawn_gwsweep(resume, file("r.log"))), 0)
       << file_bytes(file("r.log"));
+  // It continued from the checkpoint after the first row group (the kill came in the second).
+  EXPECT_EQ(file_bytes(file("r.log")),
+            "gwsweep: resumed " + paths[1] + " from its checkpoint at row 16 of 48\n");
   merge_shards(paths, regular_file_target(file("merged.parquet")));
   EXPECT_EQ(file_bytes(file("merged.parquet")), file_bytes(file("single.parquet")));
 }
