@@ -1,0 +1,385 @@
+// report_data_json: the report's model as JSON for the page (docs/report.md#data).
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+
+#include "stats/summary_table.hpp"
+#include "viz/report_data.hpp"
+
+namespace gwsweep {
+namespace {
+
+// A JSON text built front to back. Commas are placed by remembering, per open container,
+// whether something was written into it already.
+class Json {
+ public:
+  Json& begin_object() { return open('{'); }
+  Json& end_object() { return close('}'); }
+  Json& begin_array() { return open('['); }
+  Json& end_array() { return close(']'); }
+  Json& key(std::string_view name) {
+    separate();
+    quote(name);
+    text_ += ':';
+    after_key_ = true;
+    return *this;
+  }
+  Json& string(std::string_view value) {
+    separate();
+    quote(value);
+    return *this;
+  }
+  /// A finite double in shortest round-trip form; +-inf as the strings "inf" / "-inf" (JSON has
+  /// no infinity); NaN, which no statistic here should produce, as null rather than invalid JSON.
+  Json& number(double value) {
+    separate();
+    if (std::isnan(value))
+      text_ += "null";
+    else if (std::isinf(value))
+      quote(value > 0 ? "inf" : "-inf");
+    else
+      text_ += format_double(value);
+    return *this;
+  }
+  template <typename Integer>
+  requires std::is_integral_v<Integer> Json& integer(Integer value) {
+    separate();
+    text_ += std::to_string(value);
+    return *this;
+  }
+  Json& boolean(bool value) {
+    separate();
+    text_ += value ? "true" : "false";
+    return *this;
+  }
+  Json& null() {
+    separate();
+    text_ += "null";
+    return *this;
+  }
+  Json& optional(const std::optional<double>& value) { return value ? number(*value) : null(); }
+  std::string take() { return std::move(text_); }
+
+ private:
+  Json& open(char bracket) {
+    separate();
+    text_ += bracket;
+    first_.push_back(true);
+    return *this;
+  }
+  Json& close(char bracket) {
+    text_ += bracket;
+    first_.pop_back();
+    return *this;
+  }
+  void separate() {
+    if (after_key_) {
+      after_key_ = false;
+      return;
+    }
+    if (!first_.empty()) {
+      if (!first_.back()) text_ += ',';
+      first_.back() = false;
+    }
+  }
+  void quote(std::string_view s) {
+    text_ += '"';
+    for (const char ch : s) {
+      const auto c = static_cast<unsigned char>(ch);
+      switch (ch) {
+        case '"':
+          text_ += "\\\"";
+          break;
+        case '\\':
+          text_ += "\\\\";
+          break;
+        case '\n':
+          text_ += "\\n";
+          break;
+        case '\r':
+          text_ += "\\r";
+          break;
+        case '\t':
+          text_ += "\\t";
+          break;
+        // '<' escaped so that no "</script>" in a study's text can end the page's data block.
+        case '<':
+          text_ += "\\u003c";
+          break;
+        default:
+          if (c < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+            text_ += buffer;
+          } else {
+            text_ += ch;
+          }
+      }
+    }
+    text_ += '"';
+  }
+
+  std::string text_;
+  std::vector<bool> first_;
+  bool after_key_ = false;
+};
+
+// A cell of a group key: numbers as numbers, text as strings.
+void cell(Json& j, const RowBatch& batch, std::size_t column, std::size_t row) {
+  std::visit(
+      [&](const auto& values) {
+        using T = typename std::decay_t<decltype(values)>::value_type;
+        if constexpr (std::is_same_v<T, bool>)
+          j.boolean(values[row]);
+        else if constexpr (std::is_same_v<T, double>)
+          j.number(values[row]);
+        else if constexpr (std::is_same_v<T, std::string>)
+          j.string(values[row]);
+        else
+          j.integer(values[row]);
+      },
+      batch.columns.at(column));
+}
+
+void interval(Json& j, const std::optional<BootstrapInterval>& ci) {
+  if (!ci) {
+    j.null();
+    return;
+  }
+  j.begin_object();
+  j.key("estimate").number(ci->estimate);
+  j.key("percentile")
+      .begin_array()
+      .number(ci->percentile.lower)
+      .number(ci->percentile.upper)
+      .end_array();
+  j.key("bca").begin_array().number(ci->bca.lower).number(ci->bca.upper).end_array();
+  j.key("bca_status").string(bca_status_name(ci->bca_status));
+  j.end_object();
+}
+
+void summary(Json& j, const Summary& s) {
+  j.begin_object();
+  j.key("key_columns").begin_array();
+  for (const ColumnSpec& c : s.key_columns) j.string(c.name);
+  j.end_array();
+  j.key("groups").begin_array();
+  for (std::size_t g = 0; g < s.groups.size(); ++g) {
+    const GroupSummary& group = s.groups[g];
+    j.begin_object();
+    j.key("key").begin_object();
+    for (std::size_t c = 0; c < s.key_columns.size(); ++c) {
+      j.key(s.key_columns[c].name);
+      cell(j, s.keys, c, g);
+    }
+    j.end_object();
+    j.key("count").integer(group.count);
+    j.key("force_closure_fraction").optional(group.force_closure_fraction);
+    j.key("metrics").begin_array();
+    for (const MetricSummary& m : group.metrics) {
+      j.begin_object();
+      j.key("metric").string(m.metric);
+      j.key("count").integer(m.description.count);
+      j.key("finite").integer(m.description.finite);
+      j.key("mean").optional(m.description.mean);
+      j.key("sd").optional(m.description.sd);
+      j.key("median").optional(m.description.median);
+      j.key("mean_ci");
+      interval(j, m.mean_ci);
+      j.key("median_ci");
+      interval(j, m.median_ci);
+      j.key("resisted_fraction").optional(m.resisted_fraction);
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
+void histogram(Json& j, const ReportHistogram& h) {
+  auto counts = [&](const std::vector<std::size_t>& values) {
+    j.begin_array();
+    for (std::size_t v : values) j.integer(v);
+    j.end_array();
+  };
+  j.begin_object();
+  j.key("metric").string(h.metric);
+  j.key("scale").string(h.scale);
+  j.key("unit").string(h.unit);
+  j.key("edges").begin_array();
+  for (double e : h.edges) j.number(e);
+  j.end_array();
+  j.key("counts");
+  counts(h.counts);
+  j.key("counts_by_group").begin_array();
+  for (const auto& group : h.counts_by_group) counts(group);
+  j.end_array();
+  j.key("total").integer(h.total);
+  j.key("infinite").integer(h.infinite);
+  j.key("zero").integer(h.zero);
+  j.key("infinite_by_group");
+  counts(h.infinite_by_group);
+  j.end_object();
+}
+
+void strings(Json& j, const std::vector<std::string>& items) {
+  j.begin_array();
+  for (const std::string& s : items) j.string(s);
+  j.end_array();
+}
+
+void analyses(Json& j, const AnalysisReport& r, const std::string& source) {
+  j.begin_object();
+  j.key("resamples").integer(r.spec.resamples);
+  j.key("permutations").integer(r.spec.permutations);
+  j.key("level").number(r.spec.level);
+  j.key("seed").integer(r.spec.seed);
+  j.key("names");
+  strings(j, r.names);
+  j.key("kinds").begin_array();
+  for (std::size_t k = 0; k < r.names.size(); ++k)
+    j.string(k < r.spec.spreads.size() ? "spread" : "compare");
+  j.end_array();
+  j.key("compares").begin_array();
+  for (const CompareAnalysis& c : r.spec.compares) {
+    j.begin_object();
+    j.key("name").string(c.name);
+    j.key("metric").string(c.metric);
+    j.key("statistic").string(trial_statistic_name(c.statistic));
+    j.key("by");
+    strings(j, c.by);
+    j.key("where").string(c.where.describe());
+    j.key("a").string(c.a_label);
+    j.key("b").string(c.b_label);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("grid_columns");
+  strings(j, r.grid_columns);
+  j.key("grid_points").begin_array();
+  for (const AnalysisGridPoint& p : r.grid_points) {
+    j.begin_object().key("grid_point").integer(p.grid_point).key("values").begin_array();
+    for (double v : p.values) j.number(v);
+    j.end_array().end_object();
+  }
+  j.end_array();
+  j.key("fingers");
+  strings(j, r.fingers);
+  j.key("rows").begin_array();
+  for (const AnalysisRow& row : r.rows) {
+    j.begin_object();
+    j.key("analysis").integer(row.analysis);
+    j.key("kind").string(row.is_compare ? "compare" : "spread");
+    j.key("grid_index").integer(row.grid_index);
+    j.key("group");
+    strings(j, row.group);
+    j.key("trials").integer(row.trials);
+    j.key("observations").integer(row.observations);
+    if (row.is_compare) {
+      const CompareResult& c = row.compare;
+      j.key("trials_a").integer(c.trials_a);
+      j.key("trials_b").integer(c.trials_b);
+      j.key("infinite_a").integer(c.infinite_a);
+      j.key("infinite_b").integer(c.infinite_b);
+      j.key("estimate_a").optional(c.estimate_a);
+      j.key("estimate_b").optional(c.estimate_b);
+      j.key("difference").optional(c.difference);
+      j.key("defined").boolean(c.defined);
+      if (c.defined) {
+        j.key("ci").begin_array().number(c.ci_low).number(c.ci_high).end_array();
+        j.key("p_value").number(c.p_value);
+      } else {
+        j.key("ci").null();
+        j.key("p_value").null();
+      }
+      j.key("permutation_exact").boolean(c.permutation_exact);
+      j.key("reason").string(c.reason);
+      // analyze's marks: '+' the interval of B - A is above 0, '-' below, '.' it holds 0.
+      j.key("verdict").string(!c.defined        ? "undefined"
+                              : c.ci_low > 0.0  ? "+"
+                              : c.ci_high < 0.0 ? "-"
+                                                : ".");
+    } else {
+      j.key("rms_3d").number(row.spread.rms_3d);
+      j.key("rms_axis").begin_array();
+      for (double v : row.spread.rms_axis) j.number(v);
+      j.end_array();
+      j.key("per_finger_rms_3d").begin_array();
+      for (double v : row.spread.per_finger_rms_3d) j.number(v);
+      j.end_array();
+    }
+    j.end_object();
+  }
+  j.end_array();
+  // analyze --verdicts, verbatim: the page shows the same text the terminal does.
+  j.key("verdicts_text").string(format_analysis_text(r, source, true));
+  j.end_object();
+}
+
+}  // namespace
+
+std::string report_data_json(const ReportData& data) {
+  Json j;
+  j.begin_object();
+  j.key("format").string("gwsweep.report/1");
+  j.key("source").string(data.source);
+  j.key("rows").integer(data.rows);
+  j.key("settings").begin_array();
+  for (const ReportSetting& s : data.settings)
+    j.begin_object()
+        .key("key")
+        .string(s.key)
+        .key("label")
+        .string(s.label)
+        .key("value")
+        .string(s.value)
+        .end_object();
+  j.end_array();
+  j.key("study_toml").string(data.study_toml);
+  j.key("axes");
+  strings(j, data.axes);
+  j.key("metrics");
+  strings(j, data.metrics);
+  j.key("bootstrap").begin_object();
+  j.key("resamples").integer(data.bootstrap.resamples);
+  j.key("level").number(data.bootstrap.level);
+  j.key("seed").integer(data.bootstrap.seed);
+  j.end_object();
+  j.key("fractions");
+  summary(j, data.fractions);
+  j.key("by_grid_point");
+  summary(j, data.by_grid_point);
+  j.key("by_axis").begin_array();
+  for (std::size_t a = 0; a < data.by_axis.size(); ++a) {
+    j.begin_object().key("axis").string(data.axes[a]).key("summary");
+    summary(j, data.by_axis[a]);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("histograms").begin_array();
+  for (const ReportHistogram& h : data.histograms) histogram(j, h);
+  j.end_array();
+  j.key("analyses");
+  if (data.analyses)
+    analyses(j, *data.analyses, data.source);
+  else
+    j.null();
+  j.key("samples").begin_array();
+  for (const ReportSample& s : data.samples) {
+    j.begin_object();
+    j.key("role").string(s.role);
+    j.key("sample").integer(s.sample);
+    j.key("grid_point").integer(s.grid_point);
+    j.key("q_eps").number(s.q_eps);
+    j.key("why").string(s.why);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  return j.take();
+}
+
+}  // namespace gwsweep
