@@ -3,7 +3,7 @@
 # the reference paper's whole analysis of a data set of trials (SYNTHETIC: 6 subjects x 80 trials,
 # examples/trials/reference_trials.csv) and how its conclusions move with mu and marker noise
 # (153,600 samples, then the analyses' verdicts); then the single-grasp study with its bootstrap
-# summary, and a one-shot evaluation of three hand-made grasps.
+# summary, a one-shot evaluation of three hand-made grasps, and the HTML report of that study.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -22,3 +22,7 @@ echo "== gwsweep summarize $out --by grid_mu --metrics q_eps,q_w_D1,q_w_D4"
 echo "== gwsweep eval examples/grasps/tripod_sphere.csv (a 200 g weight, a 50 N*mm twist)"
 "$gwsweep" eval examples/grasps/tripod_sphere.csv --torque-scale 40 \
   --disturbance 0,0,-1.962,0,0,0 --disturbance 0,0,0,0,0,50
+report="${out%.parquet}.html"
+echo "== gwsweep report $out --out $report"
+"$gwsweep" report "$out" --out "$report"
+echo "report of the bundled study: $(realpath "$report")  (open it in any browser; it needs no network)"

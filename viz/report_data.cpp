@@ -7,7 +7,7 @@
 
 #include "stats/analysis_spec.hpp"
 
-namespace gwsweep {
+namespace gwsweep::viz {
 namespace {
 
 std::optional<std::size_t> find_column(const TableSchema& schema, std::string_view name) {
@@ -336,4 +336,4 @@ ReportData build_report_data(const ReportInput& input, const ReportOptions& opti
   return data;
 }
 
-}  // namespace gwsweep
+}  // namespace gwsweep::viz

@@ -21,7 +21,7 @@
 #include "table/row_batch.hpp"
 #include "table/table_schema.hpp"
 
-namespace gwsweep {
+namespace gwsweep::viz {
 
 /// A result table as loaded (cli/results_file.hpp load_results gives these four).
 struct ReportInput {
@@ -105,4 +105,4 @@ ReportData build_report_data(const ReportInput& input, const ReportOptions& opti
 /// same double, +inf as the string "inf", undefined statistics as null; never NaN or Infinity.
 std::string report_data_json(const ReportData& data);
 
-}  // namespace gwsweep
+}  // namespace gwsweep::viz

@@ -7,7 +7,7 @@
 #include "stats/summary_table.hpp"
 #include "viz/report_data.hpp"
 
-namespace gwsweep {
+namespace gwsweep::viz {
 namespace {
 
 // A JSON text built front to back. Commas are placed by remembering, per open container,
@@ -382,4 +382,4 @@ std::string report_data_json(const ReportData& data) {
   return j.take();
 }
 
-}  // namespace gwsweep
+}  // namespace gwsweep::viz

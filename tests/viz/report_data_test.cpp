@@ -16,6 +16,7 @@
 namespace {
 
 using namespace gwsweep;
+using namespace gwsweep::viz;
 using gwsweep::test::JsonValue;
 using gwsweep::test::parse_json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
