@@ -121,6 +121,7 @@ add_subdirectory(table)     # in-memory column tables and their schema
 add_subdirectory(parquet)   # the Parquet file format
 add_subdirectory(stats)     # bootstrap and summaries
 add_subdirectory(jobs)      # studies and the parallel runner
+add_subdirectory(viz)       # pictures: self-contained HTML pages (web/) and SVG
 if(GWSWEEP_MPI)
   add_subdirectory(mpi)     # `gwsweep run` under mpirun: a shard per rank, merged by rank 0
 endif()

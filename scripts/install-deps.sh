@@ -15,6 +15,7 @@ packages=(
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes, clang's OpenMP, and
   # llvm-symbolizer for readable stacks
   clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
+  chromium  # the browser tests of the HTML pages (tests/support/browser, docs/visualisation.md)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Installs the Node.js packages the tests use: DuckDB (@duckdb/node-api), an independent Parquet
-# reader that tests/ check our writer against. Versions are pinned by package-lock.json.
-# Idempotent: does nothing when node_modules already matches the lock file.
+# Installs the Node.js packages gwsweep uses, each folder pinned by its package-lock.json:
+# - tests/support/duckdb_reader: DuckDB (@duckdb/node-api), an independent Parquet reader that
+#   tests/ check our writer against;
+# - web: three.js and Vega / Vega-Lite / vega-embed, which the build embeds into the program for
+#   its HTML pages (viz/, docs/visualisation.md);
+# - tests/support/browser: puppeteer-core, which drives headless Chromium in the browser tests.
+# Idempotent: does nothing for a folder whose node_modules already matches its lock file.
 set -euo pipefail
-dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/support/duckdb_reader"
-stamp="$dir/node_modules/.package-lock.json"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if ! command -v npm >/dev/null; then
   echo "install-node-deps: npm not found; installing Debian's nodejs and npm"
   SUDO=""
@@ -12,12 +15,22 @@ if ! command -v npm >/dev/null; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends nodejs npm
 fi
-# npm writes node_modules/.package-lock.json on install; if it is newer than the lock file and the
-# native binding loads, the installed tree is current.
-if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/package-lock.json" ] &&
-   (cd "$dir" && node -e "import('@duckdb/node-api')" >/dev/null 2>&1); then
-  echo "install-node-deps: up to date in $dir"
-  exit 0
-fi
-echo "install-node-deps: npm ci in $dir"
-(cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+# install DIR CHECK: npm writes node_modules/.package-lock.json on install; if it is newer than
+# the lock file and CHECK (a node expression) runs, the installed tree is current.
+install() {
+  local dir="$root/$1" check="$2"
+  local stamp="$dir/node_modules/.package-lock.json"
+  if [ -f "$stamp" ] && [ "$stamp" -nt "$dir/package-lock.json" ] &&
+     (cd "$dir" && node -e "$check" >/dev/null 2>&1); then
+    echo "install-node-deps: up to date in $dir"
+    return
+  fi
+  echo "install-node-deps: npm ci in $dir"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+}
+install tests/support/duckdb_reader "import('@duckdb/node-api')"
+# (the files viz/CMakeLists.txt embeds; the packages export no package.json to resolve)
+install web "for (const f of ['three/build/three.module.js', 'vega/build/vega.min.js',
+  'vega-lite/build/vega-lite.min.js', 'vega-embed/build/vega-embed.min.js'])
+  require('fs').accessSync('node_modules/' + f)"
+install tests/support/browser "import('puppeteer-core')"

@@ -15,10 +15,17 @@ function(gwsweep_add_test_dir dir)
       GWSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       GWSWEEP_BINARY="$<TARGET_FILE:gwsweep>")
     # Tests that run the program end to end need it built first.
-    if(dir STREQUAL "cli" OR dir STREQUAL "jobs")
+    if(dir STREQUAL "cli" OR dir STREQUAL "jobs" OR dir STREQUAL "viz")
       add_dependencies(${name} gwsweep)
     endif()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+    # Programs that open pages in headless Chromium (tests/support/browser_check.hpp) are
+    # labelled <module>_browser, which both -L <module> and -L browser match (labels are regular
+    # expressions; a second label does not survive test discovery's property list).
+    set(label ${dir})
+    if(name MATCHES "_browser_test$")
+      set(label ${dir}_browser)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
     list(APPEND dir_tests ${name})
   endforeach()
   # gwsweep_tests_<dir>: builds this module's tests only (the SSE2 pass of scripts/test.sh
@@ -38,6 +45,7 @@ gwsweep_add_test_dir(parquet gwsweep_parquet)
 gwsweep_add_test_dir(stats gwsweep_stats)
 gwsweep_add_test_dir(jobs gwsweep_jobs gwsweep_parquet gwsweep_io)
 gwsweep_add_test_dir(cli gwsweep_engine gwsweep_parquet gwsweep_io)
+gwsweep_add_test_dir(viz gwsweep_viz)
 
 # `gwsweep run` under mpirun: only in an MPI build (-DGWSWEEP_MPI=ON; scripts/test.sh builds one).
 if(GWSWEEP_MPI)

@@ -1,0 +1,61 @@
+// The libraries and page scripts embedded at build time: all present, whole, inlinable.
+#include "viz/web_assets.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace gwsweep::viz {
+namespace {
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(WebAssets, EveryNamedAssetIsEmbeddedByteForByte) {
+  const std::filesystem::path web = std::filesystem::path(GWSWEEP_SOURCE_DIR) / "web";
+  std::vector<std::string_view> names;
+  for (const ModuleAsset& m : three_modules()) names.push_back(m.asset);
+  for (const ModuleAsset& m : vega_interpreter_modules()) names.push_back(m.asset);
+  for (std::string_view s : vega_scripts()) names.push_back(s);
+  for (std::string_view s : library_licenses()) names.push_back(s);
+  names.push_back("src/smoke_view.js");
+  for (std::string_view name : names) {
+    const std::string_view text = web_asset(name);
+    const bool source = name.substr(0, 4) == "src/";
+    const std::filesystem::path file =
+        source ? web / "src" / name.substr(4) : web / "node_modules" / name;
+    EXPECT_EQ(text, read_file(file)) << name;
+  }
+}
+
+TEST(WebAssets, EveryScriptCanBeInlined) {
+  // "</script" would end the element that inlines it; "<!--" puts the HTML parser into its
+  // escaped script state.
+  for (const WebAsset& a : web_assets()) {
+    std::string lower(a.text);
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    EXPECT_EQ(lower.find("</script"), std::string::npos) << a.name;
+    EXPECT_EQ(lower.find("<!--"), std::string::npos) << a.name;
+  }
+}
+
+TEST(WebAssets, UnknownNameIsAProgramError) {
+  EXPECT_THROW(web_asset("three/build/nothing.js"), std::logic_error);
+}
+
+TEST(WebAssets, PinnedVersionsAreTheEmbeddedOnes) {
+  // web/package.json pins exact versions; the embedded builds carry them.
+  EXPECT_NE(web_asset("three/build/three.core.js").find("REVISION = '187'"), std::string::npos);
+  EXPECT_NE(web_asset("vega-lite/build/vega-lite.min.js").find("\"6.5.0\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gwsweep::viz
