@@ -15,10 +15,17 @@ function(gwsweep_add_test_dir dir)
       GWSWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       GWSWEEP_BINARY="$<TARGET_FILE:gwsweep>")
     # Tests that run the program end to end need it built first.
-    if(dir STREQUAL "cli" OR dir STREQUAL "jobs")
+    if(dir STREQUAL "cli" OR dir STREQUAL "jobs" OR dir STREQUAL "viz")
       add_dependencies(${name} gwsweep)
     endif()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${dir})
+    # Programs that open pages in headless Chromium (tests/support/browser_check.hpp) are
+    # labelled <module>_browser, which both -L <module> and -L browser match (labels are regular
+    # expressions; a second label does not survive test discovery's property list).
+    set(label ${dir})
+    if(name MATCHES "_browser_test$")
+      set(label ${dir}_browser)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
     list(APPEND dir_tests ${name})
   endforeach()
   # gwsweep_tests_<dir>: builds this module's tests only (the SSE2 pass of scripts/test.sh
