@@ -1,128 +1,38 @@
 // report_data_json: the report's model as JSON for the page (docs/report.md#data).
-#include <cmath>
-#include <cstdio>
 #include <string>
 #include <type_traits>
 
 #include "stats/summary_table.hpp"
+#include "viz/json_writer.hpp"
 #include "viz/report_data.hpp"
 
 namespace gwsweep::viz {
 namespace {
 
-// A JSON text built front to back. Commas are placed by remembering, per open container,
-// whether something was written into it already.
+// The report's vocabulary over viz::JsonWriter (its numbers round-trip, +-inf become "inf" /
+// "-inf", and no "</script>" can appear), with typed names so each call says what it writes.
 class Json {
  public:
-  Json& begin_object() { return open('{'); }
-  Json& end_object() { return close('}'); }
-  Json& begin_array() { return open('['); }
-  Json& end_array() { return close(']'); }
-  Json& key(std::string_view name) {
-    separate();
-    quote(name);
-    text_ += ':';
-    after_key_ = true;
-    return *this;
-  }
-  Json& string(std::string_view value) {
-    separate();
-    quote(value);
-    return *this;
-  }
-  /// A finite double in shortest round-trip form; +-inf as the strings "inf" / "-inf" (JSON has
-  /// no infinity); NaN, which no statistic here should produce, as null rather than invalid JSON.
-  Json& number(double value) {
-    separate();
-    if (std::isnan(value))
-      text_ += "null";
-    else if (std::isinf(value))
-      quote(value > 0 ? "inf" : "-inf");
-    else
-      text_ += format_double(value);
-    return *this;
-  }
+  Json& begin_object() { return done(w_.begin_object()); }
+  Json& end_object() { return done(w_.end_object()); }
+  Json& begin_array() { return done(w_.begin_array()); }
+  Json& end_array() { return done(w_.end_array()); }
+  Json& key(std::string_view name) { return done(w_.key(name)); }
+  Json& string(std::string_view value) { return done(w_.value(value)); }
+  Json& number(double value) { return done(w_.value(value)); }
   template <typename Integer>
   requires std::is_integral_v<Integer> Json& integer(Integer value) {
-    separate();
-    text_ += std::to_string(value);
-    return *this;
+    return done(w_.value(static_cast<long long>(value)));
   }
-  Json& boolean(bool value) {
-    separate();
-    text_ += value ? "true" : "false";
-    return *this;
-  }
-  Json& null() {
-    separate();
-    text_ += "null";
-    return *this;
-  }
+  Json& boolean(bool value) { return done(w_.value(value)); }
+  Json& null() { return done(w_.null()); }
+  /// An undefined statistic is null.
   Json& optional(const std::optional<double>& value) { return value ? number(*value) : null(); }
-  std::string take() { return std::move(text_); }
+  std::string take() const { return w_.text(); }
 
  private:
-  Json& open(char bracket) {
-    separate();
-    text_ += bracket;
-    first_.push_back(true);
-    return *this;
-  }
-  Json& close(char bracket) {
-    text_ += bracket;
-    first_.pop_back();
-    return *this;
-  }
-  void separate() {
-    if (after_key_) {
-      after_key_ = false;
-      return;
-    }
-    if (!first_.empty()) {
-      if (!first_.back()) text_ += ',';
-      first_.back() = false;
-    }
-  }
-  void quote(std::string_view s) {
-    text_ += '"';
-    for (const char ch : s) {
-      const auto c = static_cast<unsigned char>(ch);
-      switch (ch) {
-        case '"':
-          text_ += "\\\"";
-          break;
-        case '\\':
-          text_ += "\\\\";
-          break;
-        case '\n':
-          text_ += "\\n";
-          break;
-        case '\r':
-          text_ += "\\r";
-          break;
-        case '\t':
-          text_ += "\\t";
-          break;
-        // '<' escaped so that no "</script>" in a study's text can end the page's data block.
-        case '<':
-          text_ += "\\u003c";
-          break;
-        default:
-          if (c < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-            text_ += buffer;
-          } else {
-            text_ += ch;
-          }
-      }
-    }
-    text_ += '"';
-  }
-
-  std::string text_;
-  std::vector<bool> first_;
-  bool after_key_ = false;
+  Json& done(JsonWriter&) { return *this; }
+  JsonWriter w_;
 };
 
 // A cell of a group key: numbers as numbers, text as strings.

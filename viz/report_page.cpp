@@ -48,6 +48,8 @@ std::string report_page_html(const ReportData& data) {
                              std::to_string(data.rows) + " rows</p>");
   page.data_json = report_data_json(data);
   for (std::string_view script : vega_scripts()) page.classic_scripts.push_back(script);
+  // Vega's expressions without eval, which the page's policy forbids.
+  for (const ModuleAsset& module : vega_interpreter_modules()) page.modules.push_back(module);
   page.page_script = "src/report_view.js";
   return html_page_text(page);
 }

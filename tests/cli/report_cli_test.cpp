@@ -9,7 +9,6 @@
 
 #include "tests/support/cli_test_support.hpp"
 #include "tests/support/json_value.hpp"
-#include "tests/support/study_text.hpp"
 
 namespace {
 
@@ -25,24 +24,34 @@ class ReportCli : public TempDirTest {
 
   // A 6-D tripod study with a 2 x 2 sweep of mu and marker noise, 10 samples per grid point.
   std::string tripod_results() {
-    const std::string study =
-        write("study.toml", gwsweep::testing_support::minimal_study_text(
-                                "", "[sweep]\nmu = [0.5, 1.0]\nmarker_sigma = [0, 2]\n", true));
+    const std::string study = write(
+        "study.toml",
+        "seed = 7\nobject = " + quoted(kSource + "/examples/objects/reference_apparatus.toml") +
+            "\nsamples_per_point = 10\n"
+            "[grasp]\nmarkers = [{finger = \"thumb\", position = [-44, 0, -15]},\n"
+            "  {finger = \"index\", position = [22, 38, -15]},\n"
+            "  {finger = \"middle\", position = [22, -38, -15]}]\n"
+            "[disturbances]\nnames = [\"D1\", \"D4\"]\n"
+            "[sweep]\nmu = [0.5, 1.0]\nmarker_sigma = [0, 2]\n");
     const std::string out = (dir_ / "tripod.parquet").string();
     const Result r = run("run " + quoted(study) + " --out " + quoted(out));
     EXPECT_EQ(r.status, 0) << r.err;
     return out;
   }
 
-  // The data block of a page (viz/html_page.hpp: <script type="application/json"
+  // The data block of a page, as text (viz/html_page.hpp: <script type="application/json"
   // id="gwsweep-data">).
-  static JsonValue page_data(const std::string& page_path) {
+  static std::string data_text(const std::string& page_path) {
     const std::string page = file_bytes(page_path);
     const std::string open = "<script type=\"application/json\" id=\"gwsweep-data\">";
     const std::size_t start = page.find(open);
     EXPECT_NE(start, std::string::npos) << "no data block";
+    if (start == std::string::npos) return "{}";
     const std::size_t end = page.find("</script>", start);
-    return gwsweep::test::parse_json(page.substr(start + open.size(), end - start - open.size()));
+    return page.substr(start + open.size(), end - start - open.size());
+  }
+  static JsonValue page_data(const std::string& page_path) {
+    return gwsweep::test::parse_json(data_text(page_path));
   }
 
   // A number of the JSON as the text summarize writes in CSV ("inf" for +inf, "" for null).
@@ -95,9 +104,10 @@ TEST_F(ReportCli, SensitivityCurvesAreSummarizesNumbersDigitForDigit) {
       }
     }
   }
-  const std::string page_text = file_bytes(page);
-  EXPECT_EQ(page_text.find("Infinity"), std::string::npos);
-  EXPECT_EQ(page_text.find("NaN,"), std::string::npos);
+  // Infinite values travel as the string "inf", never as a number JSON does not have.
+  const std::string block = data_text(page);
+  EXPECT_EQ(block.find("Infinity"), std::string::npos);
+  EXPECT_EQ(block.find("NaN"), std::string::npos);
 }
 
 TEST_F(ReportCli, TheVerdictsOfAStudyOfTrialsAreAnalyzesText) {
@@ -135,8 +145,10 @@ TEST_F(ReportCli, BadUseIsOneErrorLineBeforeAnyWorkAndWritesNothing) {
   };
   const std::string missing_dir = (dir_ / "nowhere" / "r.html").string();
   const std::vector<Case> cases = {
-      {quoted(results) + " --out " + quoted(missing_dir), kExitUsage, ".*nowhere.*"},
-      {quoted(results) + " --out " + quoted(dir_.string()), kExitUsage, ".*director.*"},
+      {quoted(results) + " --out " + quoted(missing_dir), kExitInputData,
+       ".*nowhere.* does not exist"},
+      {quoted(results) + " --out " + quoted(dir_.string()), kExitInputData,
+       ".*: cannot write: it is a directory"},
       {quoted(results) + " --out " + quoted((dir_ / "r.parquet").string()), kExitUsage,
        "--out: '.*r\\.parquet' must end in \\.html"},
       {quoted(results) + " --out r.html --resamples 5", kExitUsage, ".*resamples.*"},
