@@ -310,8 +310,8 @@ function drawSamples() {
   }
   s.appendChild(table(['role', 'sample', 'grid point', 'q_eps', 'chosen as'],
     data.samples.map((x) => [x.role, x.sample, x.grid_point, fmt(x.q_eps), x.why])));
-  note(s, 'GWS pictures of these samples: not drawn in this report yet; ' +
-          'gwsweep plot gws draws one from the result file by sample id.');
+  note(s, 'GWS pictures of these samples: not drawn (the GWS scene of gwsweep plot gws is not ' +
+          'part of this report yet); the ids above pick the rows to draw.');
 }
 
 try {
