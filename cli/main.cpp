@@ -4,6 +4,7 @@
 #include "cli/analyze_command.hpp"
 #include "cli/eval_command.hpp"
 #include "cli/merge_command.hpp"
+#include "cli/plot_command.hpp"
 #include "cli/run_cli.hpp"
 #include "cli/run_command.hpp"
 #include "cli/summarize_command.hpp"
@@ -21,5 +22,6 @@ int main(int argc, char** argv) {
   gwsweep::cli::add_analyze_command(app);
   gwsweep::cli::add_synthesize_command(app);
   gwsweep::cli::add_merge_command(app);
+  gwsweep::cli::add_plot_command(app);
   return gwsweep::cli::run_cli(app, argc, argv);
 }

@@ -359,4 +359,12 @@ QualityResult evaluate_quality(std::span<const Wrench> wrenches,
   return r;
 }
 
+const ConvexHull<3>& projection_hull(const QualityWorkspace& workspace) {
+  return workspace.impl().d3.hull;
+}
+
+const ConvexHull<6>& wrench_hull_6d(const QualityWorkspace& workspace) {
+  return workspace.impl().d6.hull;
+}
+
 }  // namespace gwsweep

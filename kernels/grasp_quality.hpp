@@ -72,6 +72,7 @@ class QualityWorkspace {
   QualityWorkspace& operator=(QualityWorkspace&&) noexcept;
   struct Impl;
   Impl& impl() { return *impl_; }
+  const Impl& impl() const { return *impl_; }
 
  private:
   std::unique_ptr<Impl> impl_;
@@ -88,5 +89,21 @@ QualityResult evaluate_quality(std::span<const Wrench> wrenches,
                                std::span<const Wrench> disturbances, const Space& space,
                                QualityWorkspace& workspace, std::span<double> q_w,
                                const QualityOptions& options = {});
+
+template <int D>
+class ConvexHull;
+
+/// The hulls that the last evaluate_quality call on `workspace` built, read-only, for drawing
+/// them (viz/gws_scene.cpp) and for tests; valid until the next call. Outside the hot path: they
+/// only return references. What they hold depends on that call:
+/// - projection_hull: in `projection` space, the 3-D hull of the projected wrenches (facet
+///   vertices index the wrenches in input order); whole when QualityOptions::count_facets was
+///   true, else possibly the targeted subset (ConvexHull::whole()).
+/// - wrench_hull_6d: in `6d` and `slice` space, the 6-D hull of the wrenches (always whole in
+///   `slice` space, whose metrics read every facet).
+/// Either is meaningful only when the call's result is full_dimensional (otherwise the
+/// workspace may hold a hull of the wrenches and the origin, built for Q_w).
+const ConvexHull<3>& projection_hull(const QualityWorkspace& workspace);
+const ConvexHull<6>& wrench_hull_6d(const QualityWorkspace& workspace);
 
 }  // namespace gwsweep

@@ -27,6 +27,7 @@ TEST(WebAssets, EveryNamedAssetIsEmbeddedByteForByte) {
   for (std::string_view s : vega_scripts()) names.push_back(s);
   for (std::string_view s : library_licenses()) names.push_back(s);
   names.push_back("src/smoke_view.js");
+  names.push_back("src/gws_view.js");
   for (std::string_view name : names) {
     const std::string_view text = web_asset(name);
     const bool source = name.substr(0, 4) == "src/";

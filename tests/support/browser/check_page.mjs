@@ -109,6 +109,7 @@ async function main() {
         r.abort('blockedbyclient');
       }
     });
+    const loadStarted = Date.now();  // readyMs: from navigation to ready, without the launch
     await page.goto(pageUrl, { waitUntil: 'load', timeout: args.timeoutMs });
     // Poll for the page's own signal, so the checks never race the drawing.
     const deadline = Date.now() + args.timeoutMs;
@@ -124,11 +125,11 @@ async function main() {
       }));
       errors.push(`window.gwsweepReady not set within ${args.timeoutMs} ms: ${JSON.stringify(state)}`);
     }
-    const readyMs = Date.now() - started;
+    const readyMs = Date.now() - loadStarted;
     const checks = [];
     if (ready) for (const c of args.checks) checks.push(await runCheck(page, c));
     const testInfo = ready ? await page.evaluate(() => window.gwsweepTestInfo ?? null) : null;
-    if (args.screenshot) await page.screenshot({ path: args.screenshot });
+    if (args.screenshot) await page.screenshot({ path: args.screenshot, fullPage: true });
     const ok = ready && errors.length === 0 && checks.every((c) => c.ok);
     result = { ok, errors, checks, testInfo, screenshot: args.screenshot, readyMs, ms: Date.now() - started };
   } finally {
