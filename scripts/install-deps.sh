@@ -18,6 +18,7 @@ packages=(
   # scripts/test-slurm.sh: a single-node Slurm cluster (controller, node daemon, client commands)
   # and the munge authentication daemon it needs
   slurm-wlm munge
+  chromium  # the browser tests of the HTML pages (tests/support/browser, docs/visualisation.md)
 )
 missing=()
 for p in "${packages[@]}"; do
