@@ -4,6 +4,7 @@
 // and exits 0 when ok, 1 otherwise (2 for bad arguments).
 //
 //   node check_page.mjs PAGE.html --checks CHECKS.json --screenshot OUT.png [--timeout-ms N]
+// (--timeout-ms: how long after the page has loaded it may take to set gwsweepReady; 20000)
 //
 // The page fails on: any console message of type error (or an "assert"), any uncaught page
 // error, any request other than the page itself (its file:// URL), data: or blob: URLs, and a
@@ -84,6 +85,7 @@ async function main() {
   // only when allowed explicitly (docs/visualisation.md).
   const browser = await puppeteer.launch({
     executablePath: chromiumPath,
+    timeout: 120000,  // a busy machine can take long to start it
     headless: true,
     args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
            '--disable-gpu-sandbox', '--no-first-run', '--no-default-browser-check',
@@ -110,7 +112,9 @@ async function main() {
       }
     });
     const loadStarted = Date.now();  // readyMs: from navigation to ready, without the launch
-    await page.goto(pageUrl, { waitUntil: 'load', timeout: args.timeoutMs });
+    // Loading gets its own generous limit: on a busy machine it can take seconds, and only the
+    // wait for the page's own signal below is what --timeout-ms bounds.
+    await page.goto(pageUrl, { waitUntil: 'load', timeout: 120000 });
     // Poll for the page's own signal, so the checks never race the drawing.
     const deadline = Date.now() + args.timeoutMs;
     let ready = false;
