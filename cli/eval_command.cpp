@@ -45,6 +45,7 @@ struct EvalArguments {
   std::string ref = "0,0,0";
   std::string torque_scale;
   std::string space = "6d";
+  std::string norm = "l1";
   std::string free = "fz,tx,ty";
   std::string slice_at = "0,0,0";
   std::vector<std::string> disturbances;
@@ -312,6 +313,7 @@ void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_option
   ResolvedDisturbances loads = resolve_disturbances(requests, nullptr);
   EvalPipelineModel model{eval_options, std::move(loads.loads), {}};
   model.layout.disturbance_labels = std::move(loads.labels);
+  model.layout.linf = eval_options.norm == GwsNorm::linf;
 
   std::ifstream in = open_input_file(args.grasps_path, "grasps file");
   // The header is read before the output is created: a wrong file leaves nothing behind.
@@ -344,6 +346,7 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
 
   EvalTableLayout layout;
   layout.disturbance_labels = loads.labels;
+  layout.linf = eval_options.norm == GwsNorm::linf;
   if (args.trials_path.empty()) {
     const std::vector<MarkerGrasp> grasps =
         load_marker_grasps(args.markers_path, object.surface, mu);
@@ -417,6 +420,9 @@ void run_eval(const EvalArguments& args, const EvalOptions& options) {
   eval_options.model = contact_model(args, options);
   eval_options.space = metric_space(args, options);
   eval_options.quality.count_facets = !args.no_facet_count;
+  eval_options.norm = args.norm == "linf" ? GwsNorm::linf : GwsNorm::l1;
+  if (eval_options.norm == GwsNorm::linf && args.no_facet_count)
+    throw usage_error("--no-facet-count applies only to --norm l1 (linf counts no facets)");
   const double mu = parse_finite_number(args.mu, "--mu");
   const std::vector<DisturbanceRequest> requests = disturbance_requests(args, markers);
   // Where the table goes, checked before any input is read (never renamed over a device).
@@ -500,6 +506,12 @@ void add_eval_command(CLI::App& app) {
           ->type_name("RHO");
   eval->add_option("--space", args->space, "Space the metrics are computed in")
       ->check(CLI::IsMember({"6d", "slice", "projection"}))
+      ->capture_default_str();
+  eval->add_option(
+          "--norm", args->norm,
+          "l1: the total normal force is bounded (columns q_eps, q_w_*); linf: each "
+          "finger's normal force is (columns q_eps_linf, q_w_linf_*; docs/semantics.md 10)")
+      ->check(CLI::IsMember({"l1", "linf"}))
       ->capture_default_str();
   options.free = eval->add_option("--free", args->free,
                                   "The three free coordinates of slice/projection, among "

@@ -13,6 +13,11 @@
 
 namespace gwsweep {
 
+/// Which grasp wrench space the metrics measure (docs/semantics.md section 10): l1, the convex hull
+/// of the contacts' wrenches (total normal force at most 1: evaluate_quality), or linf, their
+/// Minkowski sum (each contact's normal force at most 1: evaluate_quality_linf).
+enum class GwsNorm { l1, linf };
+
 /// Reusable scratch memory for evaluate_quality_linf: grows to the largest grasp seen and is then
 /// reused, so steady-state evaluation does not allocate. One per thread; not thread-safe.
 class LinfWorkspace {

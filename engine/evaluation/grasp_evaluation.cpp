@@ -22,8 +22,12 @@ QualityResult GraspEvaluator::evaluate(std::span<const Contact> contacts, std::s
   for (std::size_t i = 0; i < contacts.size(); ++i)
     contact_wrenches(contacts[i], options_.model, options_.frame,
                      std::span<Wrench>(wrench_buffer_).subspan(i * per_contact, per_contact));
-  return evaluate_quality(std::span<const Wrench>(wrench_buffer_.data(), n), disturbance_wrenches_,
-                          options_.space, workspace_, q_w, options_.quality);
+  const std::span<const Wrench> wrenches(wrench_buffer_.data(), n);
+  if (options_.norm == GwsNorm::linf)
+    return evaluate_quality_linf(wrenches, per_contact, disturbance_wrenches_, options_.space,
+                                 linf_workspace_, q_w);
+  return evaluate_quality(wrenches, disturbance_wrenches_, options_.space, workspace_, q_w,
+                          options_.quality);
 }
 
 }  // namespace gwsweep

@@ -8,6 +8,7 @@
 
 #include "kernels/contact_models.hpp"
 #include "kernels/grasp_quality.hpp"
+#include "kernels/minkowski_gws.hpp"
 
 namespace gwsweep {
 
@@ -23,7 +24,8 @@ struct GraspEvalOptions {
   ContactModel model;
   TorqueFrame frame;
   Space space;
-  QualityOptions quality;  ///< e.g. whether to count merged facets
+  QualityOptions quality;      ///< e.g. whether to count merged facets (l1 only)
+  GwsNorm norm = GwsNorm::l1;  ///< linf: each contact's normal force bounded (n_facets is -1)
 };
 
 class GraspEvaluator {
@@ -48,6 +50,7 @@ class GraspEvaluator {
   std::vector<Wrench> disturbance_wrenches_;
   std::vector<Wrench> wrench_buffer_;
   QualityWorkspace workspace_;
+  LinfWorkspace linf_workspace_;
 };
 
 }  // namespace gwsweep

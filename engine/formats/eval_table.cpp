@@ -15,6 +15,8 @@ namespace {
 constexpr std::array<std::string_view, 4> kMetricColumns = {"force_closure", "q_eps",
                                                             "q_eps_signed", "n_facets"};
 constexpr std::string_view kQwColumnPrefix = "q_w_";
+constexpr std::array<std::string_view, 2> kLinfMetricColumns = {"force_closure", "q_eps_linf"};
+constexpr std::string_view kLinfQwColumnPrefix = "q_w_linf_";
 // The contact columns of one finger, <finger>_<suffix>, in output order; contact_values gives
 // the numbers in the same order.
 constexpr std::array<std::string_view, 7> kContactColumnSuffixes = {
@@ -76,10 +78,13 @@ EvalTableLayout indexed_layout(std::size_t disturbance_count) {
 std::vector<std::string> eval_table_columns(const EvalTableLayout& layout) {
   std::vector<std::string> columns = {layout.id_column};
   columns.insert(columns.end(), layout.factor_names.begin(), layout.factor_names.end());
-  columns.insert(columns.end(), kMetricColumns.begin(), kMetricColumns.end());
-  for (const std::string& label : layout.disturbance_labels)
-    columns.push_back(std::string(kQwColumnPrefix) + label);
-  if (layout.applied) columns.push_back(std::string(kQwColumnPrefix) + "applied");
+  if (layout.linf)
+    columns.insert(columns.end(), kLinfMetricColumns.begin(), kLinfMetricColumns.end());
+  else
+    columns.insert(columns.end(), kMetricColumns.begin(), kMetricColumns.end());
+  const std::string prefix(layout.linf ? kLinfQwColumnPrefix : kQwColumnPrefix);
+  for (const std::string& label : layout.disturbance_labels) columns.push_back(prefix + label);
+  if (layout.applied) columns.push_back(prefix + "applied");
   for (const std::string& finger : layout.fingers)
     for (std::string_view suffix : kContactColumnSuffixes)
       columns.push_back(finger + "_" + std::string(suffix));
@@ -144,10 +149,12 @@ void append_eval_row(std::string& out, const EvalRow& row, const EvalTableLayout
   }
   out += row.quality.force_closure ? ",1," : ",0,";
   append_metric(out, row.quality.q_eps);
-  out += ',';
-  append_metric(out, row.quality.q_eps_signed);
-  out += ',';
-  append_integer(out, row.quality.n_facets);
+  if (!layout.linf) {
+    out += ',';
+    append_metric(out, row.quality.q_eps_signed);
+    out += ',';
+    append_integer(out, row.quality.n_facets);
+  }
   for (double q : row.q_w) {
     out += ',';
     append_metric(out, q);

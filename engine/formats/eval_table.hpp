@@ -4,6 +4,9 @@
 //   grasp,force_closure,q_eps,q_eps_signed,n_facets,q_w_<D1>,...,q_w_<Dk>
 //        [,<F>_x,<F>_y,<F>_z,<F>_nx,<F>_ny,<F>_nz,<F>_marker_distance for every finger F]
 //
+// or, for the L-infinity norm (EvalTableLayout::linf), grasp,force_closure,q_eps_linf,
+// q_w_linf_<D1>,...,q_w_linf_<Dk>[, the same contact columns].
+//
 // force_closure is 0 or 1, n_facets an integer, every other number is printed in the shortest
 // form that reads back to the same double (std::to_chars without a precision: 0.1, not
 // 0.10000000000000001; 1e+22); +inf (a disturbance the grasp cannot resist) is printed as `inf`. Q_w columns follow the order the disturbances
@@ -52,6 +55,10 @@ struct EvalTableLayout {
   std::vector<std::string> disturbance_labels;
   bool applied = false;
   std::vector<std::string> fingers;
+  /// The L-infinity norm's columns (eval --norm linf): force_closure,q_eps_linf, then
+  /// q_w_linf_<label> (and q_w_linf_applied); q_eps_signed and n_facets are left out (the origin
+  /// is always in the L-infinity GWS, and its facets are not counted).
+  bool linf = false;
 };
 
 /// The layout of `disturbance_count` numeric disturbances and no contact columns: labels
