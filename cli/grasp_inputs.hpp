@@ -34,6 +34,7 @@ struct EvalArguments {
   std::string ref = "0,0,0";
   std::string torque_scale;
   std::string space = "6d";
+  std::string norm = "l1";  ///< eval only (plot gws draws the L1 hull)
   std::string free = "fz,tx,ty";
   std::string slice_at = "0,0,0";
   std::vector<std::string> disturbances;
