@@ -109,6 +109,9 @@ trap 'rm -rf "$copy_root"' EXIT
 copy="$copy_root/gwsweep-src"
 mkdir -p "$copy"
 git ls-files -z --cached --others --exclude-standard | xargs -0 cp --parents -t "$copy"
+# The pinned web libraries the build embeds (viz/) are ignored by git: the copy shares this
+# checkout's (scripts/install-node-deps.sh installed them).
+ln -s "$PWD/web/node_modules" "$copy/web/node_modules"
 ! git -C "$copy" rev-parse 2>/dev/null || fail "$copy is inside a git checkout"
 configure_copy() {
   rm -rf "$work/copy-build"
