@@ -1,5 +1,7 @@
 #include "testing/oracles/lp_oracle.hpp"
 
+#include "testing/oracles/glpk_solve.hpp"
+
 #include <limits>
 
 #include <Eigen/SVD>
@@ -73,14 +75,16 @@ LpResult lp_q_w(const std::vector<Eigen::VectorXd>& wrenches_in,
     }
   }
   glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  solve_and_delete(lp, exact, result);
+  return result;
+}
+
+void solve_and_delete(glp_prob* lp, bool exact, LpResult& result) {
   glp_smcp parm;
   glp_init_smcp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
-  // GLPK's floating-point simplex was seen to cycle forever on these degenerate LPs: bound it.
   parm.it_lim = 100000;
   parm.tm_lim = 20000;  // ms
-  // exact: GLPK's rational-arithmetic simplex from the standard basis, independent of the
-  // floating-point solver (a warm start from its basis was seen to inherit false verdicts).
   if (exact) {
     glp_std_basis(lp);
     glp_exact(lp, &parm);
@@ -97,7 +101,6 @@ LpResult lp_q_w(const std::vector<Eigen::VectorXd>& wrenches_in,
     result.value = std::numeric_limits<double>::infinity();
   }
   glp_delete_prob(lp);
-  return result;
 }
 
 }  // namespace gwsweep::oracle

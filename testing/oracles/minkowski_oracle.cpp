@@ -6,6 +6,8 @@
 #include <Eigen/SVD>
 #include <glpk.h>
 
+#include "testing/oracles/glpk_solve.hpp"
+
 namespace gwsweep::oracle {
 
 std::vector<Eigen::VectorXd> minkowski_sum_points(const std::vector<Eigen::VectorXd>& wrenches,
@@ -94,25 +96,7 @@ LpResult lp_q_w_linf(const std::vector<Eigen::VectorXd>& wrenches_in, int per_co
   for (int i = 0; i < contacts; ++i) put(rank + i + 1, n + 1, -1.0);
   glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
 
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.it_lim = 100000;  // the floating-point simplex was seen to cycle on degenerate LPs
-  parm.tm_lim = 20000;   // ms
-  if (exact) {
-    glp_std_basis(lp);
-    glp_exact(lp, &parm);
-  } else {
-    glp_scale_prob(lp, GLP_SF_AUTO);
-    glp_adv_basis(lp, 0);
-    glp_simplex(lp, &parm);
-  }
-  result.glpk_status = glp_get_status(lp);
-  if (result.glpk_status == GLP_OPT) {
-    result.feasible = true;
-    result.value = glp_get_obj_val(lp);
-  }
-  glp_delete_prob(lp);
+  solve_and_delete(lp, exact, result);  // value +inf without an optimum, as set above
   return result;
 }
 
