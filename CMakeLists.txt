@@ -17,6 +17,10 @@ option(GWSWEEP_INSTALL "Add the install rules and the CMake package" ${PROJECT_I
 option(GWSWEEP_WERROR "Treat warnings as errors" OFF)
 option(GWSWEEP_MPI "Let `gwsweep run` split a study over mpirun's ranks (OpenMPI: libopenmpi-dev)" OFF)
 option(GWSWEEP_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
+# viz/ embeds pinned JavaScript libraries from web/node_modules (scripts/install-node-deps.sh), so
+# a project that includes gwsweep does not need Node unless it asks for the pictures.
+option(GWSWEEP_BUILD_VIZ "Build the pictures (gwsweep plot, gwsweep report; needs web/node_modules)"
+  ${PROJECT_IS_TOP_LEVEL})
 option(GWSWEEP_BUILD_PYTHON "Build the Python module (python/; needs pybind11-dev, python3-dev, python3-numpy)" ${PROJECT_IS_TOP_LEVEL})
 set(GWSWEEP_SANITIZE "" CACHE STRING
   "Sanitizers for every target, e.g. address,undefined (scripts/test-sanitizers.sh); empty: none")
@@ -121,7 +125,11 @@ add_subdirectory(table)     # in-memory column tables and their schema
 add_subdirectory(parquet)   # the Parquet file format
 add_subdirectory(stats)     # bootstrap and summaries
 add_subdirectory(jobs)      # studies and the parallel runner
-add_subdirectory(viz)       # pictures: self-contained HTML pages (web/) and SVG
+if(GWSWEEP_BUILD_VIZ)
+  add_subdirectory(viz)     # pictures: self-contained HTML pages (web/) and SVG
+elseif(GWSWEEP_BUILD_TESTS)
+  message(FATAL_ERROR "GWSWEEP_BUILD_TESTS needs GWSWEEP_BUILD_VIZ: the suite tests the pictures too")
+endif()
 if(GWSWEEP_MPI)
   add_subdirectory(mpi)     # `gwsweep run` under mpirun: a shard per rank, merged by rank 0
 endif()

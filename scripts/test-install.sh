@@ -7,9 +7,11 @@
 #     (its programs check Q_eps of a known grasp and the version);
 #  3. a file compiled with another instruction set than the installed kernels is refused by
 #     kernels/simd_abi_check.hpp, and the same file with the right one compiles;
-#  4. the consumer with gwsweep through add_subdirectory: no tests or benchmarks come with it;
-#  5. a copy of the source that is no git checkout (alone, or inside another repository) reports
-#     the commit "unknown" in gwsweep/version.hpp;
+#  4. the consumer with gwsweep through add_subdirectory: no tests, benchmarks or pictures come
+#     with it (its gwsweep's `report` says it was built without them);
+#  5. a copy of the source that is no git checkout (alone, or inside another repository), without
+#     web/node_modules and with GWSWEEP_BUILD_VIZ=OFF, configures and reports the commit
+#     "unknown" in gwsweep/version.hpp;
 #  6. `cpack -G DEB`: the package lists the config file and the program, and the consumer builds
 #     and runs against its unpacked contents.
 # Work folders are under <build>/test-install/ (replaced on each run).
@@ -101,6 +103,16 @@ build_and_run_consumer "$work/subdirectory" -DGWSWEEP_CONSUMER_MODE=subdirectory
 # The consumer's CMakeLists.txt already stops on a test or benchmark target; the options too:
 grep -q '^GWSWEEP_BUILD_TESTS:BOOL=OFF' "$work/subdirectory/CMakeCache.txt" || fail "tests on"
 grep -q '^GWSWEEP_BUILD_BENCH:BOOL=OFF' "$work/subdirectory/CMakeCache.txt" || fail "bench on"
+# ...and no pictures (they need Node's web/node_modules): plot and report say how to get them.
+grep -q '^GWSWEEP_BUILD_VIZ:BOOL=OFF' "$work/subdirectory/CMakeCache.txt" || fail "viz on"
+cmake --build "$work/subdirectory" --target gwsweep >"$work/subdirectory.gwsweep.log" 2>&1 ||
+  { cat "$work/subdirectory.gwsweep.log"; fail "building gwsweep without viz"; }
+status=0
+"$work/subdirectory/gwsweep/cli/gwsweep" report results.parquet --out r.html 2>"$work/no-viz.txt" ||
+  status=$?
+[ "$status" = 2 ] && grep -qF "built without pictures (GWSWEEP_BUILD_VIZ=OFF)" "$work/no-viz.txt" ||
+  { cat "$work/no-viz.txt"; fail "gwsweep report without viz: exit $status"; }
+echo "without viz: $(cat "$work/no-viz.txt")"
 
 step "5. the source commit of a copy that is no git checkout"
 # Outside the build folder, which is inside gwsweep's own checkout.
@@ -109,14 +121,13 @@ trap 'rm -rf "$copy_root"' EXIT
 copy="$copy_root/gwsweep-src"
 mkdir -p "$copy"
 git ls-files -z --cached --others --exclude-standard | xargs -0 cp --parents -t "$copy"
-# The pinned web libraries the build embeds (viz/) are ignored by git: the copy shares this
-# checkout's (scripts/install-node-deps.sh installed them).
-ln -s "$PWD/web/node_modules" "$copy/web/node_modules"
+# The copy has no web/node_modules (ignored by git), so it is configured without the pictures:
+# that also checks that a build without Node's libraries configures.
 ! git -C "$copy" rev-parse 2>/dev/null || fail "$copy is inside a git checkout"
 configure_copy() {
   rm -rf "$work/copy-build"
   cmake -S "$copy" -B "$work/copy-build" -G Ninja -DGWSWEEP_BUILD_TESTS=OFF \
-    -DGWSWEEP_BUILD_BENCH=OFF >"$work/copy-configure.log" 2>&1 ||
+    -DGWSWEEP_BUILD_BENCH=OFF -DGWSWEEP_BUILD_VIZ=OFF >"$work/copy-configure.log" 2>&1 ||
     { cat "$work/copy-configure.log"; fail "configuring the copy"; }
   grep -q '^#define GWSWEEP_SOURCE_COMMIT "unknown"$' "$work/copy-build/include/gwsweep/gwsweep/version.hpp" ||
     fail "the copy $1 does not report the commit as unknown"
