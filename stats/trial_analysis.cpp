@@ -66,7 +66,10 @@ class BoundedDraws {
 // A set of trials reduced to what a statistic needs, for any weighting of its trials (a
 // multiplicity per trial: bootstrap counts, or 0/1 for a permutation's level).
 // mean / mean_resistance: per trial the sum (of finite values / of 1/value) and the count (of
-// finite values / of all values); the statistic is sum_t w_t sum_t / sum_t w_t count_t.
+// finite values / of all values); the statistic is sum_t w_t sum_t / sum_t w_t count_t. The sums
+// are of deviations from the set's first term (origin_), added back at the end, as summarize's
+// means are (stats/bootstrap.cpp): a level whose values are all equal has exactly that value as
+// its mean and interval, instead of one that differs in the last digits.
 // median: all values sorted, each with its trial, and per trial its number of values; the
 // statistic is the weighted median, found by one scan of the sorted values.
 class TrialSet {
@@ -107,7 +110,7 @@ class TrialSet {
       count += std::uint64_t(weight[t]) * count_[t];
     }
     if (count == 0) return std::nullopt;
-    return sum / double(count);
+    return origin_ + sum / double(count);
   }
 
  private:
@@ -127,7 +130,7 @@ class TrialSet {
       switch (statistic_) {
         case TrialStatistic::mean:
           if (!infinite) {
-            sum += v;
+            sum += deviation(v);
             ++count;
           }
           break;
@@ -137,7 +140,7 @@ class TrialSet {
                 "trial analysis: mean_resistance needs values > 0 (r = 1/value), got " +
                 std::to_string(v));
           }
-          sum += infinite ? 0.0 : 1.0 / v;
+          sum += deviation(infinite ? 0.0 : 1.0 / v);
           ++count;
           break;
         case TrialStatistic::median:
@@ -150,6 +153,15 @@ class TrialSet {
     replicates_ += trial.replicates.size();
     sum_.push_back(sum);
     count_.push_back(count);
+  }
+
+  // term - origin_, where origin_ is the first term the set sees.
+  double deviation(double term) {
+    if (!have_origin_) {
+      origin_ = term;
+      have_origin_ = true;
+    }
+    return term - origin_;
   }
 
   double weighted_median(const std::uint32_t* weight) const {
@@ -178,6 +190,8 @@ class TrialSet {
   std::vector<std::uint32_t> owner_;
   std::size_t replicates_ = 0;
   std::size_t infinite_ = 0;
+  double origin_ = 0.0;  // see deviation()
+  bool have_origin_ = false;
 };
 
 std::optional<double> difference_of(std::optional<double> a, std::optional<double> b) {

@@ -322,6 +322,29 @@ TEST(TrialAnalysis, MeanResistanceWithInfiniteValues) {
   expect_no_nan(mean);
 }
 
+// Hardening item 8 for analyze: a level whose values are all equal (here a value whose sums
+// round: 16.385265994571636 summed 21 times is not 21 times it) has exactly that value as its
+// mean, and an interval of its own value; the mean resistance likewise.
+TEST(TrialAnalysis, AllEqualValuesGiveExactlyThatValue) {
+  const double v = 16.385265994571636;
+  const Trials a(7, TrialValues{std::vector<double>(3, v)});
+  const Trials b(5, TrialValues{std::vector<double>(4, v)});
+  double naive = 0.0;
+  for (int i = 0; i < 21; ++i) naive += v;
+  ASSERT_NE(naive / 21.0, v) << "the value no longer shows the rounding this test is about";
+  for (TrialStatistic statistic : {TrialStatistic::mean, TrialStatistic::mean_resistance}) {
+    const double expected = statistic == TrialStatistic::mean ? v : 1.0 / v;
+    EXPECT_EQ(bits(*level_statistic(a, statistic)), bits(expected));
+    const CompareResult r = compare_levels(a, b, options(statistic, 500, 200));
+    ASSERT_TRUE(r.defined && r.estimate_a && r.estimate_b && r.difference);
+    EXPECT_EQ(bits(*r.estimate_a), bits(expected));
+    EXPECT_EQ(bits(*r.estimate_b), bits(expected));
+    EXPECT_EQ(*r.difference, 0.0);
+    EXPECT_EQ(r.ci_low, 0.0);
+    EXPECT_EQ(r.ci_high, 0.0);
+  }
+}
+
 TEST(TrialAnalysis, RejectsBadInput) {
   const Trials good = trials({{1.0}, {2.0}});
   const CompareOptions o = options(TrialStatistic::mean);
