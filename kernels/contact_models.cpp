@@ -29,6 +29,9 @@ const SfcDirections kSfcDirections;
 
 constexpr int kSfcWrenches = 20;
 
+// Below this tangential length a direction of kSfcDirections is a pole (see the graspit mapping).
+constexpr double kPoleTangential = 1e-9;
+
 }  // namespace
 
 int wrenches_per_contact(const ContactModel& model) {
@@ -92,8 +95,10 @@ void contact_wrenches(const Contact& contact, const ContactModel& model, const T
         u /= denom;
       } else {
         // Zero torsion length: the ellipsoid is flat; keep the tangential part of the direction.
+        // The poles (latitude +-90 degrees) give f = n: their tangential parts are cos(pi/2) =
+        // 6e-17, not 0, so they are recognised by size (the other directions' are >= cos(45°)).
         const double t = std::hypot(u.x(), u.y());
-        u = t > 0 ? Vec3(u.x() / t, u.y() / t, 0.0) : Vec3::Zero();
+        u = t > kPoleTangential ? Vec3(u.x() / t, u.y() / t, 0.0) : Vec3::Zero();
       }
       const Vec3 f = n + mu * (u.x() * t1 + u.y() * t2);
       Wrench w = force_wrench(f);

@@ -187,14 +187,22 @@ TEST(ContactModels, SfcGraspitDirectionsLieOnTheEllipsoid) {
     expect_vec_near(wi.tail<3>(), z * c.mu * c.normal);
     EXPECT_NEAR(x * x + y * y + z * z / (e * e), 1.0, 1e-12);
   }
-  // Zero torsion length: no torsion; each tangential direction has unit length, or none at all
-  // (the poles' tangential parts are zero up to rounding, cos(pi/2) != 0).
+  // Zero torsion length: no torsion; each tangential direction has unit length, and the two
+  // poles give exactly the normal force (docs/semantics.md 2). The poles' directions have
+  // tangential parts cos(pi/2) = 6e-17, which once became unit edges.
+  int poles = 0;
   for (const Wrench& wi : wrenches(c, sfc(0.0, SfcSampling::graspit))) {
     expect_vec_near(wi.tail<3>(), Vec3::Zero());
     const double t = (wi.head<3>() - c.normal).norm() / c.mu;
-    EXPECT_TRUE(t < 1e-12 || std::abs(t - 1.0) < 1e-12) << t;
+    if (t == 0.0) {
+      ++poles;
+      EXPECT_EQ(wi.head<3>(), c.normal);
+    } else {
+      EXPECT_NEAR(t, 1.0, 1e-12);
+    }
     EXPECT_NEAR((wi.head<3>() - c.normal).dot(c.normal), 0.0, kTol);
   }
+  EXPECT_EQ(poles, 2);
 }
 
 TEST(ContactModels, SfcParametricWithZeroTorsionLengthHasNoTorsion) {
