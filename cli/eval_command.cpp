@@ -98,9 +98,9 @@ void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_option
   model.layout.disturbance_labels = std::move(loads.labels);
   model.layout.linf = eval_options.norm == GwsNorm::linf;
 
-  std::ifstream in = open_input_file(args.grasps_path, "grasps file");
+  GraspsInput input = open_grasps_input(args.grasps_path);
   // The header is read before the output is created: a wrong file leaves nothing behind.
-  GraspCsvReader reader(in, args.grasps_path, default_mu);
+  GraspCsvReader reader(*input.stream, input.name, default_mu);
   PartialFile table(out);
   evaluate_grasps_csv(reader, model, table, pipeline_options(args));
   table.commit();

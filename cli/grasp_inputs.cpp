@@ -1,6 +1,7 @@
 #include "cli/grasp_inputs.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <set>
 #include <stdexcept>
 
@@ -8,6 +9,7 @@
 #include "cli/run_cli.hpp"
 #include "engine/evaluation/mass_disturbances.hpp"
 #include "engine/formats/input_error.hpp"
+#include "engine/formats/input_file.hpp"
 
 namespace gwsweep::cli {
 namespace {
@@ -194,10 +196,25 @@ ObjectSpec load_object_in_frame(const EvalArguments& args, const EvalOptions& op
   return object;
 }
 
+GraspsInput open_grasps_input(const std::string& path) {
+  GraspsInput input;
+  if (path == "-") {
+    // A repeated grasp id in a pipe is judged by its 64-bit hash alone (grasp_csv.hpp).
+    input.stream = &std::cin;
+    input.name = "standard input";
+  } else {
+    input.file = open_input_file(path, "grasps file");
+    input.stream = &input.file;
+    input.name = path;
+  }
+  return input;
+}
+
 void add_grasp_source_options(CLI::App* eval, EvalArguments& args, EvalOptions& options) {
   options.grasps =
       eval->add_option("GRASPS.csv", args.grasps_path,
-                       "The grasps CSV file (required unless --object and --markers are given)");
+                       "The grasps CSV file, or - for standard input (required unless --object and "
+                       "--markers are given)");
   options.object =
       eval->add_option("--object", args.object_path,
                        "Object TOML file (surface, torque frame, sites, named disturbances); "

@@ -4,6 +4,8 @@
 // with their checks and conversions. One definition, so the two commands accept the same
 // options with the same names, defaults, checks and messages (docs/cli.md).
 
+#include <fstream>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,6 +81,16 @@ struct ResolvedDisturbances {
 /// --disturbance) to `command`, bound to `args` (whose values are the defaults shown) and
 /// recorded in `options`.
 void add_grasp_source_options(CLI::App* command, EvalArguments& args, EvalOptions& options);
+
+/// The grasps CSV named on the command line, open: `-` is standard input (a pipe; the reader
+/// streams it), any other path a regular file (engine/formats/input_file.hpp). `name` is what
+/// messages call it.
+struct GraspsInput {
+  std::ifstream file;
+  std::istream* stream = nullptr;
+  std::string name;
+};
+GraspsInput open_grasps_input(const std::string& path);
 
 /// Whether the option was given on the command line.
 bool given(const CLI::Option* option);

@@ -110,8 +110,9 @@ void run_plot_gws(const PlotArguments& args, const PlotOptions& options) {
   if (!markers) {
     eval_options.frame = torque_frame(in, options.grasps);
     loads = resolve_disturbances(requests, nullptr);
-    source = in.grasps_path;
-    for (GraspRecord& g : read_grasps_csv(in.grasps_path, mu))
+    GraspsInput input = open_grasps_input(in.grasps_path);
+    source = input.name;
+    for (GraspRecord& g : parse_grasps_csv(*input.stream, input.name, mu))
       all.push_back({std::move(g.id), std::move(g.contacts)});
   } else {
     const ObjectSpec object = load_object_in_frame(in, options.grasps);

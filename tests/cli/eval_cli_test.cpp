@@ -105,6 +105,32 @@ TEST_F(EvalCli, OutFileHoldsExactlyWhatStdoutGets) {
       << "no temporary file is left next to --out";
 }
 
+// `-` reads the grasps CSV from standard input, e.g. a pipe from another program: the same rows
+// as from the file; its errors name "standard input" with the line; a grasp id that reappears
+// is caught in a pipe too (by its hash: the pipe cannot be read again).
+TEST_F(EvalCli, DashReadsAPipe) {
+  const Result from_file = run("eval " + quoted(kExample) + " " + kExampleOptions);
+  const Result from_pipe = gwsweep::testing_support::run_command(
+      "cat " + quoted(kExample) + " | " + quoted(GWSWEEP_BINARY) + " eval - " + kExampleOptions +
+          " --threads 2",
+      dir_);
+  ASSERT_EQ(from_pipe.status, 0) << from_pipe.err;
+  EXPECT_EQ(from_pipe.out, from_file.out);
+
+  const std::string repeated = write_grasps(
+      "repeated.csv", std::string(kHeader) + "a,40,0,0,-1,0,0\nb,40,0,0,-1,0,0\na,0,40,0,0,-1,0\n");
+  const Result bad = gwsweep::testing_support::run_command(
+      "cat " + quoted(repeated) + " | " + quoted(GWSWEEP_BINARY) + " eval - --torque-scale 40",
+      dir_);
+  EXPECT_EQ(bad.status, kExitInputData);
+  EXPECT_TRUE(std::regex_search(bad.err, std::regex("^gwsweep: error: standard input:4: .*'a'")))
+      << bad.err;
+  const Result empty = gwsweep::testing_support::run_command(
+      quoted(GWSWEEP_BINARY) + " eval - --torque-scale 40 </dev/null", dir_);
+  EXPECT_EQ(empty.status, kExitInputData);
+  EXPECT_NE(empty.err.find("standard input: empty file"), std::string::npos) << empty.err;
+}
+
 TEST_F(EvalCli, EveryModelAndSpaceRuns) {
   for (const std::string options :
        {"--model frictionless", "--model pcwf --edges 4 --mu 0.3", "--model sfc --torsion-length 2",
