@@ -34,7 +34,7 @@ void scene_json(JsonWriter& w, const GwsScene& s) {
   vec(w, s.frame.reference);
   w.member("forceClosure", s.quality.force_closure).member("qEps", s.quality.q_eps);
   w.member("qEpsSigned", s.quality.q_eps_signed).member("nFacets", s.quality.n_facets);
-  w.member("hullNote", s.hull_note);
+  w.member("hullNote", s.hull_note).member("note", s.note);
   w.key("vertices").begin_array();
   for (const Vec3& v : s.vertices) vec(w, v);
   w.end_array();
@@ -85,6 +85,7 @@ canvas { display: block; }
 #gws-tooltip { position: fixed; pointer-events: none; background: #fffbe6; border: 1px solid #aa8;
   padding: 3px 6px; font-size: 12px; display: none; white-space: pre; }
 .gws-note { color: #a33; }
+.gws-row-note { color: #555; max-width: 460px; }
 )CSS";
 
 }  // namespace
@@ -111,7 +112,7 @@ std::string gws_page(std::span<const GwsScene> scenes, const GwsPageOptions& opt
                    "the origin to where it leaves the hull; green: the Q_eps ball.</p>\n"
                    "<div id=\"gws-panels\"></div><div id=\"gws-tooltip\"></div>";
   page.data_json = gws_scene_json(scenes, options);
-  page.modules.assign(three_modules().begin(), three_modules().end());
+  page.modules.assign(gws_view_modules().begin(), gws_view_modules().end());
   page.page_script = "src/gws_view.js";
   return html_page_text(page);
 }

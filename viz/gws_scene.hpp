@@ -67,6 +67,9 @@ struct GwsScene {
   std::vector<Vec3> vertices;
   std::vector<GwsFace> faces;  ///< empty when the hull (or the slice) is empty or flat
   std::string hull_note;       ///< why there are no faces, when there are none
+  /// A line shown under the panel's title, e.g. how the drawn values compare with a result
+  /// file's (viz/result_row_scene.hpp); empty for none.
+  std::string note;
 
   QualityResult quality;  ///< force_closure, q_eps (the radius of the ball), n_facets, ...
   std::vector<GwsDisturbance> disturbances;

@@ -75,6 +75,7 @@ void panel(std::string& out, const GwsScene& scene, const Camera& cam, double ex
            ", Q_eps = " + label_number(scene.quality.q_eps) + " N (" + scene.space + ", " +
            scene.model + ")",
        "font-size=\"11\"");
+  if (!scene.note.empty()) text(left + 10, 53, scene.note, "font-size=\"10\" fill=\"#555\"");
   // Axes, behind everything.
   for (int j = 0; j < 3; ++j) {
     Vec3 a = Vec3::Zero(), b = Vec3::Zero();

@@ -31,6 +31,9 @@ class JsonWriter {
   JsonWriter& value(std::string_view text);
   JsonWriter& value(const char* text) { return value(std::string_view(text)); }
   JsonWriter& null();
+  /// `json`, a complete value written by another JsonWriter (so it keeps every rule above), as
+  /// the next value: one page's data can hold another's (the report holds GWS scenes).
+  JsonWriter& raw(std::string_view json);
   /// Shorthand for key(name).value(v).
   template <typename T>
   JsonWriter& member(std::string_view name, const T& v) {

@@ -5,7 +5,9 @@
 #include <map>
 #include <stdexcept>
 
+#include "jobs/result_row_grasp.hpp"
 #include "stats/analysis_spec.hpp"
+#include "viz/result_row_scene.hpp"
 
 namespace gwsweep::viz {
 namespace {
@@ -246,13 +248,46 @@ std::vector<ReportSample> chosen_samples(const TableSchema& schema, const RowBat
     if (worse) worst = i;
   }
   auto make = [&](std::string role, std::size_t i, std::string why) {
-    return ReportSample{std::move(role), sample[i], grid[i], q_eps[i], std::move(why)};
+    ReportSample s;
+    s.role = std::move(role);
+    s.sample = sample[i];
+    s.grid_point = grid[i];
+    s.q_eps = q_eps[i];
+    s.why = std::move(why);
+    s.row = i;
+    return s;
   };
   const std::string ties = signed_q ? " (ties: by q_eps_signed, then the lowest sample id)"
                                     : " (ties: the lowest sample id)";
   return {make("nominal", nominal, "the first sample of the first grid point"),
           make("best", best, "the highest q_eps" + ties),
           make("worst", worst, "the lowest q_eps" + ties)};
+}
+
+// The chosen samples' GWS pictures, each rebuilt from the file alone and drawn with one shared
+// scale (the page's). A sample that cannot be drawn says why instead; the rest of the report
+// does not depend on the pictures, so nothing here stops it.
+void draw_samples(const ReportInput& input, std::vector<ReportSample>& samples) {
+  std::optional<ResultRowGrasps> grasps;
+  std::string unavailable;
+  try {
+    grasps.emplace(input.label, *input.schema, *input.rows, *input.metadata);
+  } catch (const std::runtime_error& e) {
+    unavailable = e.what();
+  }
+  for (ReportSample& s : samples) {
+    if (!grasps) {
+      s.not_drawn = unavailable;
+      continue;
+    }
+    try {
+      const ResultRowGrasp row = grasps->rebuild(s.row);
+      s.scene = result_row_scene(row, s.role + ": " + result_row_name(row),
+                                 default_drawn_space(grasps->options()));
+    } catch (const std::exception& e) {
+      s.not_drawn = e.what();
+    }
+  }
 }
 
 std::optional<double> resisted_fraction_of(const GroupSummary& group, const std::string& metric) {
@@ -332,7 +367,9 @@ ReportData build_report_data(const ReportInput& input, const ReportOptions& opti
       data.analyses = run_analyses(spec, schema, rows, options.bootstrap.threads);
     }
   }
+  progress(options, "GWS pictures of the chosen samples");
   data.samples = chosen_samples(schema, rows);
+  draw_samples(input, data.samples);
   return data;
 }
 

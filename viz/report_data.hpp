@@ -20,6 +20,7 @@
 #include "stats/trial_analyses.hpp"
 #include "table/row_batch.hpp"
 #include "table/table_schema.hpp"
+#include "viz/gws_scene.hpp"
 
 namespace gwsweep::viz {
 
@@ -69,7 +70,12 @@ struct ReportSample {
   std::int64_t sample = 0;
   std::int64_t grid_point = 0;
   double q_eps = 0.0;
-  std::string why;  ///< how it was chosen, for the page
+  std::string why;      ///< how it was chosen, for the page
+  std::size_t row = 0;  ///< its row in the table
+  /// Its GWS picture, rebuilt from the file (viz/result_row_scene.hpp) in the file's space, or
+  /// in the paper's slice for a study evaluated in 6d space; none when it cannot be drawn.
+  std::optional<GwsScene> scene;
+  std::string not_drawn;  ///< why there is no picture (a file without provenance, a failed row)
 };
 
 struct ReportData {

@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "stats/summary_table.hpp"
+#include "viz/gws_page.hpp"
 #include "viz/json_writer.hpp"
 #include "viz/report_data.hpp"
 
@@ -26,6 +27,7 @@ class Json {
   }
   Json& boolean(bool value) { return done(w_.value(value)); }
   Json& null() { return done(w_.null()); }
+  Json& raw(std::string_view json) { return done(w_.raw(json)); }
   /// An undefined statistic is null.
   Json& optional(const std::optional<double>& value) { return value ? number(*value) : null(); }
   std::string take() const { return w_.text(); }
@@ -278,6 +280,7 @@ std::string report_data_json(const ReportData& data) {
   else
     j.null();
   j.key("samples").begin_array();
+  std::vector<GwsScene> scenes;
   for (const ReportSample& s : data.samples) {
     j.begin_object();
     j.key("role").string(s.role);
@@ -285,9 +288,20 @@ std::string report_data_json(const ReportData& data) {
     j.key("grid_point").integer(s.grid_point);
     j.key("q_eps").number(s.q_eps);
     j.key("why").string(s.why);
+    // The index of its picture in gws.grasps, or null with the reason.
+    j.key("picture");
+    if (s.scene) {
+      j.integer(scenes.size());
+      scenes.push_back(*s.scene);
+    } else {
+      j.null();
+    }
+    j.key("not_drawn").string(s.not_drawn);
     j.end_object();
   }
   j.end_array();
+  // The pictures as gwsweep plot gws's page data (one shared scale: gws.extent).
+  j.key("gws").raw(gws_scene_json(scenes, GwsPageOptions{}));
   j.end_object();
   return j.take();
 }

@@ -19,6 +19,7 @@ constexpr std::string_view kBody = R"(<header>
 <section><h2>Analyses</h2><div id="analyses"></div></section>
 <section><h2>Samples for GWS pictures</h2><div id="samples"></div></section>
 </main>
+<div id="gws-tooltip"></div>
 )";
 
 constexpr std::string_view kStyle = R"(
@@ -33,6 +34,16 @@ th, td { padding: 2px 8px; border-bottom: 1px solid #eee; text-align: left; }
 table.numbers td { font-variant-numeric: tabular-nums; }
 table.settings td:last-child { font-family: ui-monospace, monospace; word-break: break-all; }
 pre { background: #f6f6f6; padding: 0.6em; overflow-x: auto; font-size: 12px; }
+#gws-panels { display: flex; flex-wrap: wrap; gap: 12px; }
+.gws-panel { border: 1px solid #ccc; padding: 6px; }
+.gws-panel h2 { font-size: 15px; margin: 2px 0; border: none; }
+.gws-panel p { font-size: 12px; margin: 2px 0; max-width: 460px; }
+.gws-views { display: flex; gap: 6px; }
+canvas { display: block; }
+.gws-note { color: #a33; }
+.gws-row-note, .gws-values { color: #555; }
+#gws-tooltip { position: fixed; pointer-events: none; background: #fffbe6; border: 1px solid #aa8;
+  padding: 3px 6px; font-size: 12px; display: none; white-space: pre; }
 )";
 
 }  // namespace
@@ -50,6 +61,8 @@ std::string report_page_html(const ReportData& data) {
   for (std::string_view script : vega_scripts()) page.classic_scripts.push_back(script);
   // Vega's expressions without eval, which the page's policy forbids.
   for (const ModuleAsset& module : vega_interpreter_modules()) page.modules.push_back(module);
+  // The chosen samples' GWS pictures: three.js and the panel of gwsweep plot gws.
+  for (const ModuleAsset& module : gws_view_modules()) page.modules.push_back(module);
   page.page_script = "src/report_view.js";
   return html_page_text(page);
 }

@@ -36,6 +36,13 @@ constexpr ModuleAsset kThreeModules[] = {
     {"three/addons/controls/OrbitControls.js", "three/examples/jsm/controls/OrbitControls.js"},
 };
 
+constexpr ModuleAsset kGwsViewModules[] = {
+    kThreeModules[0],
+    kThreeModules[1],
+    kThreeModules[2],
+    {"gwsweep/gws_draw.js", "src/gws_draw.js"},
+};
+
 constexpr std::string_view kVegaScripts[] = {
     "vega/build/vega.min.js",
     "vega-lite/build/vega-lite.min.js",
@@ -61,6 +68,7 @@ constexpr std::string_view kLicenses[] = {
 }  // namespace
 
 std::span<const ModuleAsset> three_modules() { return kThreeModules; }
+std::span<const ModuleAsset> gws_view_modules() { return kGwsViewModules; }
 std::span<const std::string_view> vega_scripts() { return kVegaScripts; }
 std::span<const ModuleAsset> vega_interpreter_modules() { return kVegaInterpreterModules; }
 std::span<const std::string_view> library_licenses() { return kLicenses; }

@@ -34,6 +34,10 @@ struct ModuleAsset {
 /// "three/addons/controls/OrbitControls.js".
 std::span<const ModuleAsset> three_modules();
 
+/// three_modules() and the GWS panel of the pages (web/src/gws_draw.js, importable as
+/// "gwsweep/gws_draw.js", export drawGwsPanel): what a page that draws a GWS needs.
+std::span<const ModuleAsset> gws_view_modules();
+
 /// Vega, Vega-Lite and vega-embed as classic scripts (their UMD builds: globals vega, vegaLite,
 /// vegaEmbed), in load order.
 std::span<const std::string_view> vega_scripts();

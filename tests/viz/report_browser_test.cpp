@@ -10,11 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include "jobs/result_row_grasp.hpp"
+#include "parquet/parquet_reader.hpp"
 #include "tests/support/browser_check.hpp"
 #include "tests/support/file_bytes.hpp"
 #include "tests/support/json_value.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "viz/result_row_scene.hpp"
 
 namespace {
 
@@ -104,6 +107,13 @@ ExpectedPage expected_for(const JsonValue& data) {
     page.add(count_check("pre.verdicts", 1));
   }
   page.add(count_check("div.chart > svg", page.charts));
+  // The chosen samples' GWS pictures: one canvas each, and each canvas drawn (not blank).
+  std::size_t pictures = 0;
+  for (const JsonValue& sample : data["samples"].items) pictures += !sample["picture"].is_null();
+  page.add(count_check("#samples canvas.gws-canvas", pictures));
+  for (std::size_t k = 1; k <= pictures; ++k)
+    page.add("{\"kind\":\"canvas\",\"selector\":\"#gws-panels .gws-panel:nth-child(" +
+             std::to_string(k) + ") canvas.gws-canvas\",\"minPixels\":2000}");
   page.checks += "]";
   return page;
 }
@@ -122,8 +132,46 @@ class ReportBrowser : public ::testing::Test {
                     dir_);
     ASSERT_EQ(r.status, 0) << r.err;
     data_ = page_data(page);
+    results_ = results;
     expected_ = expected_for(data_);
     result_ = gwsweep::test::check_page_in_browser(page, expected_.checks, dir_ / (name + ".png"));
+  }
+
+  // The three pictures (nominal, best, worst): the vertices the page put into WebGL are those of
+  // its data, and those are the kernel's hull of the row rebuilt from the file here
+  // (make_gws_scene: tests/viz/gws_scene_test.cpp holds it to the kernel and to Qhull).
+  void expect_pictures_are_the_kernels(const std::string& space) {
+    gwsweep::ParquetReader reader(results_.string());
+    const gwsweep::TableSchema schema = reader.schema();
+    const gwsweep::RowBatch rows = reader.read_all();
+    const std::vector<gwsweep::KeyValue> metadata = reader.key_value_metadata();
+    const gwsweep::ResultRowGrasps grasps(results_.string(), schema, rows, metadata);
+    const JsonValue& drawn = result_["testInfo"]["pictures"];
+    ASSERT_EQ(drawn.size(), 3u);
+    ASSERT_EQ(data_["gws"]["grasps"].size(), 3u);
+    const auto& ids = rows.values<std::int64_t>(0);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const JsonValue& sample = data_["samples"][k];
+      const JsonValue& grasp = data_["gws"]["grasps"][k];
+      EXPECT_EQ(drawn[k]["role"].as_string(), sample["role"].as_string());
+      EXPECT_EQ(grasp["space"].as_string(), space);
+      const std::size_t row = static_cast<std::size_t>(
+          std::find(ids.begin(), ids.end(), sample["sample"].as_int64()) - ids.begin());
+      const gwsweep::ResultRowGrasp g = grasps.rebuild(row);
+      gwsweep::GraspEvalOptions options = g.options;
+      options.space = gwsweep::viz::default_drawn_space(g.options);
+      const gwsweep::viz::GwsScene kernel =
+          gwsweep::viz::make_gws_scene("k", g.contacts, options, g.disturbances);
+      ASSERT_EQ(grasp["vertices"].size(), kernel.vertices.size());
+      ASSERT_EQ(drawn[k]["drawnVertices"].size(), kernel.vertices.size());
+      for (std::size_t i = 0; i < kernel.vertices.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_EQ(grasp["vertices"][i][c].as_double(), kernel.vertices[i][c]);
+          // WebGL holds 32-bit floats.
+          EXPECT_NEAR(drawn[k]["drawnVertices"][i][c].as_double(), kernel.vertices[i][c], 1e-6);
+        }
+      EXPECT_EQ(grasp["qEps"].as_double(), kernel.quality.q_eps);
+    }
   }
 
   void expect_every_check_passed() {
@@ -139,6 +187,7 @@ class ReportBrowser : public ::testing::Test {
   gwsweep::testing_support::TempDir temp_{"report_browser"};
   const fs::path dir_ = temp_.path();
   JsonValue data_, result_;
+  fs::path results_;
   ExpectedPage expected_;
 };
 
@@ -149,6 +198,12 @@ TEST_F(ReportBrowser, TheBundledTripodStudyOpensOfflineWithEveryChart) {
   EXPECT_EQ(expected_.charts, 16u);
   expect_every_check_passed();
   EXPECT_EQ(result_["testInfo"]["charts"].size(), 16u);
+  // The study is in 6d space: its samples are drawn in the paper's slice, the file's 6-D values
+  // noted beside.
+  expect_pictures_are_the_kernels("slice");
+  EXPECT_EQ(data_["gws"]["grasps"][0]["note"].as_string().rfind(
+                "drawn in slice space; the file's (6d) values: q_eps = ", 0),
+            0u);
 }
 
 TEST_F(ReportBrowser, AStudyOfTrialsShowsItsAnalyses) {
@@ -168,6 +223,10 @@ TEST_F(ReportBrowser, AStudyOfTrialsShowsItsAnalyses) {
   open_report(study.string(), "trials");
   ASSERT_FALSE(data_["analyses"].is_null());
   expect_every_check_passed();
+  // In the study's own slice the pictures' values are the stored ones (the page says so).
+  expect_pictures_are_the_kernels("slice");
+  for (const JsonValue& grasp : data_["gws"]["grasps"].items)
+    EXPECT_EQ(grasp["note"].as_string(), "Q_eps and every Q_w equal the values stored in the file");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 // undefined statistics as null. Nothing infinite or undefined is ever put on a numeric axis.
 
 import { expressionInterpreter } from 'vega-interpreter';
+import { drawGwsPanel } from 'gwsweep/gws_draw.js';
 
 const data = JSON.parse(document.getElementById('gwsweep-data').textContent);
 window.gwsweepState = 'drawing';
@@ -302,16 +303,30 @@ function drawAnalyses() {
   s.appendChild(details);
 }
 
+// The chosen samples (nominal, best, worst) with their GWS pictures: the panels of gwsweep plot
+// gws (web/src/gws_draw.js), one shared scale, each rebuilt from the file by the program.
+const pictures = [];  // {role, sample, grasp, vertices, drawnVertices, ...} of every picture drawn
 function drawSamples() {
   const s = section('samples');
   if (!data.samples.length) {
     note(s, 'The file has no sample column: no samples to picture.');
     return;
   }
-  s.appendChild(table(['role', 'sample', 'grid point', 'q_eps', 'chosen as'],
-    data.samples.map((x) => [x.role, x.sample, x.grid_point, fmt(x.q_eps), x.why])));
-  note(s, 'GWS pictures of these samples: not drawn (the GWS scene of gwsweep plot gws is not ' +
-          'part of this report yet); the ids above pick the rows to draw.');
+  s.appendChild(table(['role', 'sample', 'grid point', 'q_eps', 'chosen as', 'picture'],
+    data.samples.map((x) => [x.role, x.sample, x.grid_point, fmt(x.q_eps), x.why,
+                             x.picture === null ? `not drawn: ${x.not_drawn}` : 'below'])));
+  if (!data.samples.some((x) => x.picture !== null)) return;
+  note(s, 'The grasp wrench space of each, rebuilt from its row of the file (contacts, friction, ' +
+          'the recorded evaluation settings and disturbances), as gwsweep plot gws --results ' +
+          'draws it; all panels share one scale. Drag to rotate, scroll to zoom, hover for values.');
+  const panels = element('div', { id: 'gws-panels' });
+  s.appendChild(panels);
+  const tooltip = document.getElementById('gws-tooltip');
+  for (const x of data.samples) {
+    if (x.picture === null) continue;
+    const { info } = drawGwsPanel(panels, data.gws.grasps[x.picture], data.gws.extent, { tooltip });
+    pictures.push({ role: x.role, sample: x.sample, ...info });
+  }
 }
 
 try {
@@ -328,7 +343,7 @@ try {
 Promise.all(pending).then(() => {
   // readyMs: milliseconds from the start of navigation to the last chart drawn
   // (bench/tools/report_open_time.mjs reports it).
-  window.gwsweepTestInfo = { charts, rows: data.rows, readyMs: performance.now(), sections: ['settings', 'fractions', 'distributions',
+  window.gwsweepTestInfo = { charts, pictures, rows: data.rows, readyMs: performance.now(), sections: ['settings', 'fractions', 'distributions',
     'sensitivity', 'analyses', 'samples'].filter((id) => section(id).childElementCount > 0) };
   window.gwsweepState = 'ready';
   window.gwsweepReady = true;
