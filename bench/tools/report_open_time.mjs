@@ -46,9 +46,11 @@ try {
     await tab.waitForFunction(() => window.gwsweepReady === true || window.gwsweepState === 'failed',
                               { timeout: 60000, polling: 20 });
     if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);
-    const ms = await tab.evaluate(() => window.gwsweepTestInfo.readyMs);
+    const { readyMs: ms, chartsMs } = await tab.evaluate(() => window.gwsweepTestInfo);
     times.push(ms);
-    console.log(`run ${r + 1}: ready after ${ms.toFixed(0)} ms`);
+    // chartsMs: the report's charts alone (its GWS pictures are drawn after them).
+    const charts = chartsMs === undefined ? '' : ` (charts after ${chartsMs.toFixed(0)} ms)`;
+    console.log(`run ${r + 1}: ready after ${ms.toFixed(0)} ms${charts}`);
     if (r === runs - 1) {
       for (const s of shots) {
         const element = await tab.$(s.selector);

@@ -8,7 +8,6 @@
 // undefined statistics as null. Nothing infinite or undefined is ever put on a numeric axis.
 
 import { expressionInterpreter } from 'vega-interpreter';
-import { drawGwsPanel } from 'gwsweep/gws_draw.js';
 
 const data = JSON.parse(document.getElementById('gwsweep-data').textContent);
 window.gwsweepState = 'drawing';
@@ -303,9 +302,7 @@ function drawAnalyses() {
   s.appendChild(details);
 }
 
-// The chosen samples (nominal, best, worst) with their GWS pictures: the panels of gwsweep plot
-// gws (web/src/gws_draw.js), one shared scale, each rebuilt from the file by the program.
-const pictures = [];  // {role, sample, grasp, vertices, drawnVertices, ...} of every picture drawn
+// The chosen samples (nominal, best, worst) and, below the table, their GWS pictures.
 function drawSamples() {
   const s = section('samples');
   if (!data.samples.length) {
@@ -319,14 +316,24 @@ function drawSamples() {
   note(s, 'The grasp wrench space of each, rebuilt from its row of the file (contacts, friction, ' +
           'the recorded evaluation settings and disturbances), as gwsweep plot gws --results ' +
           'draws it; all panels share one scale. Drag to rotate, scroll to zoom, hover for values.');
-  const panels = element('div', { id: 'gws-panels' });
-  s.appendChild(panels);
+  s.appendChild(element('div', { id: 'gws-panels' }));
+}
+
+// The pictures: the panels of gwsweep plot gws (web/src/gws_draw.js), one shared scale, each
+// scene computed by the program from the sample's row. three.js is imported only now, after the
+// charts are drawn, so that its parsing does not hold them up.
+async function drawPictures() {
+  const panels = document.getElementById('gws-panels');
+  if (!panels) return [];
+  const { drawGwsPanel } = await import('gwsweep/gws_draw.js');
   const tooltip = document.getElementById('gws-tooltip');
+  const drawn = [];
   for (const x of data.samples) {
     if (x.picture === null) continue;
     const { info } = drawGwsPanel(panels, data.gws.grasps[x.picture], data.gws.extent, { tooltip });
-    pictures.push({ role: x.role, sample: x.sample, ...info });
+    drawn.push({ role: x.role, sample: x.sample, ...info });
   }
+  return drawn;
 }
 
 try {
@@ -340,13 +347,16 @@ try {
   console.error(`report: ${e.message}`);
   throw e;
 }
-Promise.all(pending).then(() => {
-  // readyMs: milliseconds from the start of navigation to the last chart drawn
-  // (bench/tools/report_open_time.mjs reports it).
-  window.gwsweepTestInfo = { charts, pictures, rows: data.rows, readyMs: performance.now(), sections: ['settings', 'fractions', 'distributions',
-    'sensitivity', 'analyses', 'samples'].filter((id) => section(id).childElementCount > 0) };
+Promise.all(pending).then(async () => {
+  // Milliseconds from the start of navigation: chartsMs when the last chart is drawn, readyMs
+  // when the GWS pictures are drawn too (bench/tools/report_open_time.mjs reports both).
+  const chartsMs = performance.now();
+  const pictures = await drawPictures();
+  window.gwsweepTestInfo = { charts, pictures, rows: data.rows, chartsMs, readyMs: performance.now(),
+    sections: ['settings', 'fractions', 'distributions', 'sensitivity', 'analyses', 'samples']
+      .filter((id) => section(id).childElementCount > 0) };
   window.gwsweepState = 'ready';
   window.gwsweepReady = true;
 }).catch((e) => {
-  console.error(`report: a chart failed: ${e.message}`);
+  console.error(`report: drawing failed: ${e.message}`);
 });

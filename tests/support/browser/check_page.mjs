@@ -139,11 +139,16 @@ async function main() {
   } finally {
     await browser.close();
   }
-  process.stdout.write(JSON.stringify(result) + '\n');
-  process.exit(result.ok ? 0 : 1);
+  printAndExit(result, result.ok ? 0 : 1);
+}
+
+// Writing to a pipe is asynchronous in Node: exiting right after write() cuts a line longer than
+// the pipe's buffer (64 KiB; a report's testInfo with its GWS vertices is longer), so exit only
+// once the line is out.
+function printAndExit(result, status) {
+  process.stdout.write(JSON.stringify(result) + '\n', () => process.exit(status));
 }
 
 main().catch((e) => {
-  process.stdout.write(JSON.stringify({ ok: false, errors: [`check_page: ${e.message}`], checks: [] }) + '\n');
-  process.exit(2);
+  printAndExit({ ok: false, errors: [`check_page: ${e.message}`], checks: [] }, 2);
 });
