@@ -44,7 +44,7 @@ gwsweep_add_test_dir(table gwsweep_table)
 gwsweep_add_test_dir(parquet gwsweep_parquet)
 gwsweep_add_test_dir(stats gwsweep_stats)
 gwsweep_add_test_dir(jobs gwsweep_jobs gwsweep_parquet gwsweep_io)
-gwsweep_add_test_dir(cli gwsweep_engine gwsweep_parquet gwsweep_io)
+gwsweep_add_test_dir(cli gwsweep_engine gwsweep_parquet gwsweep_io gwsweep_jobs)
 gwsweep_add_test_dir(viz gwsweep_viz)
 
 # `gwsweep run` under mpirun: only in an MPI build (-DGWSWEEP_MPI=ON; scripts/test.sh builds one).

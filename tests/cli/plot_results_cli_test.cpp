@@ -173,9 +173,10 @@ TEST_F(PlotResultsCli, TheShardsOfARunDrawAsTheWholeFile) {
   std::vector<std::string> shards;
   for (int k = 1; k <= 2; ++k) {
     shards.push_back((dir_ / ("shard" + std::to_string(k) + ".parquet")).string());
-    const Result r = run_gwsweep("run " + quoted(study) + " --shard " + std::to_string(k) +
-                                     "/2 --row-group-rows 16 --out " + cli_test::quoted(shards.back()),
-                                 dir_);
+    const Result r =
+        run_gwsweep("run " + quoted(study) + " --shard " + std::to_string(k) +
+                        "/2 --row-group-rows 16 --out " + cli_test::quoted(shards.back()),
+                    dir_);
     ASSERT_EQ(r.status, 0) << r.err;
   }
   const auto grasp_of = [&](const std::string& results, const std::string& name) {
@@ -186,7 +187,8 @@ TEST_F(PlotResultsCli, TheShardsOfARunDrawAsTheWholeFile) {
     return page_data(page)["grasps"][0];
   };
   const test::JsonValue a = grasp_of(quoted(whole), "a");
-  const test::JsonValue b = grasp_of(cli_test::quoted(shards[1]) + " " + cli_test::quoted(shards[0]), "b");
+  const test::JsonValue b =
+      grasp_of(cli_test::quoted(shards[1]) + " " + cli_test::quoted(shards[0]), "b");
   EXPECT_EQ(a["qEps"].text, b["qEps"].text);
   ASSERT_EQ(a["vertices"].size(), b["vertices"].size());
   for (std::size_t i = 0; i < a["vertices"].size(); ++i)

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/sha256.hpp"
+#include "jobs/result_row_grasp.hpp"
 #include "parquet/parquet_reader.hpp"
 #include "tests/support/cli_test_support.hpp"
 
@@ -95,36 +96,30 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
   const std::size_t n = rows.values<std::int64_t>(0).size();
   ASSERT_EQ(n, variant.mass_noise ? 24u : 12u);  // 12 samples per grid point
 
+  // The rebuild is the library's (jobs/result_row_grasp.hpp, which plot gws --results and the
+  // report draw with); `gwsweep eval` then evaluates it independently of the study runner.
+  const ResultRowGrasps grasps(out, schema, rows, reader.key_value_metadata());
+  ASSERT_EQ(grasps.disturbance_names(), (std::vector<std::string>{"D1", "D4", "R2"}));
   std::mt19937 pick(7);
   int rebuilt = 0;
   for (int attempt = 0; attempt < 8; ++attempt) {
     const std::size_t r = pick() % n;
     if (rows.values<std::string>(col("status"))[r] != "ok") continue;
+    const ResultRowGrasp grasp = grasps.rebuild(r);
     std::string csv = "grasp,x,y,z,nx,ny,nz,mu\n";
-    for (const char* f : {"thumb", "index", "middle"}) {
-      const std::string p(f);
-      csv += "row," + shortest(value(p + "_x", r)) + ',' + shortest(value(p + "_y", r)) + ',' +
-             shortest(value(p + "_z", r)) + ',' + shortest(value(p + "_nx", r)) + ',' +
-             shortest(value(p + "_ny", r)) + ',' + shortest(value(p + "_nz", r)) + ',' +
-             shortest(value("mu_" + p, r)) + '\n';
-    }
-    const std::string grasps = write("row.csv", csv);
+    for (const Contact& c : grasp.contacts)
+      csv += "row," + shortest(c.point.x()) + ',' + shortest(c.point.y()) + ',' +
+             shortest(c.point.z()) + ',' + shortest(c.normal.x()) + ',' + shortest(c.normal.y()) +
+             ',' + shortest(c.normal.z()) + ',' + shortest(c.mu) + '\n';
+    const std::string grasps_csv = write("row.csv", csv);
     std::string disturbances;
-    for (const char* d : {"D1", "D4", "R2"}) {
-      const std::string prefix = std::string("wrench_") + d + "_";
-      std::string wrench;
-      if (const auto fixed = meta.find(std::string("gwsweep.disturbance.") + d);
-          fixed != meta.end()) {
-        wrench = fixed->second;
-      } else {
-        for (const char* axis : {"fx", "fy", "fz", "tx", "ty", "tz"})
-          wrench += (wrench.empty() ? "" : ",") + shortest(value(prefix + axis, r));
-      }
-      disturbances += " --disturbance " + wrench;
-    }
+    for (const Disturbance& d : grasp.disturbances)
+      disturbances += " --disturbance " + shortest(d.force.x()) + ',' + shortest(d.force.y()) +
+                      ',' + shortest(d.force.z()) + ',' + shortest(d.torque.x()) + ',' +
+                      shortest(d.torque.y()) + ',' + shortest(d.torque.z());
     const std::string table = (dir_ / "row_out.csv").string();
     const Result eval = run_gwsweep(
-        "eval " + quoted(grasps) + " " + arguments + disturbances + " --out " + quoted(table),
+        "eval " + quoted(grasps_csv) + " " + arguments + disturbances + " --out " + quoted(table),
         dir_);
     ASSERT_EQ(eval.status, 0) << eval.err << "\n" << arguments;
     const auto result = table_of(file_bytes(table));
