@@ -197,6 +197,27 @@ TEST(ReportData, ChosenSamplesAreTheFirstTheBestAndTheWorstDeterministically) {
   EXPECT_EQ(data.samples[2].q_eps, 0.0);
 }
 
+// The pictures need the rows' provenance; a table without it (this one has no contact columns)
+// still gives the report, with each sample saying why it is not drawn.
+TEST(ReportData, SamplesThatCannotBeRebuiltSayWhyAndAreNotDrawn) {
+  Table t = tiny_table();
+  t.metadata.back().value += " --torque-scale 40";
+  const ReportData data = build_report_data(t.input(), quick_options());
+  ASSERT_EQ(data.samples.size(), 3u);
+  for (const ReportSample& s : data.samples) {
+    EXPECT_FALSE(s.scene);
+    EXPECT_EQ(s.not_drawn,
+              "tiny.parquet: no column 'status' (whether the row has a grasp) (a file written by "
+              "an older gwsweep, before result rows recorded their provenance: run the study "
+              "again to draw its rows)");
+  }
+  const std::string json = report_data_json(data);
+  EXPECT_NE(json.find("\"picture\":null,\"not_drawn\":\"tiny.parquet: no column 'status'"),
+            std::string::npos);
+  EXPECT_NE(json.find("\"gws\":{\"title\":"), std::string::npos);
+  EXPECT_NE(json.find("\"grasps\":[]}"), std::string::npos);
+}
+
 TEST(ReportData, SettingsComeFromTheMetadata) {
   const Table t = tiny_table();
   const ReportData data = build_report_data(t.input(), quick_options());
