@@ -302,16 +302,38 @@ function drawAnalyses() {
   s.appendChild(details);
 }
 
+// The chosen samples (nominal, best, worst) and, below the table, their GWS pictures.
 function drawSamples() {
   const s = section('samples');
   if (!data.samples.length) {
     note(s, 'The file has no sample column: no samples to picture.');
     return;
   }
-  s.appendChild(table(['role', 'sample', 'grid point', 'q_eps', 'chosen as'],
-    data.samples.map((x) => [x.role, x.sample, x.grid_point, fmt(x.q_eps), x.why])));
-  note(s, 'GWS pictures of these samples: not drawn (the GWS scene of gwsweep plot gws is not ' +
-          'part of this report yet); the ids above pick the rows to draw.');
+  s.appendChild(table(['role', 'sample', 'grid point', 'q_eps', 'chosen as', 'picture'],
+    data.samples.map((x) => [x.role, x.sample, x.grid_point, fmt(x.q_eps), x.why,
+                             x.picture === null ? `not drawn: ${x.not_drawn}` : 'below'])));
+  if (!data.samples.some((x) => x.picture !== null)) return;
+  note(s, 'The grasp wrench space of each, rebuilt from its row of the file (contacts, friction, ' +
+          'the recorded evaluation settings and disturbances), as gwsweep plot gws --results ' +
+          'draws it; all panels share one scale. Drag to rotate, scroll to zoom, hover for values.');
+  s.appendChild(element('div', { id: 'gws-panels' }));
+}
+
+// The pictures: the panels of gwsweep plot gws (web/src/gws_draw.js), one shared scale, each
+// scene computed by the program from the sample's row. three.js is imported only now, after the
+// charts are drawn, so that its parsing does not hold them up.
+async function drawPictures() {
+  const panels = document.getElementById('gws-panels');
+  if (!panels) return [];
+  const { drawGwsPanel } = await import('gwsweep/gws_draw.js');
+  const tooltip = document.getElementById('gws-tooltip');
+  const drawn = [];
+  for (const x of data.samples) {
+    if (x.picture === null) continue;
+    const { info } = drawGwsPanel(panels, data.gws.grasps[x.picture], data.gws.extent, { tooltip });
+    drawn.push({ role: x.role, sample: x.sample, ...info });
+  }
+  return drawn;
 }
 
 try {
@@ -325,13 +347,16 @@ try {
   console.error(`report: ${e.message}`);
   throw e;
 }
-Promise.all(pending).then(() => {
-  // readyMs: milliseconds from the start of navigation to the last chart drawn
-  // (bench/tools/report_open_time.mjs reports it).
-  window.gwsweepTestInfo = { charts, rows: data.rows, readyMs: performance.now(), sections: ['settings', 'fractions', 'distributions',
-    'sensitivity', 'analyses', 'samples'].filter((id) => section(id).childElementCount > 0) };
+Promise.all(pending).then(async () => {
+  // Milliseconds from the start of navigation: chartsMs when the last chart is drawn, readyMs
+  // when the GWS pictures are drawn too (bench/tools/report_open_time.mjs reports both).
+  const chartsMs = performance.now();
+  const pictures = await drawPictures();
+  window.gwsweepTestInfo = { charts, pictures, rows: data.rows, chartsMs, readyMs: performance.now(),
+    sections: ['settings', 'fractions', 'distributions', 'sensitivity', 'analyses', 'samples']
+      .filter((id) => section(id).childElementCount > 0) };
   window.gwsweepState = 'ready';
   window.gwsweepReady = true;
 }).catch((e) => {
-  console.error(`report: a chart failed: ${e.message}`);
+  console.error(`report: drawing failed: ${e.message}`);
 });
