@@ -21,9 +21,13 @@
 //   one choice per contact (at most (m+1)^k). In practice a few dozen points suffice (the tests
 //   and bench/linf_bench.cpp count them).
 //
-// Each round builds the hull of P's points (the whole build: the targets are read from all its
-// facets), finds the facets the metrics need (the nearest, and each open ray's exit facet), and
-// queries h in their normals; a round that adds no point ends with every target verified.
+// P starts as the hull of the origin and the support points in the coordinate axes' directions
+// and the rays' (enough to span K dimensions, or S is flat). It then grows by
+// ConvexHull::build_by_support (kernels/hull/support_build.hpp): the first target facet (the
+// nearest, then each open ray's exit facet) not verified yet has h queried in its normal, and an
+// unverified facet's support point is inserted into the hull at once by one quickhull step
+// (visible facets, horizon, cone), never by rebuilding it; the targets follow the steps through
+// the facets each step creates. It ends when every target is verified.
 
 #include <algorithm>
 #include <array>
@@ -52,13 +56,11 @@ constexpr int kMaxPolytopePoints = 4096;
 template <int K>
 struct LinfScratch {
   ConvexHull<K> hull;
-  std::vector<PointK<K>> wrenches;  // the wrench sets in this space's coordinates
-  std::vector<PointK<K>> points;    // P's points: the origin, then support points
-  std::vector<PointK<K>> rays;      // unit direction of -w (in these coordinates)
-  std::vector<double> ray_norm;     // |w|; 0 for a ray already answered
-  std::vector<int> ray_facet;       // this round's exit facet of each open ray
-  std::vector<double> ray_t;        // and its exit distance
-  std::vector<int> queried;         // facets whose normal this round has queried
+  std::vector<PointK<K>> wrenches;   // the wrench sets in this space's coordinates
+  std::vector<PointK<K>> points;     // P's points: the origin, then support points
+  std::vector<PointK<K>> rays;       // unit direction of -w (in these coordinates)
+  std::vector<double> ray_norm;      // |w|; 0 for a ray already answered
+  std::vector<PointK<K>> open_rays;  // the rays the hull targets (zero: answered already)
   std::vector<PointK<K>> residual;
   AffineBasis<K> basis;
 };
@@ -125,6 +127,23 @@ double support(std::span<const PointK<K>> wrenches, int per, const PointK<K>& u,
   }
   return h;
 }
+
+// The sum's support function as the hull's oracle, counting the queries.
+template <int K>
+class SumSupport final : public SupportOracle<K> {
+ public:
+  SumSupport(std::span<const PointK<K>> wrenches, int per, int& queries)
+      : wrenches_(wrenches), per_(per), queries_(queries) {}
+  double support(const PointK<K>& u, PointK<K>& point) override {
+    ++queries_;
+    return gwsweep::support<K>(wrenches_, per_, u, point);
+  }
+
+ private:
+  std::span<const PointK<K>> wrenches_;
+  int per_;
+  int& queries_;
+};
 
 // A unit vector orthogonal to the first basis.dim directions (which are orthonormal).
 template <int K>
@@ -197,84 +216,30 @@ Expansion expand(LinfWorkspace::Impl& ws, int per, double eps, const SliceView* 
     if (!grew) return Expansion::flat;
   }
 
-  s.ray_facet.resize(n_rays);
-  s.ray_t.resize(n_rays);
-  for (;;) {
-    if (static_cast<int>(s.points.size()) > kMaxPolytopePoints) return Expansion::failed;
-    ++ws.rounds;
-    const std::span<const PointK<K>> pts(s.points);
-    HullStatus status = s.hull.build(pts, eps);
-    if (status == HullStatus::numerical_failure)
-      status = s.hull.build(pts, eps * tol::kRetryFactor);
-    if (status != HullStatus::ok) return Expansion::failed;
-    const ConvexHull<K>& hull = s.hull;
-    const int nf = hull.facet_count();
-    const double* off = hull.offsets();
-    const double* normal[K];
-    for (int c = 0; c < K; ++c) normal[c] = hull.normal(c);
-
-    // Q_eps's target: the facet nearest the origin (of the slice's half-spaces with a slice).
-    int nearest = -1;
-    double nearest_depth = kInf;
-    for (int f = 0; f < nf; ++f) {
-      double depth = -off[f];
-      if constexpr (K == 6) {
-        if (slice) {
-          double free2 = 0.0;
-          for (int c : slice->free) free2 += normal[c][f] * normal[c][f];
-          const double len = std::sqrt(free2);
-          if (len < tol::kSliceNormal) continue;  // parallel to the slice
-          double d = off[f];
-          for (int j = 0; j < 3; ++j) d += normal[slice->fixed[j]][f] * slice->values[j];
-          depth = -d / len;
-        }
-      }
-      if (depth < nearest_depth) {
-        nearest_depth = depth;
-        nearest = f;
-      }
-    }
-    // Each open ray's exit facet: the smallest t = depth / (a . u) over facets it heads towards.
-    for (std::size_t k = 0; k < n_rays; ++k) {
-      s.ray_facet[k] = -1;
-      s.ray_t[k] = kInf;
-      if (!(s.ray_norm[k] > 0.0)) continue;
-      const PointK<K>& u = s.rays[k];
-      for (int f = 0; f < nf; ++f) {
-        double a_u = 0.0;
-        for (int c = 0; c < K; ++c) a_u += normal[c][f] * u[c];
-        if (a_u <= tol::kParallel) continue;
-        const double t = -off[f] / a_u;
-        if (t < s.ray_t[k]) {
-          s.ray_t[k] = t;
-          s.ray_facet[k] = f;
-        }
-      }
-    }
-
-    // Query h in each target's normal; an unverified target's support point joins P.
-    bool grew = false;
-    s.queried.clear();
-    auto verify = [&](int f) {
-      if (f < 0 || std::find(s.queried.begin(), s.queried.end(), f) != s.queried.end()) return;
-      s.queried.push_back(f);
-      PointK<K> a;
-      for (int c = 0; c < K; ++c) a[c] = normal[c][f];
-      if (query(a) > -off[f] + eps) {
-        s.points.push_back(p);
-        grew = true;
-      }
-    };
-    verify(nearest);
-    for (std::size_t k = 0; k < n_rays; ++k) verify(s.ray_facet[k]);
-    if (grew) continue;
-
-    depth_out = nearest < 0 ? 0.0 : nearest_depth;
-    for (std::size_t k = 0; k < n_rays; ++k)
-      if (s.ray_norm[k] > 0.0) q_w[k] = q_w_from_exit(s.ray_norm[k], s.ray_t[k], eps);
-    ws.points = static_cast<int>(s.points.size());
-    return Expansion::ok;
+  // Open rays as unit directions, answered ones as zero (no target): the hull's ray list.
+  s.open_rays.resize(n_rays);
+  for (std::size_t k = 0; k < n_rays; ++k)
+    s.open_rays[k] = s.ray_norm[k] > 0.0 ? s.rays[k] : PointK<K>::Zero();
+  HullSlice hull_slice{};
+  if (slice) hull_slice = HullSlice{slice->free, slice->fixed, slice->values};
+  SumSupport<K> oracle(wrenches, per, ws.queries);
+  HullStatus status =
+      s.hull.build_by_support(s.points, eps, std::span<const PointK<K>>(s.open_rays), oracle,
+                              kMaxPolytopePoints, slice ? &hull_slice : nullptr);
+  if (status == HullStatus::numerical_failure) {
+    // Again with a thicker tolerance, from every point found so far (all of them are S's).
+    ws.rounds += s.hull.support_insertions();
+    status = s.hull.build_by_support(s.points, eps * tol::kRetryFactor,
+                                     std::span<const PointK<K>>(s.open_rays), oracle,
+                                     kMaxPolytopePoints, slice ? &hull_slice : nullptr);
   }
+  if (status != HullStatus::ok) return Expansion::failed;
+  ws.rounds += s.hull.support_insertions();
+  depth_out = s.hull.nearest_depth();
+  for (std::size_t k = 0; k < n_rays; ++k)
+    if (s.ray_norm[k] > 0.0) q_w[k] = q_w_from_exit(s.ray_norm[k], s.hull.support_ray_exit(k), eps);
+  ws.points = static_cast<int>(s.points.size());
+  return Expansion::ok;
 }
 
 // Every open ray gets +inf: nothing certified it.

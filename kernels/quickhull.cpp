@@ -10,6 +10,7 @@
 //   initial_simplex.hpp   ridge-key codes and the initial simplex's facets
 //   whole_build.hpp       steps until no facet has an outside set
 //   targeted_build.hpp    steps on the target facets only, until each is final
+//   support_build.hpp     a body's hull from its support function, refining only the targets
 //   pack.hpp              the live facets into structure-of-arrays storage
 //   facet_count.hpp       the merged facet count
 
@@ -23,6 +24,7 @@
 #include "kernels/hull/initial_simplex.hpp"
 #include "kernels/hull/whole_build.hpp"
 #include "kernels/hull/targeted_build.hpp"
+#include "kernels/hull/support_build.hpp"
 #include "kernels/hull/pack.hpp"
 #include "kernels/hull/facet_count.hpp"
 

@@ -79,6 +79,29 @@ enum class HullStatus {
 /// with less machinery and declines anything unusual; the forced values skip it.
 enum class HullLinking { automatic, keys, hashed_codes, walks };
 
+/// A convex body known only through its support function (build_by_support; the L-infinity
+/// kernel's Minkowski sum): support(u, point) returns h(u) = max over the body of <u, x> and
+/// writes into `point` a point of the body where it is attained.
+template <int D>
+class SupportOracle {
+ public:
+  virtual double support(const Eigen::Matrix<double, D, 1>& u,
+                         Eigen::Matrix<double, D, 1>& point) = 0;
+
+ protected:
+  ~SupportOracle() = default;
+};
+
+/// An affine slice for build_by_support's Q_eps target (docs/semantics.md section 3): free
+/// coordinates, fixed coordinates and their values. A facet's depth in the slice is the origin's
+/// distance inside the facet cut by the slice; facets nearly parallel to it
+/// (free part of the normal below tol::kSliceNormal) are no target.
+struct HullSlice {
+  std::array<int, 3> free;
+  std::array<int, 3> fixed;
+  std::array<double, 3> values;
+};
+
 template <int D>
 class ConvexHull {
  public:
@@ -106,6 +129,27 @@ class ConvexHull {
   /// SmallHull3::kMaxRays rays for a SmallHull3 build) the full hull is built, as by build().
   [[nodiscard]] HullStatus build_targeted(std::span<const Point> points, double eps,
                                           std::span<const Point> rays);
+  /// Grows the hull of a convex body B from its support function, refining only the facets the
+  /// metrics need (kernels/hull/support_build.hpp has the exactness argument). `points` holds
+  /// points of B spanning D dimensions, the origin (a point of B) among them; the build hulls
+  /// them, then repeats: take the first target facet (the nearest to the origin, in `slice`
+  /// when given, then each ray's exit facet) that is not verified yet, query h in its normal a;
+  /// if h <= depth + eps the facet is verified (B lies within eps of its half-space), else the
+  /// support point is appended to `points` and inserted by one quickhull step (the facet is
+  /// visible from it). It stops when every target is verified (ok), or with too_many_points
+  /// once `points` would exceed max_points. `points` must stay alive while the hull is read.
+  /// Afterwards the hull is the whole hull of `points` (whole() is true), nearest_depth() is the
+  /// target's depth (in the slice when given; 0 when no facet meets the slice), and
+  /// support_ray_exit(k) is ray k's exit distance along its unit direction (+inf for a zero ray
+  /// or when no facet faces it). Never uses SmallHull3.
+  [[nodiscard]] HullStatus build_by_support(std::vector<Point>& points, double eps,
+                                            std::span<const Point> rays, SupportOracle<D>& oracle,
+                                            int max_points, const HullSlice* slice = nullptr);
+  double support_ray_exit(int k) const { return ray_exit_t_[k]; }
+  /// Support queries and inserted points of the last build_by_support.
+  int support_queries() const { return support_queries_; }
+  int support_insertions() const { return support_insertions_; }
+
   /// False when the last build stopped early (build_targeted): merged_facet_count() is then -1.
   bool whole() const { return !stopped_early_; }
   /// After a build_targeted that stopped early (whole() false), the metrics as the target
@@ -207,6 +251,11 @@ class ConvexHull {
   bool can_target(std::span<const Point> rays) const;
   bool build_whole();
   int build_targets(std::span<const Point> rays);
+  // build_by_support's steps (kernels/hull/support_build.hpp).
+  void append_support_point(std::vector<Point>& points, const Point& p);
+  double slice_depth(int facet, const HullSlice& slice) const;
+  int nearest_in_slice(const HullSlice& slice) const;
+  void update_ray_exit(int k, const Point& u, int last_created);
   int furthest_pending_above(int facet, double& distance_out);
   int nearest_facet() const;
   void rebuild_outside_sets();
@@ -249,6 +298,9 @@ class ConvexHull {
   bool stopped_early_ = false;
   double nearest_depth_ = 0.0;
   std::vector<double> ray_ratio_;
+  std::vector<double> ray_exit_t_;  // build_by_support: each ray's exit distance
+  int support_queries_ = 0;
+  int support_insertions_ = 0;
   bool targeting_ = false;  // build_targets' steps keep no outside sets
   int created_ = 0;
   std::vector<double> apex_distance_;  // distance of the current apex, valid when mark_ == stamp_

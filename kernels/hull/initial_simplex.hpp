@@ -13,6 +13,17 @@
 
 namespace gwsweep {
 
+namespace hull_detail {
+// The hashed ridge-key code of point i: SplitMix64's finaliser of the index.
+inline std::uint64_t hashed_ridge_code(int i) {
+  using namespace hull_constants;
+  std::uint64_t z = static_cast<std::uint64_t>(i) + kGoldenRatio64;
+  z = (z ^ (z >> 30)) * kSplitMix64Mul1;
+  z = (z ^ (z >> 27)) * kSplitMix64Mul2;
+  return z ^ (z >> 31);
+}
+}  // namespace hull_detail
+
 // Ridge-key codes: distinct bits when they fit in 64, else a fixed 64-bit mix of the index.
 template <int D>
 [[gnu::always_inline]] inline void ConvexHull<D>::assign_ridge_codes() {
@@ -22,14 +33,7 @@ template <int D>
   if constexpr (D == 3) hull_detail::at_least(chain_start_, static_cast<std::size_t>(n));
   code_.resize(n);
   for (int i = 0; i < n; ++i) {
-    if (exact_keys_) {
-      code_[i] = std::uint64_t{1} << i;
-    } else {
-      std::uint64_t z = static_cast<std::uint64_t>(i) + kGoldenRatio64;
-      z = (z ^ (z >> 30)) * kSplitMix64Mul1;
-      z = (z ^ (z >> 27)) * kSplitMix64Mul2;
-      code_[i] = z ^ (z >> 31);
-    }
+    code_[i] = exact_keys_ ? std::uint64_t{1} << i : hull_detail::hashed_ridge_code(i);
   }
 }
 

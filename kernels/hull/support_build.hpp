@@ -1,0 +1,190 @@
+#pragma once
+// Part of ConvexHull<D> (kernels/quickhull.hpp), included by kernels/quickhull.cpp only, which
+// holds the explicit instantiations: member definitions of one phase of the build.
+//
+// The hull of a convex body B known only through its support function h (build_by_support; the
+// L-infinity kernel's Minkowski sum), grown one support point at a time where the metrics look,
+// and why its metrics are B's.
+//
+// P, the hull of the points so far, lies inside B (each point is B's, B is convex). A facet
+// a . x + offset <= 0 of P (a unit, depth = -offset) is *verified* when h(a) <= depth + eps: B
+// then lies within eps of the facet's half-space, so the plane supports B (to eps).
+// - Q_eps: the ball of radius depth* (P's nearest facet) lies in P, hence in B; once that facet
+//   is verified no ball larger than depth* + eps fits in B, so Q_eps(B) = depth* (to eps). In a
+//   slice the same holds for P cut by the slice, whose facets are P's facets cut by it.
+// - A ray t u leaves P at t_P through facet f (a . u > 0); t_P u is in B, so t_B >= t_P; once f
+//   is verified, t_B <= t_P + eps / (a . u). So 1 / t_B = 1 / t_P (to eps, relative to the
+//   ray's angle with the facet).
+// - A verified facet stays: every later point is B's, so it is at most eps above the facet, never
+//   visible from it (visibility needs more than eps); the facet survives every later step.
+// - The targets follow the steps without a pass over the hull: a step removes only facets visible
+//   from the new point, and the facets it keeps were no nearer the origin (and no earlier on a
+//   ray) than the old target, so the new target is the old one, if it survived, or the best of
+//   the facets the step created. Only when the old target was removed is the nearest facet
+//   searched among all of them (a ray's exit then is among the new facets, or among all when
+//   none of those faces the ray).
+// - Termination: a query that does not verify its facet returns a point more than eps above it;
+//   the step removes that facet, and the point, more than eps outside P, was not a point of P.
+//   Every point is one of B's finitely many support points (for the Minkowski sum, one choice
+//   per contact), so the build ends; max_points only guards against rounding.
+// One point per query, inserted at once: the next query is asked of the grown hull, so no support
+// point is added for a target that an earlier point already removed or verified.
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "kernels/hull/initial_simplex.hpp"
+#include "kernels/hull/storage.hpp"
+#include "kernels/quickhull.hpp"
+#include "kernels/tolerances.hpp"
+
+namespace gwsweep {
+
+// A support point becomes input point points.size(): the per-point arrays grow with it (within
+// their capacity after warm-up: no allocation). Its ridge-key code is hashed, as every code of a
+// support build is (the point count may pass 64, where exact bit codes end).
+template <int D>
+void ConvexHull<D>::append_support_point(std::vector<Point>& points, const Point& p) {
+  const int i = static_cast<int>(points.size());
+  points.push_back(p);
+  points_ = std::span<const Point>(points);
+  scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
+  code_.push_back(hull_detail::hashed_ridge_code(i));
+  next_point_.push_back(-1);
+  point_pending_.push_back(0);
+  if constexpr (D == 3) hull_detail::at_least(chain_start_, points.size());
+}
+
+// The origin's depth inside live facet f cut by the slice (+inf for a dead facet or one nearly
+// parallel to the slice). The slice's coordinates are below D.
+template <int D>
+double ConvexHull<D>::slice_depth(int f, const HullSlice& slice) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!alive_[f]) return kInf;
+  const Plane& plane = planes_[f];
+  double free2 = 0.0;
+  for (int c : slice.free) free2 += plane.normal[c] * plane.normal[c];
+  const double len = std::sqrt(free2);
+  if (len < tol::kSliceNormal) return kInf;
+  double d = plane.offset;
+  for (int j = 0; j < 3; ++j) d += plane.normal[slice.fixed[j]] * slice.values[j];
+  return -d / len;
+}
+
+// The live facet with the smallest slice depth (the first of equals), -1 when none meets it.
+template <int D>
+int ConvexHull<D>::nearest_in_slice(const HullSlice& slice) const {
+  int best = -1;
+  double best_depth = std::numeric_limits<double>::infinity();
+  for (int id = 0; id < used_facets_; ++id) {
+    const double d = slice_depth(id, slice);
+    if (d < best_depth) {
+      best_depth = d;
+      best = id;
+    }
+  }
+  return best;
+}
+
+// Ray k's exit facet after a step that created new_facets_[0, last_created): the smallest
+// t = depth / (a . u) over facets heading out along u (a . u > tol::kParallel).
+template <int D>
+void ConvexHull<D>::update_ray_exit(int k, const Point& u, int last_created) {
+  double best_t = std::numeric_limits<double>::infinity();
+  int best = -1;
+  auto consider = [&](int f) {
+    const double s = planes_[f].normal.dot(u);
+    const double t = s > tol::kParallel ? depth_[f] / s : best_t;
+    best = t < best_t ? f : best;
+    best_t = std::min(best_t, t);
+  };
+  const int old = ray_target_[k];
+  if (old >= 0 && alive_[old]) {
+    consider(old);
+    for (int i = 0; i < last_created; ++i) consider(new_facets_[i]);
+  } else {
+    for (int i = 0; i < last_created; ++i) consider(new_facets_[i]);
+    if (best < 0)
+      for (int id = 0; id < used_facets_; ++id)
+        if (alive_[id]) consider(id);
+  }
+  ray_target_[k] = best;
+  ray_exit_t_[k] = best_t;
+}
+
+template <int D>
+HullStatus ConvexHull<D>::build_by_support(std::vector<Point>& points, double eps,
+                                           std::span<const Point> rays, SupportOracle<D>& oracle,
+                                           int max_points, const HullSlice* slice) {
+  small_active_ = false;
+  stopped_early_ = false;
+  targeting_ = false;
+  support_queries_ = 0;
+  support_insertions_ = 0;
+  start_build(points, eps);
+  const int n = static_cast<int>(points.size());
+  if (n > max_points) return status_ = HullStatus::too_many_points;
+  compute_affine_basis<D>(points_, eps, residual_, basis_);
+  if (basis_.dim < 0) return status_ = HullStatus::empty;
+  if (basis_.dim < D) return status_ = HullStatus::not_full_dimensional;
+  exact_keys_ = false;
+  code_.resize(n);
+  for (int i = 0; i < n; ++i) code_[i] = hull_detail::hashed_ridge_code(i);
+  if constexpr (D == 3) hull_detail::at_least(chain_start_, static_cast<std::size_t>(n));
+  if (!make_initial_simplex()) return status_ = HullStatus::numerical_failure;
+  assign_initial_outside_sets();
+  if (!build_whole()) return status_ = HullStatus::numerical_failure;
+  targeting_ = true;  // from here every point is inserted as it arrives: no outside sets
+
+  const int n_rays = static_cast<int>(rays.size());
+  ray_target_.assign(n_rays, -1);
+  ray_exit_t_.assign(n_rays, std::numeric_limits<double>::infinity());
+  auto depth_of = [&](int f) { return slice ? slice_depth(f, *slice) : depth_[f]; };
+  int nearest = -1;
+  int last_created = 0;  // facets created by the last step: new_facets_[0, last_created)
+  bool first = true;     // the targets are searched among all facets once
+  Point apex;
+  for (;;) {
+    if (nearest < 0 || !alive_[nearest]) {
+      nearest = slice ? nearest_in_slice(*slice) : nearest_facet();
+    } else {
+      for (int i = 0; i < last_created; ++i) {
+        const int id = new_facets_[i];
+        nearest = depth_of(id) < depth_of(nearest) ? id : nearest;
+      }
+    }
+    for (int k = 0; k < n_rays; ++k)
+      if (rays[k].squaredNorm() > 0.0) update_ray_exit(k, rays[k], first ? 0 : last_created);
+    first = false;
+
+    int target = nearest >= 0 && !final_[nearest] ? nearest : -1;
+    for (int k = 0; k < n_rays && target < 0; ++k) {
+      const int t = ray_target_[k];
+      target = t >= 0 && !final_[t] ? t : -1;
+    }
+    if (target < 0) break;  // every target verified
+
+    const Point a = planes_[target].normal;
+    ++support_queries_;
+    oracle.support(a, apex);
+    // Measured from the point, as every visibility test is (h(a) is a . apex up to rounding).
+    const double dist = a.dot(apex) + planes_[target].offset;
+    if (!(dist > eps_)) {
+      final_[target] = 1;
+      last_created = 0;
+      continue;
+    }
+    if (static_cast<int>(points.size()) >= max_points) return status_ = HullStatus::too_many_points;
+    const int index = static_cast<int>(points.size());
+    append_support_point(points, apex);
+    ++support_insertions_;
+    if (!add_point(target, index, dist)) return status_ = HullStatus::numerical_failure;
+    last_created = n_horizon_;
+  }
+  nearest_depth_ = nearest < 0 ? 0.0 : depth_of(nearest);
+  pack();
+  return status_ = HullStatus::ok;
+}
+
+}  // namespace gwsweep
