@@ -19,6 +19,10 @@ foreach(src ${GWSWEEP_BENCHES})
     set_tests_properties(${name}_smoke PROPERTIES LABELS bench_smoke TIMEOUT 600)
   endif()
 endforeach()
+# linf_bench's Qhull rows take seconds per grasp: its smoke run times Qhull on one case only.
+if(GWSWEEP_BUILD_TESTS)
+  set_tests_properties(linf_bench_smoke PROPERTIES ENVIRONMENT "GWSWEEP_LINF_BENCH_SMOKE=1")
+endif()
 
 # bench/tools/kernel_profile: the same kind of grasps in a plain loop, for perf, callgrind and A/B
 # timing of two builds (bench/README.md). Smoke-tested like the benchmarks.

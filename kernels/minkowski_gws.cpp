@@ -76,6 +76,8 @@ struct LinfWorkspace::Impl {
   int points = 0;
   int rounds = 0;
   int queries = 0;
+  int hull_facets = 0;
+  int facets_created = 0;
 
   template <int K>
   LinfScratch<K>& scratch() {
@@ -99,6 +101,8 @@ LinfWorkspace& LinfWorkspace::operator=(LinfWorkspace&&) noexcept = default;
 int LinfWorkspace::last_points() const { return impl_->points; }
 int LinfWorkspace::last_rounds() const { return impl_->rounds; }
 int LinfWorkspace::last_queries() const { return impl_->queries; }
+int LinfWorkspace::last_hull_facets() const { return impl_->hull_facets; }
+int LinfWorkspace::last_facets_created() const { return impl_->facets_created; }
 
 namespace {
 
@@ -239,6 +243,8 @@ Expansion expand(LinfWorkspace::Impl& ws, int per, double eps, const SliceView* 
   for (std::size_t k = 0; k < n_rays; ++k)
     if (s.ray_norm[k] > 0.0) q_w[k] = q_w_from_exit(s.ray_norm[k], s.hull.support_ray_exit(k), eps);
   ws.points = static_cast<int>(s.points.size());
+  ws.hull_facets = s.hull.facet_count();
+  ws.facets_created = s.hull.facets_created();
   return Expansion::ok;
 }
 
@@ -416,6 +422,8 @@ QualityResult evaluate_quality_linf(std::span<const Wrench> wrenches, int per_co
   ws.points = 0;
   ws.rounds = 0;
   ws.queries = 0;
+  ws.hull_facets = 0;
+  ws.facets_created = 0;
 
   if (space.kind == SpaceKind::projection) {
     // The projection of S is the Minkowski sum of the projected sets: its support in u is

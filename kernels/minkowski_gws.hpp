@@ -30,10 +30,15 @@ class LinfWorkspace {
   Impl& impl() { return *impl_; }
 
   /// What the last evaluation did (for tests and benchmarks): support points in the final inner
-  /// polytope (the origin included), hull builds, and support-function queries.
+  /// polytope (the origin included), support points inserted one quickhull step each after the
+  /// seed hull ("rounds"), and support-function queries.
   int last_points() const;
   int last_rounds() const;
   int last_queries() const;
+  /// The final hull of P: its simplicial facets, and how many facets its build created in all
+  /// (the seed hull's and every insertion's; what the build's time follows).
+  int last_hull_facets() const;
+  int last_facets_created() const;
 
  private:
   std::unique_ptr<Impl> impl_;

@@ -42,15 +42,27 @@
 namespace gwsweep {
 
 // A support point becomes input point points.size(): the per-point arrays grow with it (within
-// their capacity after warm-up: no allocation). Its ridge-key code is hashed, as every code of a
-// support build is (the point count may pass 64, where exact bit codes end).
+// their capacity after warm-up: no allocation). Its ridge-key code is its own bit while the
+// points fit in 64, as in a build from a fixed point set (exact keys: the hashed keys' pairwise
+// check measured three quarters of a support build's time); the 65th point switches every code
+// to the hashed ones and re-sums every live facet's key.
 template <int D>
 void ConvexHull<D>::append_support_point(std::vector<Point>& points, const Point& p) {
   const int i = static_cast<int>(points.size());
   points.push_back(p);
   points_ = std::span<const Point>(points);
   scale_ = std::max(scale_, p.cwiseAbs().maxCoeff());
-  code_.push_back(hull_detail::hashed_ridge_code(i));
+  if (exact_keys_ && i >= hull_constants::kMaxExactKeyPoints) {
+    exact_keys_ = false;
+    for (int k = 0; k < i; ++k) code_[k] = hull_detail::hashed_ridge_code(k);
+    for (int id = 0; id < used_facets_; ++id) {
+      if (!alive_[id]) continue;
+      std::uint64_t key = 0;
+      for (int v : facets_[id].vertex) key += code_[v];
+      facets_[id].key = key;
+    }
+  }
+  code_.push_back(exact_keys_ ? std::uint64_t{1} << i : hull_detail::hashed_ridge_code(i));
   next_point_.push_back(-1);
   point_pending_.push_back(0);
   if constexpr (D == 3) hull_detail::at_least(chain_start_, points.size());
@@ -128,10 +140,7 @@ HullStatus ConvexHull<D>::build_by_support(std::vector<Point>& points, double ep
   compute_affine_basis<D>(points_, eps, residual_, basis_);
   if (basis_.dim < 0) return status_ = HullStatus::empty;
   if (basis_.dim < D) return status_ = HullStatus::not_full_dimensional;
-  exact_keys_ = false;
-  code_.resize(n);
-  for (int i = 0; i < n; ++i) code_[i] = hull_detail::hashed_ridge_code(i);
-  if constexpr (D == 3) hull_detail::at_least(chain_start_, static_cast<std::size_t>(n));
+  assign_ridge_codes();
   if (!make_initial_simplex()) return status_ = HullStatus::numerical_failure;
   assign_initial_outside_sets();
   if (!build_whole()) return status_ = HullStatus::numerical_failure;
