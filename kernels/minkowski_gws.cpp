@@ -21,8 +21,8 @@
 //   one choice per contact (at most (m+1)^k). In practice a few dozen points suffice (the tests
 //   and bench/linf_bench.cpp count them).
 //
-// P starts as the hull of the origin and the support points in the coordinate axes' directions
-// and the rays' (enough to span K dimensions, or S is flat). It then grows by
+// P starts as the hull of the origin and at most 2K support points that span K dimensions (or S is
+// flat). It then grows by
 // ConvexHull::build_by_support (kernels/hull/support_build.hpp): the first target facet (the
 // nearest, then each open ray's exit facet) not verified yet has h queried in its normal, and an
 // unverified facet's support point is inserted into the hull at once by one quickhull step
@@ -195,16 +195,13 @@ Expansion expand(LinfWorkspace::Impl& ws, int per, double eps, const SliceView* 
     return support<K>(wrenches, per, u, p);
   };
 
+  // The seed: the origin, then, while P is flat, the support points on either side of its span
+  // (S spans K dimensions, so one side reaches farther than eps unless S is within eps of flat).
+  // Nothing more: seeding also with the coordinate axes' and the rays' support points made the
+  // 6-D builds create 10 to 20 percent more facets (bench/linf_bench.cpp, facets_created), as
+  // points that no target needs still cost their share of the hull.
   s.points.clear();
   s.points.push_back(PointK<K>::Zero());
-  for (int c = 0; c < K; ++c)
-    for (double sign : {1.0, -1.0})
-      if (query(sign * PointK<K>::Unit(c)) > eps) s.points.push_back(p);
-  for (std::size_t k = 0; k < n_rays; ++k)
-    if (s.ray_norm[k] > 0.0 && query(s.rays[k]) > eps) s.points.push_back(p);
-
-  // Full dimension: while P is flat, the support points on either side of its span. S spans K
-  // dimensions, so one side reaches farther than eps unless S is within eps of flat.
   for (int raised = 0;; ++raised) {
     compute_affine_basis<K>(std::span<const PointK<K>>(s.points), eps, s.residual, s.basis);
     if (s.basis.dim == K) break;

@@ -20,9 +20,10 @@
 // - The targets follow the steps without a pass over the hull: a step removes only facets visible
 //   from the new point, and the facets it keeps were no nearer the origin (and no earlier on a
 //   ray) than the old target, so the new target is the old one, if it survived, or the best of
-//   the facets the step created. Only when the old target was removed is the nearest facet
-//   searched among all of them (a ray's exit then is among the new facets, or among all when
-//   none of those faces the ray).
+//   the facets the step created. (A surviving ray exit stays the exit: the segment from the
+//   origin to the old exit point lies in the grown hull, and the point is on a facet of it.)
+//   Only when the old nearest facet was removed is the nearest searched among all facets (a
+//   ray's exit then is among the new facets, or among all when none of those faces the ray).
 // - Termination: a query that does not verify its facet returns a point more than eps above it;
 //   the step removes that facet, and the point, more than eps outside P, was not a point of P.
 //   Every point is one of B's finitely many support points (for the Minkowski sum, one choice
@@ -99,30 +100,32 @@ int ConvexHull<D>::nearest_in_slice(const HullSlice& slice) const {
   return best;
 }
 
-// Ray k's exit facet after a step that created new_facets_[0, last_created): the smallest
-// t = depth / (a . u) over facets heading out along u (a . u > tol::kParallel).
+// Ray k's exit facet after a step that created new_facets_[0, last_created): the old one while it
+// lives (the hull only grew, so the old exit point, on a facet that is still the hull's, is still
+// where the ray leaves), else the one among the new facets, or among all facets when none of the
+// new ones faces the ray: the smallest t = depth / (a . u) over facets heading out along u
+// (a . u > tol::kParallel). Candidates are compared by cross-multiplying (both a . u are
+// positive), without a division per facet.
 template <int D>
 void ConvexHull<D>::update_ray_exit(int k, const Point& u, int last_created) {
-  double best_t = std::numeric_limits<double>::infinity();
+  const int old = ray_target_[k];
+  if (old >= 0 && alive_[old]) return;
   int best = -1;
+  double best_depth = 1.0, best_s = 0.0;  // t of the best so far: best_depth / best_s
   auto consider = [&](int f) {
     const double s = planes_[f].normal.dot(u);
-    const double t = s > tol::kParallel ? depth_[f] / s : best_t;
-    best = t < best_t ? f : best;
-    best_t = std::min(best_t, t);
+    const double depth = depth_[f];
+    const bool better = s > tol::kParallel && (best < 0 || depth * best_s < best_depth * s);
+    best = better ? f : best;
+    best_depth = better ? depth : best_depth;
+    best_s = better ? s : best_s;
   };
-  const int old = ray_target_[k];
-  if (old >= 0 && alive_[old]) {
-    consider(old);
-    for (int i = 0; i < last_created; ++i) consider(new_facets_[i]);
-  } else {
-    for (int i = 0; i < last_created; ++i) consider(new_facets_[i]);
-    if (best < 0)
-      for (int id = 0; id < used_facets_; ++id)
-        if (alive_[id]) consider(id);
-  }
+  for (int i = 0; i < last_created; ++i) consider(new_facets_[i]);
+  if (best < 0)
+    for (int id = 0; id < used_facets_; ++id)
+      if (alive_[id]) consider(id);
   ray_target_[k] = best;
-  ray_exit_t_[k] = best_t;
+  ray_exit_t_[k] = best < 0 ? std::numeric_limits<double>::infinity() : best_depth / best_s;
 }
 
 template <int D>

@@ -468,6 +468,29 @@ TEST(LinfExpansion, ATripodNeedsFewSupportPoints) {
   std::printf("largest inner polytope over 20 pcwf-8 tripods: %d of 729 points\n", most);
 }
 
+// The inner polytope's hull grows by one quickhull step per support point, never rebuilt: the
+// facets its build creates stay within a small multiple of the facets it ends with (about 2.3
+// on these grasps; a rebuild per round created the final hull's facets once per round, 9 to 16
+// rounds on average for such grasps, results/linf-benchmarks.md). Counted, not timed.
+TEST(LinfExpansion, TheHullIsGrownNotRebuilt) {
+  std::mt19937_64 rng(4);
+  const TorqueFrame frame{Vec3(0, 0, -10), 50};
+  LinfWorkspace ws;
+  long created = 0, final_facets = 0;
+  for (int g = 0; g < 20; ++g) {
+    const auto wrenches =
+        oracle::grasp_wrenches(oracle::random_tripod(rng, 40, 0.5), kPcwf8, frame);
+    const auto d = random_disturbances(rng, frame, 40, wrenches);
+    linf(wrenches, kPcwf8, d, Space{}, ws);
+    ASSERT_GT(ws.last_hull_facets(), 0);
+    EXPECT_GE(ws.last_facets_created(), ws.last_hull_facets());
+    EXPECT_GE(ws.last_queries(), ws.last_rounds());  // every insertion answered a query
+    created += ws.last_facets_created();
+    final_facets += ws.last_hull_facets();
+  }
+  EXPECT_LT(created, 4 * final_facets);
+}
+
 TEST(LinfNoAllocation, SteadyStateEvaluationDoesNotAllocate) {
   std::mt19937_64 rng(21);
   const TorqueFrame frame{Vec3(0, 0, -10), 50};
