@@ -11,7 +11,8 @@
 //
 // Counters, averaged over the case's grasps before timing (what the time follows): L-inf's
 // points of the inner polytope P, support points inserted, support queries, facets of P's final
-// hull and facets created building it; L1's facets created by its targeted build; the number of
+// hull and facets created building it; L1's facets created by its targeted build and the facets
+// of its whole hull (simplicial, as the sum's count below); the number of
 // candidate points (m+1)^k and the facets of the sum's hull as Qhull reports them.
 
 #include <algorithm>
@@ -118,12 +119,13 @@ void run_l1(benchmark::State& state, const Prepared& p) {
   ConvexHull<6> hull;
   std::vector<Wrench> rays;
   for (const Wrench& w : p.disturbances) rays.push_back(-w);
-  double created = 0;
+  double created = 0, whole = 0;
   for (const auto& w : p.wrenches) {
     double scale2 = 0.0;
     for (const Wrench& x : w) scale2 = std::max(scale2, x.squaredNorm());
     const double eps = tol::kRelative * std::max(std::sqrt(scale2), tol::kMinScale);
     if (hull.build_targeted(w, eps, rays) == HullStatus::ok) created += hull.facets_created();
+    if (hull.build(w, eps) == HullStatus::ok) whole += hull.facet_count();
   }
   const QualityOptions options{.count_facets = false};
   std::size_t g = 0;
@@ -136,6 +138,7 @@ void run_l1(benchmark::State& state, const Prepared& p) {
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["facets_created"] = created / static_cast<double>(p.wrenches.size());
+  state.counters["whole_hull_facets"] = whole / static_cast<double>(p.wrenches.size());
 }
 
 // Qhull on the enumerated sum, with the same Q_eps and Q_w passes over its facets.

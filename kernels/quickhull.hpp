@@ -34,6 +34,10 @@
 //   the origin and each ray's exit facet) and stops early once every target is final; the facets
 //   it leaves are the targeted hull (whole() is false). When it cannot stop early it goes on as
 //   the whole build. ("build_for_metrics", "partial" and "complete" were older names of these.)
+// - support build: build_by_support(), the hull of a body known only by its support function,
+//   grown by one quickhull step per support point where a target needs it (the L-infinity
+//   kernel, kernels/minkowski_gws.cpp); its targets are *verified* (the body is within eps of
+//   their half-spaces) rather than final.
 // - final: a facet that no pending point is above by more than eps.
 // - depth: the origin's distance inside a facet's plane, -offset (positive when the origin is
 //   inside); the nearest facet has the smallest depth, the nearest depth, which is q_eps_signed
@@ -140,8 +144,8 @@ class ConvexHull {
   /// once `points` would exceed max_points. `points` must stay alive while the hull is read.
   /// Afterwards the hull is the whole hull of `points` (whole() is true), nearest_depth() is the
   /// target's depth (in the slice when given; 0 when no facet meets the slice), and
-  /// support_ray_exit(k) is ray k's exit distance along its unit direction (+inf for a zero ray
-  /// or when no facet faces it). Never uses SmallHull3.
+  /// support_ray_exit(k) is ray k's exit t: the ray leaves the hull at t * rays[k] (+inf for a
+  /// zero ray or when no facet faces it). Never uses SmallHull3.
   [[nodiscard]] HullStatus build_by_support(std::vector<Point>& points, double eps,
                                             std::span<const Point> rays, SupportOracle<D>& oracle,
                                             int max_points, const HullSlice* slice = nullptr);
