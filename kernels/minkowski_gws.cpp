@@ -198,7 +198,7 @@ Expansion expand(LinfWorkspace::Impl& ws, int per, double eps, const SliceView* 
   // The seed: the origin, then, while P is flat, the support points on either side of its span
   // (S spans K dimensions, so one side reaches farther than eps unless S is within eps of flat).
   // Nothing more: seeding also with the coordinate axes' and the rays' support points made the
-  // 6-D builds create 10 to 20 percent more facets (bench/linf_bench.cpp, facets_created), as
+  // 6-D builds create 11 to 24 percent more facets (bench/linf_bench.cpp, facets_created), as
   // points that no target needs still cost their share of the hull.
   s.points.clear();
   s.points.push_back(PointK<K>::Zero());
