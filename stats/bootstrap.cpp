@@ -101,9 +101,9 @@ double mean_replicate(std::span<const double> values, std::uint64_t seed, Bootst
 
 // The median of one resample from the ranks of its middle order statistics, drawn directly
 // (stats/median_resample.hpp): a few random numbers per resample, whatever n.
-double median_replicate(std::span<const double> sorted, std::uint64_t seed, BootstrapStream stream,
-                        std::uint32_t b) {
-  const MiddleRanks ranks = resample_middle_ranks(sorted.size(), seed, stream.id, b);
+double median_replicate(std::span<const double> sorted, const MiddleRankSampler& sampler,
+                        std::uint64_t seed, BootstrapStream stream, std::uint32_t b) {
+  const MiddleRanks ranks = sampler(seed, stream.id, b);
   return midpoint(sorted[ranks.low], sorted[ranks.high]);
 }
 
@@ -158,35 +158,55 @@ bool median_acceleration(std::span<const double> sorted, double& a) {
   return acceleration_from(d, a);
 }
 
-// Percentile and BCa intervals from the replicates, the estimate and the acceleration.
+// Percentile and BCa intervals from the replicates, the estimate and the acceleration. The
+// replicates are not sorted: one pass counts what BCa needs, then only the order statistics the
+// four quantiles read are selected (a sort of 10^4 replicates per interval was a fifth of the
+// time for many small groups); the quantiles are the sorted vector's, bit for bit.
 BootstrapInterval intervals(std::vector<double> replicates, double estimate, double a,
                             bool acceleration_ok, double level) {
-  std::sort(replicates.begin(), replicates.end());
   const double alpha = 1.0 - level;
+  const std::size_t count = replicates.size();
+  double lowest = replicates.front(), highest = replicates.front();
+  std::size_t below = 0, ties = 0;
+  for (double r : replicates) {
+    lowest = std::min(lowest, r);
+    highest = std::max(highest, r);
+    below += r < estimate;
+    ties += r == estimate;
+  }
+  const double p_pct[2] = {alpha / 2, 1 - alpha / 2};
+  // BCa's levels, when defined (else BCa = percentile, status as set here).
   BootstrapInterval result;
   result.estimate = estimate;
-  result.percentile = {quantile(replicates, alpha / 2), quantile(replicates, 1 - alpha / 2)};
-  result.bca = result.percentile;
-  if (replicates.front() == replicates.back()) {
+  bool bca = false;
+  double adjusted[2] = {0.0, 0.0};
+  double z0 = 0.0;
+  if (lowest == highest) {
     result.bca_status = BcaStatus::degenerate;
-    return result;
+  } else {
+    result.bca_status = BcaStatus::percentile_fallback;
+    const double p0 = (double(below) + 0.5 * double(ties)) / double(count);
+    if (std::isfinite(estimate) && p0 > 0.0 && p0 < 1.0) {
+      z0 = normal_quantile(p0);
+      bca = true;
+      for (int k = 0; k < 2 && bca; ++k) {
+        const double w = z0 + normal_quantile(p_pct[k]);
+        const double denominator = 1.0 - a * w;
+        bca = denominator > 0.0;
+        if (bca) adjusted[k] = normal_cdf(z0 + w / denominator);
+      }
+    }
   }
-  result.bca_status = BcaStatus::percentile_fallback;
-  if (!std::isfinite(estimate)) return result;
-  const auto range = std::equal_range(replicates.begin(), replicates.end(), estimate);
-  const double below = double(range.first - replicates.begin());
-  const double ties = double(range.second - range.first);
-  const double p0 = (below + 0.5 * ties) / double(replicates.size());
-  if (p0 <= 0.0 || p0 >= 1.0) return result;
-  const double z0 = normal_quantile(p0);
-  double adjusted[2];
-  const double z[2] = {normal_quantile(alpha / 2), normal_quantile(1 - alpha / 2)};
-  for (int k = 0; k < 2; ++k) {
-    const double w = z0 + z[k];
-    const double denominator = 1.0 - a * w;
-    if (!(denominator > 0.0)) return result;
-    adjusted[k] = normal_cdf(z0 + w / denominator);
+  std::vector<std::size_t> ranks;
+  for (int k = 0; k < (bca ? 4 : 2); ++k) {
+    const std::size_t lo = quantile_low_rank(count, k < 2 ? p_pct[k] : adjusted[k - 2]);
+    ranks.push_back(lo);
+    ranks.push_back(std::min(lo + 1, count - 1));
   }
+  select_ranks(replicates, ranks);
+  result.percentile = {quantile(replicates, p_pct[0]), quantile(replicates, p_pct[1])};
+  result.bca = result.percentile;
+  if (!bca) return result;
   result.bca = {quantile(replicates, adjusted[0]), quantile(replicates, adjusted[1])};
   result.z0 = z0;
   result.acceleration = a;
@@ -202,8 +222,9 @@ std::vector<double> sorted_copy(std::span<const double> values) {
 
 std::vector<double> median_replicates(std::span<const double> sorted,
                                       const BootstrapOptions& options, BootstrapStream stream) {
+  const MiddleRankSampler sampler(sorted.size());  // small samples: tables built once, here
   return parallel_replicates(options.resamples, options.threads, [&](std::uint32_t b) {
-    return median_replicate(sorted, options.seed, stream, b);
+    return median_replicate(sorted, sampler, options.seed, stream, b);
   });
 }
 

@@ -2,7 +2,7 @@
 // Counter-based uniform indices for resampling, used by the trial comparisons
 // (stats/trial_analysis.cpp) and by the benchmark's pre-issue-19 baseline of the bootstrap
 // (bench/bootstrap_baseline.cpp). Philox4x64 key words in use: 2 the trial bootstrap, 3 the
-// permutations (trial_analysis.cpp), 4 the median's order statistics (median_resample.cpp); 0
+// permutations (trial_analysis.cpp), 4 the median's order statistics and 5 its small-sample tables (median_resample.cpp); 0
 // and 1 were the bootstrap's mean and median before issue 19 (now the baseline's). The mean's
 // indices are now Philox4x32-10 (resample_sum.hpp), a generator of its own.
 

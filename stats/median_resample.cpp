@@ -9,8 +9,13 @@
 namespace gwsweep {
 namespace {
 
-// Philox key word of the median's draws (stats/index_stream.hpp lists them all).
+// Philox key words of the median's draws (stats/index_stream.hpp lists them all): the Gamma
+// draws, and the uniforms searched in the small samples' tables.
 constexpr std::uint64_t kMedianKey = 4;
+constexpr std::uint64_t kMedianTableKey = 5;
+
+// A uniform in [0, 1) from the top 53 bits of a word.
+double unit(std::uint64_t word) { return double(word >> 11) * 0x1p-53; }
 
 // A uniform in (0, 1] from the top 53 bits of a word (never 0, so its log is finite).
 double open_unit(std::uint64_t word) { return double((word >> 11) + 1) * 0x1p-53; }
@@ -75,6 +80,23 @@ MiddleRanks resample_middle_ranks(std::uint64_t n, std::uint64_t seed, std::uint
     const double next = u + (1.0 - u) * -std::expm1(std::log(v) / above);
     ranks.high = std::max(ranks.low, rank_of(next, n));
   }
+  return ranks;
+}
+
+MiddleRankSampler::MiddleRankSampler(std::uint64_t n) : n_(n) {
+  if (n >= 1 && n <= kMedianTableMaxValues) table_.emplace(n);
+}
+
+MiddleRanks MiddleRankSampler::operator()(std::uint64_t seed, std::uint64_t stream_id,
+                                          std::uint32_t resample) const {
+  if (!table_) return resample_middle_ranks(n_, seed, stream_id, resample);
+  const r123::Philox4x64 generator;
+  const r123::Philox4x64::key_type key = {{seed, kMedianTableKey}};
+  const r123::Philox4x64::ctr_type counter = {{resample, stream_id, 0, 0}};
+  const r123::Philox4x64::ctr_type words = generator(counter, key);
+  MiddleRanks ranks;
+  ranks.low = table_->low(unit(words[0]));
+  ranks.high = table_->high(ranks.low, unit(words[1]));
   return ranks;
 }
 

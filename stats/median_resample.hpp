@@ -16,8 +16,16 @@
 //
 // Random numbers: Philox4x64-10 (Random123), key (seed, 4), counter (attempt, resample, stream
 // id, part) with part 0 for X, 1 for Y and 2 for V; an attempt uses three of the four words.
+//
+// Small samples (n <= kMedianTableMaxValues) take the ranks from tables of their exact
+// distribution instead (MiddleRankSampler, stats/median_rank_table.hpp): one Philox4x64-10 block
+// per resample, key (seed, 5), counter (resample, stream id, 0, 0), word 0 for the lower rank and
+// word 1 for the upper one, each as a uniform of 53 bits.
 
 #include <cstdint>
+#include <optional>
+
+#include "stats/median_rank_table.hpp"
 
 namespace gwsweep {
 
@@ -28,8 +36,22 @@ struct MiddleRanks {
   std::uint64_t high = 0;
 };
 
-/// The middle ranks of resample `resample` of a sample of n >= 1 values.
+/// The middle ranks of resample `resample` of a sample of n >= 1 values, by the Gamma draws
+/// (any n; the sampler below uses it above kMedianTableMaxValues).
 MiddleRanks resample_middle_ranks(std::uint64_t n, std::uint64_t seed, std::uint64_t stream_id,
                                   std::uint32_t resample);
+
+/// The middle ranks of many resamples of one sample size: from MedianRankTable for
+/// n <= kMedianTableMaxValues (built once here), else resample_middle_ranks. Immutable after
+/// construction, so one sampler serves every thread.
+class MiddleRankSampler {
+ public:
+  explicit MiddleRankSampler(std::uint64_t n);
+  MiddleRanks operator()(std::uint64_t seed, std::uint64_t stream_id, std::uint32_t resample) const;
+
+ private:
+  std::uint64_t n_;
+  std::optional<MedianRankTable> table_;
+};
 
 }  // namespace gwsweep

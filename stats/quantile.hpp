@@ -9,14 +9,34 @@
 
 namespace gwsweep {
 
+/// Puts the entries at the given ranks (0-based) of `values` where a sort would put them, in
+/// O(size) per distinct rank instead of sorting all (the bootstrap needs 4 to 8 of 10^4).
+inline void select_ranks(std::vector<double>& values, std::vector<std::size_t> ranks) {
+  std::sort(ranks.begin(), ranks.end());
+  std::size_t from = 0;  // entries before `from` are final and no greater than any after
+  for (std::size_t r : ranks) {
+    if (r < from || r >= values.size()) continue;
+    std::nth_element(values.begin() + std::ptrdiff_t(from), values.begin() + std::ptrdiff_t(r),
+                     values.end());
+    from = r + 1;
+  }
+}
+
 /// The midpoint of two ordered values, without overflow; +inf if either is +inf.
 inline double midpoint(double a, double b) { return a == b ? a : a / 2 + b / 2; }
 
+/// The lower of the two order statistics (0-based) that quantile(sorted, p) reads: it reads this
+/// one and the next, or only the last value when this is the last.
+inline std::size_t quantile_low_rank(std::size_t size, double p) {
+  return static_cast<std::size_t>(std::floor(double(size - 1) * std::clamp(p, 0.0, 1.0)));
+}
+
 /// Type-7 quantile (linear between order statistics) of sorted values, p clamped to [0, 1];
-/// an infinite neighbour gives the infinity. Precondition: `sorted` is not empty.
+/// an infinite neighbour gives the infinity. Precondition: `sorted` is not empty. Only the
+/// entries at quantile_low_rank and the one after it need to be in sorted position.
 inline double quantile(const std::vector<double>& sorted, double p) {
   const double h = double(sorted.size() - 1) * std::clamp(p, 0.0, 1.0);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t lo = quantile_low_rank(sorted.size(), p);
   if (lo + 1 >= sorted.size()) return sorted.back();
   const double frac = h - double(lo);
   const double x = sorted[lo], y = sorted[lo + 1];

@@ -143,6 +143,42 @@ TEST(Bootstrap, BcaShiftsRightOfThePercentileIntervalOnRightSkewedData) {
   EXPECT_LT(ci.bca.upper, ci.percentile.upper);
 }
 
+// The intervals select only the order statistics they read; they must be the quantiles of the
+// sorted replicates, with BCa's levels recomputed here from z0 and the acceleration (Efron).
+TEST(Bootstrap, IntervalsAreQuantilesOfTheSortedReplicates) {
+  std::mt19937_64 engine(17);
+  std::lognormal_distribution<double> lognormal(0.0, 1.0);
+  std::vector<double> x(150);
+  for (double& v : x) v = std::round(lognormal(engine) * 100) / 100;  // ties for the median
+  for (BootstrapStatistic s : {BootstrapStatistic::mean, BootstrapStatistic::median}) {
+    const BootstrapOptions o = options(3001, 9);
+    const BootstrapInterval ci = bootstrap_interval(x, s, o, {5});
+    std::vector<double> reps = bootstrap_replicates(x, s, o, {5});
+    std::sort(reps.begin(), reps.end());
+    // Type-7 quantile of the sorted replicates, written out here.
+    const auto q = [&](double p) {
+      const double h = double(reps.size() - 1) * p;
+      const auto lo = static_cast<std::size_t>(std::floor(h));
+      if (lo + 1 >= reps.size() || h == double(lo) || reps[lo] == reps[lo + 1]) return reps[lo];
+      return reps[lo] + (h - double(lo)) * (reps[lo + 1] - reps[lo]);
+    };
+    const double alpha = 1.0 - o.level;  // not exactly 0.05, as in the library
+    EXPECT_EQ(ci.percentile.lower, q(alpha / 2));
+    EXPECT_EQ(ci.percentile.upper, q(1 - alpha / 2));
+    ASSERT_EQ(ci.bca_status, BcaStatus::ok);
+    const double below =
+        double(std::lower_bound(reps.begin(), reps.end(), ci.estimate) - reps.begin());
+    const double ties = double(std::upper_bound(reps.begin(), reps.end(), ci.estimate) -
+                               std::lower_bound(reps.begin(), reps.end(), ci.estimate));
+    EXPECT_EQ(ci.z0, normal_quantile((below + 0.5 * ties) / double(reps.size())));
+    for (int k = 0; k < 2; ++k) {
+      const double w = ci.z0 + normal_quantile(k == 0 ? alpha / 2 : 1 - alpha / 2);
+      const double level = normal_cdf(ci.z0 + w / (1.0 - ci.acceleration * w));
+      EXPECT_EQ(k == 0 ? ci.bca.lower : ci.bca.upper, q(level)) << int(s) << " " << k;
+    }
+  }
+}
+
 TEST(Bootstrap, NinetyFivePercentIntervalsCoverTheTrueMean) {
   // 400 datasets of 100 values: normal (mean 5) and exponential (mean 1), 1000 resamples each.
   std::mt19937_64 engine(14);

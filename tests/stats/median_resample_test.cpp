@@ -41,14 +41,19 @@ void expect_frequency(double observed, double exact, const std::string& what) {
   EXPECT_NEAR(observed, exact, kFrequencySds * sd + 1e-4) << what;
 }
 
-TEST(MedianResample, RanksFollowTheExactBootstrapDistribution) {
-  for (std::uint64_t n : {2u, 3u, 4u, 10u, 11u, 100u, 1001u}) {
+// Observed frequencies of resample_middle_ranks-like draws (n, r) -> MiddleRanks against the
+// exact distribution.
+template <typename Draw>
+void expect_exact_distribution(std::uint64_t n, Draw&& draw) {
+  {
     std::vector<std::uint64_t> low_at_most(n, 0), high_at_most(n, 0), straddle(n, 0);
     for (std::uint32_t r = 0; r < kResamples; ++r) {
-      const MiddleRanks ranks = resample_middle_ranks(n, 21, 77, r);
+      const MiddleRanks ranks = draw(r);
       ASSERT_LE(ranks.low, ranks.high);
       ASSERT_LT(ranks.high, n);
-      if (n % 2 == 1) ASSERT_EQ(ranks.low, ranks.high);
+      if (n % 2 == 1) {
+        ASSERT_EQ(ranks.low, ranks.high);
+      }
       for (std::uint64_t k = 0; k < n; ++k) {
         low_at_most[k] += ranks.low <= k;
         high_at_most[k] += ranks.high <= k;
@@ -69,6 +74,21 @@ TEST(MedianResample, RanksFollowTheExactBootstrapDistribution) {
                          "straddle " + at);
       }
     }
+  }
+}
+
+TEST(MedianResample, RanksFollowTheExactBootstrapDistribution) {
+  for (std::uint64_t n : {2u, 3u, 4u, 10u, 11u, 100u, 1001u}) {
+    expect_exact_distribution(n,
+                              [&](std::uint32_t r) { return resample_middle_ranks(n, 21, 77, r); });
+  }
+}
+
+// The sampler the bootstrap uses: tables up to kMedianTableMaxValues values, Gamma draws above.
+TEST(MedianResample, SamplerRanksFollowTheExactBootstrapDistribution) {
+  for (std::uint64_t n : {2u, 3u, 4u, 10u, 11u, 100u, 200u, 1001u, 1024u, 1025u}) {
+    const MiddleRankSampler sampler(n);
+    expect_exact_distribution(n, [&](std::uint32_t r) { return sampler(21, 77, r); });
   }
 }
 
