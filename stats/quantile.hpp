@@ -9,17 +9,30 @@
 
 namespace gwsweep {
 
-/// Puts the entries at the given ranks (0-based) of `values` where a sort would put them, in
-/// O(size) per distinct rank instead of sorting all (the bootstrap needs 4 to 8 of 10^4).
-inline void select_ranks(std::vector<double>& values, std::vector<std::size_t> ranks) {
-  std::sort(ranks.begin(), ranks.end());
-  std::size_t from = 0;  // entries before `from` are final and no greater than any after
-  for (std::size_t r : ranks) {
-    if (r < from || r >= values.size()) continue;
+namespace detail {
+// Ranks [first, last) (sorted) within values[from, to): the middle rank selected first, then
+// each side within its own part, so the work shrinks with every level (O(size log ranks)).
+inline void select_ranks_in(std::vector<double>& values, const std::size_t* first,
+                            const std::size_t* last, std::size_t from, std::size_t to) {
+  while (first != last && from < to) {
+    const std::size_t* middle = first + (last - first) / 2;
+    const std::size_t r = *middle;
     std::nth_element(values.begin() + std::ptrdiff_t(from), values.begin() + std::ptrdiff_t(r),
-                     values.end());
+                     values.begin() + std::ptrdiff_t(to));
+    select_ranks_in(values, first, middle, from, r);
+    first = middle + 1;
     from = r + 1;
   }
+}
+}  // namespace detail
+
+/// Puts the entries at the given ranks (0-based, each < values.size()) of `values` where a sort
+/// would put them, without sorting the rest (the bootstrap needs 4 to 8 of 10^4 replicates).
+inline void select_ranks(std::vector<double>& values, std::vector<std::size_t> ranks) {
+  std::sort(ranks.begin(), ranks.end());
+  ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
+  while (!ranks.empty() && ranks.back() >= values.size()) ranks.pop_back();
+  detail::select_ranks_in(values, ranks.data(), ranks.data() + ranks.size(), 0, values.size());
 }
 
 /// The midpoint of two ordered values, without overflow; +inf if either is +inf.

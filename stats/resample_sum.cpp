@@ -8,6 +8,8 @@
 
 #include <Random123/philox.h>
 
+#include <algorithm>
+
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
@@ -237,6 +239,40 @@ GWSWEEP_AVX512 double resample_sum_avx512(std::span<const double> values, std::u
                                    _mm512_extracti64x4_epi64(index[j], 1), values.data(), 8));
     }
     accepted += 2 * kResampleSuperBlockWords - rejected_lanes;
+  }
+  // The last fewer than 64 indices: one more pair of super-blocks with the lanes beyond the
+  // wanted stream positions masked off, unless one of the wanted words is rejected (then the
+  // word-by-word finish below takes over, nothing added yet). For 200 values the word-by-word
+  // finish of the last 8 was a fifth of the mean's time.
+  if (const auto remaining = static_cast<std::uint32_t>(n - accepted); remaining > 0) {
+    __m512i w[4], index[4];
+    __mmask16 wanted[4];
+    __mmask16 rejected_wanted = 0;
+    philox_two_super_blocks_avx512(seed, stream_id, resample, super_block, w);
+    for (int j = 0; j < 4; ++j) {
+      // Lane L < 8 holds stream position 8j + L of the pair, lane L >= 8 position 32 + 8j + L - 8.
+      const auto first = static_cast<int>(remaining) - 8 * j;
+      const int low_lanes = std::clamp(first, 0, 8), high_lanes = std::clamp(first - 32, 0, 8);
+      wanted[j] = static_cast<__mmask16>(((1u << low_lanes) - 1) | (((1u << high_lanes) - 1) << 8));
+      __m512i low;
+      mulhilo16(w[j], nv, index[j], low);
+      rejected_wanted |= _mm512_mask_cmplt_epu32_mask(wanted[j], low, threshold);
+    }
+    if (rejected_wanted == 0) {
+      for (int j = 0; j < 4; ++j) {
+        acc[j % 2] = _mm512_add_pd(
+            acc[j % 2],
+            _mm512_mask_i32gather_pd(zero, static_cast<__mmask8>(wanted[j] & 0xFF),
+                                     _mm512_castsi512_si256(index[j]), values.data(), 8));
+      }
+      for (int j = 0; j < 4; ++j) {
+        acc[j % 2] = _mm512_add_pd(
+            acc[j % 2],
+            _mm512_mask_i32gather_pd(zero, static_cast<__mmask8>(wanted[j] >> 8),
+                                     _mm512_extracti64x4_epi64(index[j], 1), values.data(), 8));
+      }
+      accepted = n;
+    }
   }
   double s[kPartialSums];
   _mm512_storeu_pd(s, acc[0]);

@@ -106,6 +106,51 @@ TEST(ResampleSum, EveryPathGivesTheReferenceBits) {
   EXPECT_GE(paths_tested, 1);
 }
 
+// The AVX-512 path draws the last < 64 indices with the unwanted lanes masked off, and hands them
+// to the word-by-word finish when one of the wanted words is rejected. Resamples of 2^20 + 1
+// values whose tail holds a rejected word (found by replaying the stream's words here, about 1
+// in 130 resamples) must give the reference bits too.
+TEST(ResampleSum, Avx512TailWithARejectedWordGivesTheReferenceBits) {
+  if (!resample_sum_path_available(ResampleSumPath::avx512)) {
+    GTEST_SKIP() << "no AVX-512F on this CPU";
+  }
+  const std::uint32_t n = 1048577;
+  const std::uint32_t threshold = (0u - n) % n;
+  const std::vector<double> x = values(n, 8);
+  const auto rejected = [&](std::uint32_t word) {
+    return static_cast<std::uint32_t>(std::uint64_t(word) * n) < threshold;
+  };
+  int found = 0, checked = 0;
+  for (std::uint32_t r = 0; r < 4000 && found < 3; ++r) {
+    std::uint32_t words[2 * kResampleSuperBlockWords];
+    std::uint64_t accepted = 0;
+    std::uint32_t super_block = 0;
+    // The 64-word steps, as the path takes them.
+    for (; accepted + 64 <= n; super_block += 2) {
+      resample_super_block(3, 9, r, super_block, words);
+      resample_super_block(3, 9, r, super_block + 1, words + kResampleSuperBlockWords);
+      for (std::uint32_t w : words) accepted += rejected(w) ? 0 : 1;
+    }
+    const std::uint64_t remaining = n - accepted;
+    resample_super_block(3, 9, r, super_block, words);
+    resample_super_block(3, 9, r, super_block + 1, words + kResampleSuperBlockWords);
+    bool tail_rejects = false;
+    for (std::uint64_t p = 0; p < remaining; ++p) tail_rejects |= rejected(words[p]);
+    if (r < 4) {  // a few ordinary tails as well
+      ++checked;
+      EXPECT_EQ(resample_sum_by(ResampleSumPath::avx512, x, 3, 9, r),
+                resample_sum_reference(x, 3, 9, r));
+    }
+    if (!tail_rejects) continue;
+    ++found;
+    EXPECT_EQ(resample_sum_by(ResampleSumPath::avx512, x, 3, 9, r),
+              resample_sum_reference(x, 3, 9, r))
+        << "resample " << r;
+  }
+  EXPECT_EQ(found, 3) << "no tail with a rejected word in 4000 resamples";
+  EXPECT_EQ(checked, 4);
+}
+
 TEST(ResampleSum, SuperBlockWordsMatchTheReference) {
   std::uint32_t fast[kResampleSuperBlockWords], reference[kResampleSuperBlockWords];
   for (std::uint32_t block : {0u, 1u, 12345u, 0x1fffffffu}) {
