@@ -5,6 +5,8 @@
 //   parts/<space>/kernel      GraspEvaluator::evaluate alone, on pre-drawn samples (1 thread)
 //   parts/<space>/draw        draw_sample alone: streams, marker noise, projection (1 thread)
 //   parts/<space>/write       rows appended to a ParquetWriter and closed (1 thread)
+//   parts/<space>/write_uncompressed   the same without ZSTD (what compression costs)
+//   parts/<space>/rows        the records turned into row batches only (append_sample_row)
 // <space>/no_facet_count: the same study with [output] facet_count = false (the hull built only
 // as far as the metrics need); run and kernel only.
 // The runner's overhead on one thread is run/threads:1 time per sample minus kernel time.
@@ -102,7 +104,7 @@ void draw(benchmark::State& state, const std::string& space) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(spec.total_samples()));
 }
 
-void write(benchmark::State& state, const std::string& space) {
+void write_with(benchmark::State& state, const std::string& space, ParquetCompression compression) {
   const StudySpec spec = make_spec(space);
   const std::vector<SampleRecord> records = computed_samples(spec);
   const TableSchema schema = study_schema(spec);
@@ -111,6 +113,7 @@ void write(benchmark::State& state, const std::string& space) {
     ParquetWriter writer;
     ParquetWriterOptions options;
     options.row_group_rows = 16384;
+    options.compression = compression;
     writer.open(path, schema, options, study_key_value_metadata(spec));
     RowBatch batch = RowBatch::for_schema(schema);
     for (std::size_t begin = 0; begin < records.size(); begin += kChunkSamples) {
@@ -122,6 +125,29 @@ void write(benchmark::State& state, const std::string& space) {
     writer.close();
   }
   std::filesystem::remove(path);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(records.size()));
+}
+
+void write(benchmark::State& state, const std::string& space) {
+  write_with(state, space, ParquetCompression::zstd);
+}
+void write_uncompressed(benchmark::State& state, const std::string& space) {
+  write_with(state, space, ParquetCompression::uncompressed);
+}
+
+// The rows alone, no writer: the per-value copying from records into the column batch.
+void rows(benchmark::State& state, const std::string& space) {
+  const StudySpec spec = make_spec(space);
+  const std::vector<SampleRecord> records = computed_samples(spec);
+  RowBatch batch = RowBatch::for_schema(study_schema(spec));
+  for (auto _ : state) {
+    for (std::size_t begin = 0; begin < records.size(); begin += kChunkSamples) {
+      batch.clear();
+      const std::size_t end = std::min(records.size(), begin + kChunkSamples);
+      for (std::size_t i = begin; i < end; ++i) append_sample_row(spec, records[i], batch);
+      benchmark::DoNotOptimize(batch.columns.data());
+    }
+  }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(records.size()));
 }
 
@@ -142,6 +168,12 @@ void register_all() {
     benchmark::RegisterBenchmark(("parts/" + space + "/write").c_str(), write, space)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    benchmark::RegisterBenchmark(("parts/" + space + "/write_uncompressed").c_str(),
+                                 write_uncompressed, space)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("parts/" + space + "/rows").c_str(), rows, space)
+        ->Unit(benchmark::kMillisecond);
   }
 }
 
