@@ -14,7 +14,8 @@ namespace {
 
 constexpr const char* kMethods = "percentile,bca";
 // Which generators drew the resamples, so that files from another scheme can be told apart.
-constexpr const char* kGenerator = "philox4x32-10 (mean), philox4x64-10 (median)";
+constexpr const char* kGenerator =
+    "philox4x32-10 (mean), philox4x64-10 (median; exact rank tables up to 1024 values)";
 
 SummaryCell optional_cell(const std::optional<double>& value) {
   if (value) return *value;
