@@ -32,6 +32,29 @@ constexpr int kSfcWrenches = 20;
 // Below this tangential length a direction of kSfcDirections is a pole (see the graspit mapping).
 constexpr double kPoleTangential = 1e-9;
 
+// cos and sin of the pcwf edge angles th_j = 2 pi j / edges, for the last edge count this thread
+// used. A study evaluates millions of contacts with one count; recomputing the same cos/sin for
+// each was about a fifth of the kernel's time in projection studies. The values are those of
+// std::cos/std::sin of the same th, so the wrenches are bit for bit what they were.
+struct EdgeDirections {
+  int edges = 0;
+  double cos[kMaxFrictionEdges];
+  double sin[kMaxFrictionEdges];
+};
+
+const EdgeDirections& edge_directions(int edges) {
+  thread_local EdgeDirections table;
+  if (table.edges != edges) {
+    for (int j = 0; j < edges; ++j) {
+      const double th = 2.0 * std::numbers::pi * j / edges;
+      table.cos[j] = std::cos(th);
+      table.sin[j] = std::sin(th);
+    }
+    table.edges = edges;
+  }
+  return table;
+}
+
 }  // namespace
 
 int wrenches_per_contact(const ContactModel& model) {
@@ -75,6 +98,14 @@ void contact_wrenches(const Contact& contact, const ContactModel& model, const T
 
   if (model.kind == ContactModelKind::pcwf) {
     // Inscribed polygon of the friction cone, first edge along t1.
+    if (model.edges <= kMaxFrictionEdges) {
+      const EdgeDirections& directions = edge_directions(model.edges);
+      for (int j = 0; j < model.edges; ++j) {
+        out[j] = force_wrench(n + mu * (directions.cos[j] * t1 + directions.sin[j] * t2));
+      }
+      return;
+    }
+    // More edges than any input may ask for (a library caller's own model): computed directly.
     for (int j = 0; j < model.edges; ++j) {
       const double th = 2.0 * std::numbers::pi * j / model.edges;
       out[j] = force_wrench(n + mu * (std::cos(th) * t1 + std::sin(th) * t2));

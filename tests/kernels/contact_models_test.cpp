@@ -131,6 +131,26 @@ TEST(ContactModels, PcwfEdgesAreTheInscribedConePolygonFirstAlongT1) {
   }
 }
 
+// The pcwf edge directions come from a per-thread table of cos/sin (contact_models.cpp): the
+// wrenches must be bit for bit those of the direct formula, whatever edge counts are mixed (the
+// table is refilled on a change) and above the input limit too (computed directly there).
+TEST(ContactModels, PcwfEdgeTableGivesTheDirectFormulasBits) {
+  std::mt19937_64 random(5);
+  for (int edges : {8, 3, 8, 256, 5, 300, 8, 257, 16}) {
+    const Contact c{.point = Vec3(3.0, -2.0, 7.0), .normal = random_unit(random), .mu = 0.6};
+    Vec3 t1, t2;
+    tangent_frame(c.normal, t1, t2);
+    const std::vector<Wrench> w = wrenches(c, pcwf(edges));
+    ASSERT_EQ(w.size(), static_cast<std::size_t>(edges));
+    for (int j = 0; j < edges; ++j) {
+      const double th = 2.0 * std::numbers::pi * j / edges;
+      const Vec3 f = c.normal + c.mu * (std::cos(th) * t1 + std::sin(th) * t2);
+      const Wrench& got = w[static_cast<std::size_t>(j)];
+      for (int k = 0; k < 3; ++k) ASSERT_EQ(got[k], f[k]) << edges << " edges, edge " << j;
+    }
+  }
+}
+
 TEST(ContactModels, TorqueIsAboutTheReferenceDividedByTheScale) {
   const Contact c{.point = Vec3(10.0, -4.0, 2.0), .normal = Vec3::UnitZ(), .mu = 0.5};
   const TorqueFrame frame{.reference = Vec3(1.0, 1.0, 1.0), .torque_scale = 25.0};
