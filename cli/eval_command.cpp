@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/disturbance_set_option.hpp"
 #include "cli/grasp_inputs.hpp"
 #include "cli/option_values.hpp"
 #include "cli/run_cli.hpp"
@@ -83,6 +84,16 @@ void check_layout(const EvalTableLayout& layout, const std::string& blame) {
                                 "' would appear twice: rename the finger or the disturbance");
 }
 
+// The --disturbance-set values: their members join `loads` after what is there (one Q_w each,
+// reduced to the set's three columns when the row is written) and their labels the layout.
+void add_disturbance_sets(const EvalArguments& args, const ObjectSpec* object,
+                          std::vector<Disturbance>& loads, EvalTableLayout& layout) {
+  const LabelledSets sets = parse_disturbance_sets(args.disturbance_sets, object);
+  append_set_members(loads, sets.sets);
+  layout.set_labels = sets.labels;
+  for (const DisturbanceSet& set : sets.sets) layout.set_members.push_back(set.members.size());
+}
+
 EvalPipelineOptions pipeline_options(const EvalArguments& args) {
   EvalPipelineOptions options;
   options.threads = parse_integer(args.threads, "--threads");
@@ -97,6 +108,8 @@ void run_eval_grasps_csv(const EvalArguments& args, GraspEvalOptions eval_option
   EvalPipelineModel model{eval_options, std::move(loads.loads), {}};
   model.layout.disturbance_labels = std::move(loads.labels);
   model.layout.linf = eval_options.norm == GwsNorm::linf;
+  add_disturbance_sets(args, nullptr, model.disturbances, model.layout);
+  check_layout(model.layout, args.grasps_path);
 
   std::ifstream in = open_input_file(args.grasps_path, "grasps file");
   // The header is read before the output is created: a wrong file leaves nothing behind.
@@ -117,12 +130,15 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
   EvalTableLayout layout;
   layout.disturbance_labels = loads.labels;
   layout.linf = eval_options.norm == GwsNorm::linf;
+  add_disturbance_sets(args, &object, loads.loads, layout);
+  // Every Q_w a row carries: the labelled ones, then the sets' members.
+  const std::size_t row_q_w = loads.loads.size();
   if (args.trials_path.empty()) {
     const std::vector<MarkerGrasp> grasps =
         load_marker_grasps(args.markers_path, object.surface, mu);
     layout.fingers = finger_layout(grasps, args.markers_path);
     check_layout(layout, args.markers_path);
-    const std::size_t columns = loads.loads.size();
+    const std::size_t columns = row_q_w;
     const EvalPipelineModel model{eval_options, std::move(loads.loads), layout};
     PartialFile table(out);
     evaluate_rows(
@@ -167,7 +183,7 @@ void run_eval_markers(const EvalArguments& args, GraspEvalOptions eval_options,
     }
   }
   check_layout(layout, args.trials_path);
-  const std::size_t columns = layout.disturbance_labels.size();
+  const std::size_t columns = row_q_w;
   const std::size_t loads_count = loads.loads.size();  // the columns, then the extra applied ones
   const EvalPipelineModel model{eval_options, std::move(loads.loads), layout};
   PartialFile table(out);
@@ -195,6 +211,9 @@ void run_eval(const EvalArguments& args, const EvalOptions& options) {
     throw usage_error("--no-facet-count applies only to --norm l1 (linf counts no facets)");
   const double mu = parse_finite_number(args.mu, "--mu");
   const std::vector<DisturbanceRequest> requests = disturbance_requests(args, markers);
+  // Sets without the object (wrench lists and polytopes) are checked now, with the other
+  // command-line problems; those that name the object's sets or sites once it is read.
+  if (!markers) static_cast<void>(parse_disturbance_sets(args.disturbance_sets, nullptr));
   // Where the table goes, checked before any input is read (never renamed over a device).
   const OutputTarget out = resolve_output_target(args.out);
   if (markers)
@@ -233,6 +252,16 @@ void add_eval_command(CLI::App& app) {
           "finger's normal force is (columns q_eps_linf, q_w_linf_*; docs/semantics.md 10)")
       ->check(CLI::IsMember({"l1", "linf"}))
       ->capture_default_str();
+  eval->add_option("--disturbance-set", args->disturbance_sets,
+                   "A set of disturbances with columns q_w_worst_S, resisted_fraction_S, "
+                   "tws_scale_S (linf: q_w_worst_linf_S, ...): list:W;W;... or polytope:W;W;... "
+                   "(W = FX,FY,FZ,TX,TY,TZ), or with --object a NAME of its [disturbance_sets] or "
+                   "combinations:COUNT:MASS_G:SITE,SITE,...; S is the name or the set's position. "
+                   "Repeatable (docs/semantics.md 11)")
+      ->type_name("NAME|KIND:...")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   eval->add_flag("--no-facet-count", args->no_facet_count,
                  "Skip the merged facet count (n_facets = -1); the hull of a grasp in force "
                  "closure is then built only as far as Q_eps and Q_w need");

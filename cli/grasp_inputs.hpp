@@ -38,6 +38,7 @@ struct EvalArguments {
   std::string free = "fz,tx,ty";
   std::string slice_at = "0,0,0";
   std::vector<std::string> disturbances;
+  std::vector<std::string> disturbance_sets;  ///< eval only: --disturbance-set values
   std::string out = "-";
   std::string threads = "0";
   bool no_facet_count = false;

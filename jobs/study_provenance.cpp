@@ -6,7 +6,6 @@
 #include "gwsweep/version.hpp"
 #include "io/sha256.hpp"
 
-
 namespace gwsweep {
 namespace {
 
@@ -79,7 +78,10 @@ std::string eval_arguments(const GraspEvalOptions& options) {
   if (s.kind == SpaceKind::slice) {
     out += " --slice-at " + triple(s.fixed_values[0], s.fixed_values[1], s.fixed_values[2]);
   }
-  if (!options.quality.count_facets) out += " --no-facet-count";
+  if (options.norm == GwsNorm::linf)
+    out += " --norm linf";  // linf counts no facets: never with --no-facet-count
+  else if (!options.quality.count_facets)
+    out += " --no-facet-count";
   return out;
 }
 
@@ -110,6 +112,15 @@ std::vector<KeyValue> provenance_key_value_metadata(const StudySpec& spec) {
     if (disturbance_is_drawn(spec, k)) continue;
     out.push_back({"gwsweep.disturbance." + spec.disturbances[k].name,
                    wrench_text(spec.nominal_disturbances[k])});
+  }
+  // A set's members as eval --disturbance-set takes them: KIND:W;W;... (combinations as the
+  // list of their wrenches, so that rebuilding needs no object file).
+  for (const DisturbanceSet& set : spec.disturbance_sets) {
+    std::string members;
+    for (const Disturbance& d : set.members)
+      members += (members.empty() ? "" : ";") + wrench_text(d);
+    const char* kind = set.kind == DisturbanceSetKind::polytope ? "polytope:" : "list:";
+    out.push_back({"gwsweep.disturbance_set." + set.name, kind + members});
   }
   out.push_back({"gwsweep.source_commit", GWSWEEP_SOURCE_COMMIT});
   return out;

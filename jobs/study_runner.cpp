@@ -146,6 +146,9 @@ std::uint64_t chunk_samples_for(const StudySpec& spec, std::size_t columns) {
   for (const Disturbance& d : spec.nominal_disturbances) {
     record += sizeof(Disturbance) + sizeof(std::vector<int>) + 2 * sizeof(double) + d.name.size();
   }
+  // A set's members each hold a Q_w in every record (up to 4096 per set).
+  for (const DisturbanceSet& set : spec.disturbance_sets)
+    record += set.members.size() * sizeof(double) + sizeof(SetMetrics);
   const std::uint64_t per_sample = 2 * record + columns * sizeof(double);
   return std::clamp<std::uint64_t>(kChunkMemoryBytes / per_sample, 16, kChunkSamples);
 }
@@ -257,7 +260,8 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   // Per-thread evaluators, allocated once.
   std::vector<GraspEvaluator> evaluators;
   evaluators.reserve(static_cast<std::size_t>(threads));
-  for (int t = 0; t < threads; ++t) evaluators.emplace_back(spec.eval, spec.nominal_disturbances);
+  const std::vector<Disturbance> disturbances = evaluator_disturbances(spec);
+  for (int t = 0; t < threads; ++t) evaluators.emplace_back(spec.eval, disturbances);
   // Two chunks of records: one is computed while the other is written.
   const std::uint64_t chunk_samples = chunk_samples_for(spec, schema.size());
   const auto chunk_capacity =

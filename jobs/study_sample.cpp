@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "engine/evaluation/mass_disturbances.hpp"
@@ -151,21 +152,43 @@ void draw_sample(const StudySpec& spec, std::uint64_t index, DrawnSample& out) {
   }
 }
 
+std::vector<Disturbance> evaluator_disturbances(const StudySpec& spec) {
+  std::vector<Disturbance> all = spec.nominal_disturbances;
+  append_set_members(all, spec.disturbance_sets);
+  return all;
+}
+
 void compute_sample(const StudySpec& spec, std::uint64_t index, GraspEvaluator& evaluator,
                     SampleRecord& out) {
   draw_sample(spec, index, out.drawn);
   const std::size_t nd = spec.disturbances.size();
-  out.q_w.resize(nd);
+  const std::size_t all = evaluator.disturbances().size();
+  std::size_t members = 0;
+  for (const DisturbanceSet& set : spec.disturbance_sets) members += set.members.size();
+  if (all != nd + members)
+    throw std::logic_error("compute_sample: the evaluator has " + std::to_string(all) +
+                           " disturbances, the study " + std::to_string(nd + members));
+  out.q_w.resize(all);
+  out.sets.resize(spec.disturbance_sets.size());
   if (out.drawn.status != SampleStatus::ok) {
     out.quality = QualityResult{};
     for (double& q : out.q_w) q = std::numeric_limits<double>::infinity();
-    return;
+  } else {
+    // Always set: the evaluator may hold another grid point's drawn masses. The sets' members
+    // after them are never drawn.
+    for (std::size_t k = 0; k < nd; ++k) {
+      evaluator.set_disturbance(k, out.drawn.disturbances[k].force,
+                                out.drawn.disturbances[k].torque);
+    }
+    out.quality = evaluator.evaluate(out.drawn.contacts, out.q_w);
   }
-  // Always set: the evaluator may hold another grid point's drawn masses.
-  for (std::size_t k = 0; k < nd; ++k) {
-    evaluator.set_disturbance(k, out.drawn.disturbances[k].force, out.drawn.disturbances[k].torque);
+  // The members start where the disturbances end, set after set.
+  std::size_t first = nd;
+  for (std::size_t s = 0; s < spec.disturbance_sets.size(); ++s) {
+    const std::size_t n = spec.disturbance_sets[s].members.size();
+    out.sets[s] = set_metrics(std::span<const double>(out.q_w).subspan(first, n));
+    first += n;
   }
-  out.quality = evaluator.evaluate(out.drawn.contacts, out.q_w);
 }
 
 }  // namespace gwsweep

@@ -45,14 +45,20 @@ struct DrawnSample {
 struct SampleRecord {
   DrawnSample drawn;
   QualityResult quality;
-  std::vector<double> q_w;  ///< per disturbance, N; +inf when not resisted
+  /// per disturbance, N, +inf when not resisted; then one per member of each disturbance set
+  std::vector<double> q_w;
+  std::vector<SetMetrics> sets;  ///< per disturbance set
 };
+
+/// What the study's evaluators are made with: spec.nominal_disturbances, then the members of
+/// every disturbance set in order (sets' metrics reduce their Q_w).
+std::vector<Disturbance> evaluator_disturbances(const StudySpec& spec);
 
 /// Draws sample `index` (< spec.total_samples()) into `out`.
 void draw_sample(const StudySpec& spec, std::uint64_t index, DrawnSample& out);
 
 /// Draws sample `index` and evaluates it with `evaluator` (made from spec.eval and
-/// spec.nominal_disturbances); its disturbances are replaced by the drawn ones when the masses
+/// evaluator_disturbances(spec); throws std::logic_error for another count of disturbances); its disturbances are replaced by the drawn ones when the masses
 /// are perturbed. A sample whose projection failed gets force_closure = false, q_eps = 0,
 /// q_eps_signed = 0, n_facets = 0 and every q_w = +inf.
 void compute_sample(const StudySpec& spec, std::uint64_t index, GraspEvaluator& evaluator,

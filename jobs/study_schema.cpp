@@ -3,10 +3,15 @@
 #include <filesystem>
 
 #include "gwsweep/version.hpp"
+#include "engine/formats/eval_table.hpp"
 #include "jobs/study_provenance.hpp"
 #include "parquet/parquet_writer.hpp"
 
 namespace gwsweep {
+
+std::string q_w_column_prefix(const StudySpec& spec) {
+  return spec.eval.norm == GwsNorm::linf ? "q_w_linf_" : "q_w_";
+}
 
 TableSchema study_schema(const StudySpec& spec) {
   TableSchema s;
@@ -60,19 +65,44 @@ TableSchema study_schema(const StudySpec& spec) {
       s.push_back(double_column(f.name + "_" + axis, "", "unit inward normal at " + f.name));
     }
   }
-  s.push_back(bool_column("force_closure", "hull full-dimensional and q_eps_signed > tolerance"));
-  s.push_back(double_column("q_eps", "N", "max(0, q_eps_signed)"));
-  s.push_back(double_column("q_eps_signed", "N", "min over facets of -offset"));
-  s.push_back(int32_column("n_facets", "", "hull facets after merging coplanar simplices"));
-  for (const DisturbanceSpec& d : spec.disturbances) {
+  if (spec.eval.norm == GwsNorm::linf) {
+    // The names eval --norm linf writes; no q_eps_signed (the origin is always in the L-infinity
+    // GWS) and no n_facets (its facets are not counted).
     s.push_back(
-        double_column("q_w_" + d.name, "N",
-                      "minimum total normal force resisting " + d.name + " (+inf: cannot)"));
+        bool_column("force_closure", "L-infinity GWS full-dimensional and q_eps_linf > tolerance"));
+    s.push_back(double_column("q_eps_linf", "N",
+                              "radius of the largest origin-centred ball in the L-infinity GWS"));
+  } else {
+    s.push_back(bool_column("force_closure", "hull full-dimensional and q_eps_signed > tolerance"));
+    s.push_back(double_column("q_eps", "N", "max(0, q_eps_signed)"));
+    s.push_back(double_column("q_eps_signed", "N", "min over facets of -offset"));
+    s.push_back(int32_column("n_facets", "", "hull facets after merging coplanar simplices"));
+  }
+  const std::string q_w = q_w_column_prefix(spec);
+  const std::string force = spec.eval.norm == GwsNorm::linf
+                                ? "least largest single-contact normal force resisting "
+                                : "minimum total normal force resisting ";
+  for (const DisturbanceSpec& d : spec.disturbances) {
+    s.push_back(double_column(q_w + d.name, "N", force + d.name + " (+inf: cannot)"));
   }
   if (!spec.trial_applied.empty()) {
-    s.push_back(double_column("q_w_applied", "N",
+    s.push_back(double_column(q_w + "applied", "N",
                               "Q_w of the disturbance the trial was lifted against (factor " +
                                   spec.applied_factor + ")"));
+  }
+  for (const DisturbanceSet& set : spec.disturbance_sets) {
+    const std::string kind = disturbance_set_kind_name(set.kind);
+    const SetColumnNames names = set_column_names(set.name, spec.eval.norm == GwsNorm::linf);
+    s.push_back(double_column(names.q_w_worst, "N",
+                              "largest Q_w over the members of " + kind + " set " + set.name +
+                                  " (+inf: one is not resisted)"));
+    s.push_back(
+        double_column(names.resisted_fraction, "",
+                      "fraction of the members of " + set.name + " resisted" +
+                          (set.kind == DisturbanceSetKind::polytope ? " (its vertices)" : "")));
+    s.push_back(double_column(
+        names.tws_scale, "",
+        "largest s with s * (-" + set.name + ") inside the GWS: 1 / " + names.q_w_worst));
   }
   s.push_back(string_column("status", "ok, or why the sample has no metrics (projection_failed)"));
   return s;
@@ -115,11 +145,18 @@ void append_sample_row(const StudySpec& spec, const SampleRecord& r, RowBatch& b
   }
   batch.values<bool>(c++).push_back(r.quality.force_closure);
   put(r.quality.q_eps);
-  put(r.quality.q_eps_signed);
-  batch.values<std::int32_t>(c++).push_back(r.quality.n_facets);
-  for (double q : r.q_w) put(q);
+  if (spec.eval.norm != GwsNorm::linf) {
+    put(r.quality.q_eps_signed);
+    batch.values<std::int32_t>(c++).push_back(r.quality.n_facets);
+  }
+  for (std::size_t k = 0; k < spec.disturbances.size(); ++k) put(r.q_w[k]);
   if (!spec.trial_applied.empty())
     put(r.q_w[static_cast<std::size_t>(spec.trial_applied[d.trial.trial])]);
+  for (const SetMetrics& m : r.sets) {
+    put(m.q_w_worst);
+    put(m.resisted_fraction);
+    put(m.tws_scale);
+  }
   batch.values<std::string>(c++).emplace_back(sample_status_name(d.status));
 }
 

@@ -11,6 +11,8 @@
 //   <F>_x, <F>_y, <F>_z (mm, contact point), <F>_nx, <F>_ny, <F>_nz (unit inward normal),
 //   force_closure (bool), q_eps (N), q_eps_signed (N), n_facets (int32), q_w_<D> (N, +inf when
 //   the grasp cannot resist D), status (string: ok / projection_failed).
+// With [metrics] norm = "linf" the metric columns are eval --norm linf's: force_closure,
+// q_eps_linf, q_w_linf_<D> (and q_w_linf_applied); no q_eps_signed, no n_facets.
 
 #include <string>
 #include <vector>
@@ -21,6 +23,9 @@
 #include "jobs/study_spec.hpp"
 
 namespace gwsweep {
+
+/// "q_w_" or, for the L-infinity norm, "q_w_linf_": the prefix of the Q_w columns.
+std::string q_w_column_prefix(const StudySpec& spec);
 
 /// The result schema of `spec`.
 TableSchema study_schema(const StudySpec& spec);

@@ -15,6 +15,7 @@
 #include "engine/formats/input_limits.hpp"
 #include "engine/evaluation/mass_disturbances.hpp"
 #include "engine/formats/object_loader.hpp"
+#include "engine/formats/disturbance_set_toml.hpp"
 #include "engine/formats/disturbance_toml.hpp"
 #include "engine/formats/toml_fields.hpp"
 
@@ -133,6 +134,32 @@ QualityOptions read_output(const TomlFields& f, const toml::table& root) {
   return options;
 }
 
+// [metrics] norm = "l1" | "linf": which GWS the metrics are of (docs/semantics.md section 10).
+// Read after [output], so that a facet count asked of linf (which counts none) is refused.
+void read_metrics(const TomlFields& f, const toml::table& root, GraspEvalOptions& eval) {
+  const toml::node* node = root.get("metrics");
+  if (!node) return;
+  const toml::table& t = f.as_table(*node, "metrics");
+  f.reject_unknown_keys(t, "metrics", {"norm"});
+  const toml::node* n = t.get("norm");
+  if (!n) return;
+  const std::string norm = f.as_string(*n, "metrics.norm");
+  if (norm == "l1") {
+    eval.norm = GwsNorm::l1;
+  } else if (norm == "linf") {
+    eval.norm = GwsNorm::linf;
+  } else {
+    f.fail(*n, "metrics.norm",
+           "unknown norm " + quoted_for_message(norm) + " (expected l1 or linf)");
+  }
+  const toml::node* output = root.get("output");
+  if (eval.norm == GwsNorm::linf && output && output->as_table() &&
+      output->as_table()->get("facet_count")) {
+    f.fail(*output->as_table()->get("facet_count"), "output.facet_count",
+           "applies only to [metrics] norm = \"l1\" (linf counts no facets)");
+  }
+}
+
 // [grasp] trials = "FILE": the fingers are the trials file's; each trial's markers are its own.
 void read_trials(const TomlFields& f, const toml::table& t, StudySpec& spec) {
   f.reject_unknown_keys(t, "grasp", {"trials", "replicates", "applied"});
@@ -220,11 +247,54 @@ void add_disturbance(const TomlFields& f, const toml::node& node, const std::str
   spec.random_bins.emplace_back();
 }
 
+void add_disturbance_set(const TomlFields& f, const toml::node& node, const std::string& path,
+                         const DisturbanceSetSpec& set, StudySpec& spec) {
+  for (const DisturbanceSet& other : spec.disturbance_sets) {
+    if (other.name == set.name)
+      f.fail(node, path, "disturbance set " + quoted_for_message(set.name) + " appears twice");
+  }
+  spec.disturbance_sets.push_back(make_disturbance_set(set, spec.object));
+}
+
+// [disturbances] set_names = [...] (the object file's sets) and [disturbances.sets.NAME].
+void read_disturbance_sets(const TomlFields& f, const toml::table& t, StudySpec& spec) {
+  if (const toml::node* n = t.get("set_names")) {
+    const toml::array& names = f.as_array(*n, "disturbances.set_names");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string path = "disturbances.set_names[" + std::to_string(i) + "]";
+      const std::string name = f.as_string(names[i], path);
+      const DisturbanceSetSpec* found = nullptr;
+      std::string known;
+      for (const DisturbanceSetSpec& set : spec.object.disturbance_sets) {
+        if (set.name == name) found = &set;
+        known += (known.empty() ? "" : ", ") + set.name;
+      }
+      if (!found) {
+        f.fail(names[i], path,
+               "unknown disturbance set " + quoted_for_message(name) + " of " +
+                   spec.object.source.string() + " (known: " + (known.empty() ? "none" : known) +
+                   ")");
+      }
+      add_disturbance_set(f, names[i], path, *found, spec);
+    }
+  }
+  if (const toml::node* n = t.get("sets")) {
+    const toml::table& sets = f.as_table(*n, "disturbances.sets");
+    for (const auto& [key, value] : TomlFields::in_file_order(sets)) {
+      const std::string path = join_key("disturbances.sets", key->str());
+      const DisturbanceSetSpec set =
+          read_disturbance_set_table(f, *value, path, std::string(key->str()), spec.object.sites);
+      add_disturbance_set(f, *value, path, set, spec);
+    }
+  }
+}
+
 void read_disturbances(const TomlFields& f, const toml::table& root, StudySpec& spec) {
   const toml::node* node = root.get("disturbances");
   if (!node) return;
   const toml::table& t = f.as_table(*node, "disturbances");
-  f.reject_unknown_keys(t, "disturbances", {"names", "extra", "random"});
+  f.reject_unknown_keys(t, "disturbances", {"names", "extra", "random", "set_names", "sets"});
+  read_disturbance_sets(f, t, spec);
   if (const toml::node* n = t.get("names")) {
     const toml::array& names = f.as_array(*n, "disturbances.names");
     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -459,7 +529,7 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   const toml::table root = parse_toml_text(text, source);
   f.reject_unknown_keys(root, "",
                         {"seed", "object", "samples_per_point", "contact", "space", "grasp",
-                         "disturbances", "perturb", "sweep", "output", "analysis"});
+                         "disturbances", "perturb", "sweep", "output", "metrics", "analysis"});
   const std::uint64_t seed = as_integer_at_least(f, f.required(root, "", "seed"), "seed", 0);
   // With trials the samples per grid point are trials x replicates, so the key must be absent.
   const toml::node* grasp_node = root.get("grasp");
@@ -486,6 +556,7 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
   spec.eval.frame = spec.object.torque_frame;
   spec.eval.space = read_space_section(f, root);
   spec.eval.quality = read_output(f, root);
+  read_metrics(f, root, spec.eval);
   read_grasp(f, root, spec);
   // The analyses run later (gwsweep analyze), but a malformed [analysis] fails the run now.
   if (root.get("analysis")) {
@@ -528,6 +599,21 @@ StudySpec parse_study_spec(const std::string& text, const std::filesystem::path&
         f.fail(*grasp_node->as_table()->get("trials"), "grasp.trials",
                "the factor column " + quoted_for_message(factor) + " of " +
                    spec.trials->path.string() + " has the name of another output column");
+      }
+    }
+  }
+  if (!spec.disturbance_sets.empty()) {
+    // A set's columns (q_w_worst_<S>, ...) must not take another column's name.
+    const TableSchema schema = study_schema(spec);
+    for (const DisturbanceSet& set : spec.disturbance_sets) {
+      for (const ColumnSpec& column : schema) {
+        if (column.name.ends_with("_" + set.name) &&
+            std::count_if(schema.begin(), schema.end(),
+                          [&](const ColumnSpec& c) { return c.name == column.name; }) > 1) {
+          f.fail(*root.get("disturbances"), "disturbances",
+                 "the output column " + quoted_for_message(column.name) + " of disturbance set " +
+                     quoted_for_message(set.name) + " would appear twice: rename the set");
+        }
       }
     }
   }

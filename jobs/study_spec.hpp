@@ -26,6 +26,10 @@
 //                       {position = [x,y,z], mass_g = 50}], include_object_weight = false
 //                   [disturbances.random.NAME]  sites = ["bin0", ...], count = 2, mass_g = 100:
 //                       each sample puts `count` weights in distinct sites drawn uniformly
+//                   set_names = ["S", ...]     disturbance sets of the object file
+//                   [disturbances.sets.NAME]   a disturbance set (engine/formats/
+//                       disturbance_set_toml.hpp): list, combinations or polytope; the same
+//                       members in every sample (mass_rel_sd does not apply to them)
 //   [perturb]  marker_sigma = 1.0    mm, isotropic Gaussian noise added to each marker
 //              mu = 0.5 or {dist = "fixed", value} | {dist = "uniform", lo, hi} |
 //                   {dist = "truncated_normal", mean, sd, lo, hi} |
@@ -38,6 +42,8 @@
 //   [output]   facet_count = true    false skips the merged facet count (n_facets = -1); the
 //                                    hull is then built only as far as the metrics need
 //                                    (3.9x faster in 6-D, 2.3x in projection, per grasp)
+//   [metrics]  norm = "l1"           l1 | linf: the GWS of the metrics (linf: each finger's
+//                                    normal force bounded; columns q_eps_linf, q_w_linf_<D>)
 
 #include <cstdint>
 #include <filesystem>
@@ -45,6 +51,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/evaluation/disturbance_sets.hpp"
 #include "engine/evaluation/grasp_evaluation.hpp"
 #include "engine/formats/object_spec.hpp"
 #include "engine/formats/trials_csv.hpp"
@@ -112,6 +119,9 @@ struct StudySpec {
   /// Per disturbance: its random bins, or empty for a fixed set. For a random one,
   /// disturbances[k].masses holds `count` masses placed (as a placeholder) in the first sites.
   std::vector<std::optional<RandomBins>> random_bins;
+  /// Disturbance sets ([disturbances] set_names and [disturbances.sets.NAME]), in study order:
+  /// their members are evaluated after the disturbances, at their nominal masses.
+  std::vector<DisturbanceSet> disturbance_sets;
   double marker_sigma = 0.0;  ///< mm
   double mass_rel_sd = 0.0;
   std::vector<SweepAxis> sweep;         ///< empty: one grid point

@@ -74,13 +74,19 @@ std::vector<std::string> axes_of(const TableSchema& schema) {
   return axes;
 }
 
-// q_eps, then every q_w_* column (q_eps_signed is left out: it is q_eps where force closure
+// The Q_eps column: q_eps, or q_eps_linf in a study of the L-infinity norm ([metrics] norm).
+std::string q_eps_column_of(const TableSchema& schema) {
+  return find_column(schema, "q_eps") ? "q_eps" : "q_eps_linf";
+}
+
+// q_eps (or q_eps_linf), then every q_w_* column (q_eps_signed is left out: it is q_eps where force closure
 // holds, and its negative side is not a quality).
 std::vector<std::string> metrics_of(const TableSchema& schema) {
   std::vector<std::string> metrics;
   for (const ColumnSpec& c : schema) {
     if (c.type != PhysicalType::float64) continue;
-    if (c.name == "q_eps" || is_q_w_metric(c.name)) metrics.push_back(c.name);
+    if (c.name == "q_eps" || c.name == "q_eps_linf" || is_q_w_metric(c.name))
+      metrics.push_back(c.name);
   }
   return metrics;
 }
@@ -213,7 +219,7 @@ ReportHistogram histogram_of(const std::string& metric, const std::vector<double
 // sample id, so the choice is deterministic).
 std::vector<ReportSample> chosen_samples(const TableSchema& schema, const RowBatch& rows) {
   const auto sample_c = find_column(schema, "sample");
-  const auto q_eps_c = find_column(schema, "q_eps");
+  const auto q_eps_c = find_column(schema, q_eps_column_of(schema));
   const std::size_t n = rows.num_rows();
   if (!sample_c || schema[*sample_c].type != PhysicalType::int64 || n == 0) return {};
   const auto& sample = rows.values<std::int64_t>(*sample_c);
@@ -266,10 +272,10 @@ std::optional<double> resisted_fraction_of(const GroupSummary& group, const std:
 ReportData build_report_data(const ReportInput& input, const ReportOptions& options) {
   const TableSchema& schema = *input.schema;
   const RowBatch& rows = *input.rows;
-  const auto q_eps_c = find_column(schema, "q_eps");
+  const auto q_eps_c = find_column(schema, q_eps_column_of(schema));
   if (!q_eps_c || schema[*q_eps_c].type != PhysicalType::float64)
-    throw std::invalid_argument(input.label +
-                                ": no q_eps column of doubles: not the results of a study");
+    throw std::invalid_argument(
+        input.label + ": no q_eps (or q_eps_linf) column of doubles: not the results of a study");
 
   ReportData data;
   data.source = input.label;

@@ -1,5 +1,7 @@
 #include "engine/formats/eval_table.hpp"
 
+#include "engine/evaluation/disturbance_sets.hpp"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -68,6 +70,12 @@ void append_integer(std::string& out, long long value) {
 
 }  // namespace
 
+SetColumnNames set_column_names(const std::string& label, bool linf) {
+  const std::string infix = linf ? "_linf_" : "_";
+  return {"q_w_worst" + infix + label, "resisted_fraction" + infix + label,
+          "tws_scale" + infix + label};
+}
+
 EvalTableLayout indexed_layout(std::size_t disturbance_count) {
   EvalTableLayout layout;
   for (std::size_t k = 0; k < disturbance_count; ++k)
@@ -85,6 +93,12 @@ std::vector<std::string> eval_table_columns(const EvalTableLayout& layout) {
   const std::string prefix(layout.linf ? kLinfQwColumnPrefix : kQwColumnPrefix);
   for (const std::string& label : layout.disturbance_labels) columns.push_back(prefix + label);
   if (layout.applied) columns.push_back(prefix + "applied");
+  for (const std::string& label : layout.set_labels) {
+    SetColumnNames names = set_column_names(label, layout.linf);
+    columns.push_back(std::move(names.q_w_worst));
+    columns.push_back(std::move(names.resisted_fraction));
+    columns.push_back(std::move(names.tws_scale));
+  }
   for (const std::string& finger : layout.fingers)
     for (std::string_view suffix : kContactColumnSuffixes)
       columns.push_back(finger + "_" + std::string(suffix));
@@ -113,11 +127,21 @@ void check_eval_layout(const EvalTableLayout& layout) {
     throw std::invalid_argument("write_eval_table: column '" + *column + "' appears twice");
 }
 
+std::size_t q_w_count(const EvalTableLayout& layout) {
+  std::size_t n = layout.disturbance_labels.size();
+  for (std::size_t members : layout.set_members) n += members;
+  return n;
+}
+
 void check_eval_row(const EvalRow& row, const EvalTableLayout& layout) {
-  if (row.q_w.size() != layout.disturbance_labels.size())
+  if (layout.set_members.size() != layout.set_labels.size())
+    throw std::invalid_argument("write_eval_table: " + std::to_string(layout.set_labels.size()) +
+                                " set labels but " + std::to_string(layout.set_members.size()) +
+                                " member counts");
+  if (row.q_w.size() != q_w_count(layout))
     throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
                                 std::to_string(row.q_w.size()) + " Q_w values, expected " +
-                                std::to_string(layout.disturbance_labels.size()));
+                                std::to_string(q_w_count(layout)));
   if (row.factors.size() != layout.factor_names.size())
     throw std::invalid_argument("write_eval_table: grasp '" + row.grasp + "' has " +
                                 std::to_string(row.factors.size()) + " factors, expected " +
@@ -155,13 +179,23 @@ void append_eval_row(std::string& out, const EvalRow& row, const EvalTableLayout
     out += ',';
     append_integer(out, row.quality.n_facets);
   }
-  for (double q : row.q_w) {
+  const std::size_t labelled = layout.disturbance_labels.size();
+  for (std::size_t k = 0; k < labelled; ++k) {
     out += ',';
-    append_metric(out, q);
+    append_metric(out, row.q_w[k]);
   }
   if (layout.applied) {
     out += ',';
     append_metric(out, row.q_w_applied);
+  }
+  std::size_t first = labelled;
+  for (std::size_t members : layout.set_members) {
+    const SetMetrics m = set_metrics(std::span<const double>(row.q_w).subspan(first, members));
+    first += members;
+    for (double v : {m.q_w_worst, m.resisted_fraction, m.tws_scale}) {
+      out += ',';
+      append_metric(out, v);
+    }
   }
   for (const EvalContact& contact : row.contacts)
     for (double v : contact_values(contact)) {

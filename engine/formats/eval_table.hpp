@@ -16,6 +16,11 @@
 // markers, give per finger the projected contact point (mm), its unit inward normal and the
 // distance from the marker to it (mm), fingers in the order the layout lists them; a contact
 // coordinate that is -0 prints as 0. Lines end with '\n'.
+//
+// Disturbance sets (EvalTableLayout::set_labels, docs/semantics.md section 11) add three columns
+// each after the Q_w block: q_w_worst_<S>, resisted_fraction_<S>, tws_scale_<S> (linf:
+// q_w_worst_linf_<S>, resisted_fraction_linf_<S>, tws_scale_linf_<S>), reduced from the set's
+// members' Q_w, which a row carries after its labelled ones (EvalRow::q_w).
 
 #include <cstddef>
 #include <iosfwd>
@@ -40,6 +45,7 @@ struct EvalContact {
 struct EvalRow {
   std::string grasp;
   QualityResult quality;
+  /// One per disturbance label, then one per member of each set of the layout, set after set.
   std::vector<double> q_w;
   std::vector<EvalContact> contacts;
   std::vector<std::string> factors;  ///< trials: one value per layout factor
@@ -59,7 +65,19 @@ struct EvalTableLayout {
   /// q_w_linf_<label> (and q_w_linf_applied); q_eps_signed and n_facets are left out (the origin
   /// is always in the L-infinity GWS, and its facets are not counted).
   bool linf = false;
+  /// Disturbance sets: their labels (a set's name, or its 0-based position among the sets) and
+  /// how many members each has (> 0), in column order.
+  std::vector<std::string> set_labels;
+  std::vector<std::size_t> set_members;
 };
+
+/// The three columns of a set labelled `label` (eval and studies alike): q_w_worst_<label>,
+/// resisted_fraction_<label>, tws_scale_<label>, or for linf q_w_worst_linf_<label>,
+/// resisted_fraction_linf_<label>, tws_scale_linf_<label>.
+struct SetColumnNames {
+  std::string q_w_worst, resisted_fraction, tws_scale;
+};
+SetColumnNames set_column_names(const std::string& label, bool linf);
 
 /// The layout of `disturbance_count` numeric disturbances and no contact columns: labels
 /// "0".."k-1".

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "engine/formats/disturbance_set_toml.hpp"
 #include "engine/formats/disturbance_toml.hpp"
 #include "engine/formats/input_error.hpp"
 #include "engine/formats/input_file.hpp"
@@ -132,6 +133,19 @@ std::vector<DisturbanceSpec> read_disturbances(const TomlFields& f, const toml::
   return out;
 }
 
+std::vector<DisturbanceSetSpec> read_disturbance_sets(const TomlFields& f, const toml::table& root,
+                                                      const std::vector<NamedSite>& sites) {
+  std::vector<DisturbanceSetSpec> out;
+  const toml::node* node = root.get("disturbance_sets");
+  if (!node) return out;
+  const toml::table& all = f.as_table(*node, "disturbance_sets");
+  for (const auto& [key, value] : TomlFields::in_file_order(all)) {
+    const std::string path = join_key("disturbance_sets", key->str());
+    out.push_back(read_disturbance_set_table(f, *value, path, std::string(key->str()), sites));
+  }
+  return out;
+}
+
 Gravity read_gravity(const TomlFields& f, const toml::table& root) {
   Gravity gravity;
   if (const toml::node* d = root.get("gravity")) {
@@ -154,7 +168,7 @@ ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
   const toml::table root = parse_toml_text(text, toml_path);
   f.reject_unknown_keys(root, "",
                         {"name", "mass_g", "center_of_mass", "torque_reference", "torque_scale",
-                         "gravity", "g", "surface", "sites", "disturbances"});
+                         "gravity", "g", "surface", "sites", "disturbances", "disturbance_sets"});
 
   std::string name;
   if (const toml::node* n = root.get("name")) name = f.as_string(*n, "name");
@@ -191,9 +205,20 @@ ObjectSpec load_object_spec(const std::filesystem::path& toml_path) {
   std::vector<NamedSite> sites = read_sites(f, root);
   std::vector<DisturbanceSpec> disturbances = read_disturbances(f, root, sites);
 
-  return ObjectSpec{
-      toml_path, std::move(name),  std::move(*loaded.surface), loaded.mesh_path, mass_g, com, frame,
-      gravity,   std::move(sites), std::move(disturbances),    std::move(text)};
+  std::vector<DisturbanceSetSpec> sets = read_disturbance_sets(f, root, sites);
+
+  return ObjectSpec{toml_path,
+                    std::move(name),
+                    std::move(*loaded.surface),
+                    loaded.mesh_path,
+                    mass_g,
+                    com,
+                    frame,
+                    gravity,
+                    std::move(sites),
+                    std::move(disturbances),
+                    std::move(text),
+                    std::move(sets)};
 }
 
 }  // namespace gwsweep

@@ -128,12 +128,6 @@ std::vector<Disturbance> disturbance_list(const py::object& value) {
 }  // namespace
 
 EvalSettings eval_settings(const EvalKeywords& k) {
-  // The L-infinity metrics are issue 16, not implemented: refuse rather than compute L1 under
-  // another name.
-  if (given(k.norm) && choice_arg(k.norm, "norm", {"l1", "linf"}) != "l1")
-    throw py::value_error(
-        "norm: only 'l1' is implemented (the total normal force of the contacts is bounded, "
-        "docs/semantics.md); 'linf' is planned (issue 16), not available yet");
   EvalSettings settings;
   settings.options.model = contact_model(k);
   settings.options.frame = torque_frame(k);
@@ -142,6 +136,12 @@ EvalSettings eval_settings(const EvalKeywords& k) {
     if (!py::isinstance<py::bool_>(k.count_facets))
       throw py::type_error("count_facets: expected True or False");
     settings.options.quality.count_facets = k.count_facets.cast<bool>();
+  }
+  if (given(k.norm) && choice_arg(k.norm, "norm", {"l1", "linf"}) == "linf") {
+    // As eval: linf counts no facets, so asking it not to count them is a contradiction.
+    if (given(k.count_facets))
+      throw py::value_error("count_facets applies only to norm='l1' (linf counts no facets)");
+    settings.options.norm = GwsNorm::linf;
   }
   settings.disturbances = disturbance_list(k.disturbances);
   return settings;

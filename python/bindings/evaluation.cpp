@@ -144,6 +144,21 @@ EvalKeywords keywords(py::object torque_scale, py::object model, py::object edge
                       free,         slice_at, ref,   disturbances,   count_facets, norm};
 }
 
+// The metrics under eval's column names: q_eps, q_eps_signed, n_facets, q_w for l1;
+// q_eps_linf and q_w_linf for linf, which has no signed Q_eps and counts no facets.
+void name_metrics(py::dict& out, GwsNorm norm, py::object q_eps, py::object q_eps_signed,
+                  py::object n_facets, py::object q_w) {
+  if (norm == GwsNorm::linf) {
+    out["q_eps_linf"] = q_eps;
+    out["q_w_linf"] = q_w;
+    return;
+  }
+  out["q_eps"] = q_eps;
+  out["q_eps_signed"] = q_eps_signed;
+  out["n_facets"] = n_facets;
+  out["q_w"] = q_w;
+}
+
 // One grasp through the batch's code (one grasp, one thread), so that evaluate() and a row of
 // evaluate_batch() are computed alike, down to the kernel's buffers.
 py::dict evaluate_one(py::handle points, py::handle normals, py::handle mu, bool normalize,
@@ -166,10 +181,8 @@ py::dict evaluate_one(py::handle points, py::handle normals, py::handle mu, bool
       1);
   py::dict out;
   out["force_closure"] = force_closure != 0;
-  out["q_eps"] = q_eps;
-  out["q_eps_signed"] = q_eps_signed;
-  out["n_facets"] = n_facets;
-  out["q_w"] = q_w;
+  name_metrics(out, settings.options.norm, py::float_(q_eps), py::float_(q_eps_signed),
+               py::int_(n_facets), q_w);
   return out;
 }
 
@@ -201,10 +214,7 @@ py::dict evaluate_many(py::handle points, py::handle normals, py::handle mu, boo
   }
   py::dict out;
   out["force_closure"] = force_closure;
-  out["q_eps"] = q_eps;
-  out["q_eps_signed"] = q_eps_signed;
-  out["n_facets"] = n_facets;
-  out["q_w"] = q_w;
+  name_metrics(out, settings.options.norm, q_eps, q_eps_signed, n_facets, q_w);
   return out;
 }
 
@@ -220,11 +230,13 @@ model: 'pcwf' (default; edges, default 8), 'sfc' (torsion_length in mm, sampling
 'graspit') or 'frictionless'. space: '6d' (default), 'slice' (free, slice_at) or 'projection'
 (free); free: three of fx fy fz tx ty tz (default 'fz,tx,ty'). disturbances: shape (k, 6), force
 (N) and torque (N*mm about ref) acting on the object, one Q_w each. count_facets: False skips the
-merged facet count (n_facets = -1), as --no-facet-count. norm: 'l1' only (the L-infinity
-metrics are not implemented; 'linf' raises ValueError).
+merged facet count (n_facets = -1), as --no-facet-count (l1 only). norm: 'l1' (default: the
+total normal force is bounded) or 'linf' (each contact's normal force is bounded, as
+`eval --norm linf`; docs/semantics.md section 10).
 
 Returns a dict: force_closure (bool), q_eps, q_eps_signed (float), n_facets (int), q_w (array of
-k floats; inf where the grasp cannot resist the disturbance). The numbers are those `gwsweep
+k floats; inf where the grasp cannot resist the disturbance); with norm='linf' force_closure,
+q_eps_linf and q_w_linf instead (eval's names; no signed Q_eps, no facet count). The numbers are those `gwsweep
 eval` prints for the same grasp and options, to the last bit. Raises TypeError or ValueError
 naming the argument (and element) that is wrong.)";
 
@@ -234,7 +246,8 @@ constexpr const char* kEvaluateBatchDoc =
 points, normals: shape (N, C, 3); mu: a number or shape (N, C); threads: 0 for OpenMP's default
 (all cores, or OMP_NUM_THREADS). Other keywords as evaluate(). The GIL is released while the
 grasps are evaluated. Returns a dict of arrays: force_closure (bool, N), q_eps and q_eps_signed
-(float64, N), n_facets (int64, N), q_w (float64, (N, k)); row g equals evaluate() of grasp g, bit
+(float64, N), n_facets (int64, N), q_w (float64, (N, k)) (norm='linf': force_closure,
+q_eps_linf (N), q_w_linf (N, k)); row g equals evaluate() of grasp g, bit
 for bit, for any number of threads.)";
 
 }  // namespace

@@ -25,6 +25,17 @@ class GraspResult(TypedDict):
     n_facets: int
     q_w: npt.NDArray[np.float64]
 
+class GraspResultLinf(TypedDict):
+    """evaluate(..., norm="linf"): eval --norm linf's names; no signed Q_eps, no facet count."""
+    force_closure: bool
+    q_eps_linf: float
+    q_w_linf: npt.NDArray[np.float64]
+
+class BatchResultLinf(TypedDict):
+    force_closure: npt.NDArray[np.bool_]
+    q_eps_linf: npt.NDArray[np.float64]
+    q_w_linf: npt.NDArray[np.float64]
+
 class BatchResult(TypedDict):
     force_closure: npt.NDArray[np.bool_]
     q_eps: npt.NDArray[np.float64]
@@ -54,6 +65,7 @@ class RunResult(TypedDict):
     resumed_from: int
     already_complete: bool
 
+@overload
 def evaluate(
     points: _Array,
     normals: _Array,
@@ -73,6 +85,26 @@ def evaluate(
     norm: Literal["l1"] | None = None,
     normalize: bool = True,
 ) -> GraspResult: ...
+@overload
+def evaluate(
+    points: _Array,
+    normals: _Array,
+    *,
+    mu: _Array = 0.5,
+    torque_scale: float,
+    ref: _Array | None = None,
+    model: _Model | None = None,
+    edges: int | None = None,
+    torsion_length: float | None = None,
+    sampling: Literal["parametric", "graspit"] | None = None,
+    space: _Space | None = None,
+    free: str | Sequence[_Coordinate] | None = None,
+    slice_at: _Array | None = None,
+    disturbances: _Array | None = None,
+    norm: Literal["linf"],
+    normalize: bool = True,
+) -> GraspResultLinf: ...
+@overload
 def evaluate_batch(
     points: _Array,
     normals: _Array,
@@ -93,6 +125,26 @@ def evaluate_batch(
     normalize: bool = True,
     threads: int = 0,
 ) -> BatchResult: ...
+@overload
+def evaluate_batch(
+    points: _Array,
+    normals: _Array,
+    *,
+    mu: _Array = 0.5,
+    torque_scale: float,
+    ref: _Array | None = None,
+    model: _Model | None = None,
+    edges: int | None = None,
+    torsion_length: float | None = None,
+    sampling: Literal["parametric", "graspit"] | None = None,
+    space: _Space | None = None,
+    free: str | Sequence[_Coordinate] | None = None,
+    slice_at: _Array | None = None,
+    disturbances: _Array | None = None,
+    norm: Literal["linf"],
+    normalize: bool = True,
+    threads: int = 0,
+) -> BatchResultLinf: ...
 def load_object(path: _Path) -> ObjectInfo: ...
 def project_markers(object_file: _Path, markers: _Array) -> Projection: ...
 @overload

@@ -152,3 +152,50 @@ def test_no_disturbances_gives_an_empty_q_w():
     points, normals, _ = random_tripods(3, seed=1)
     r = gwsweep.evaluate_batch(points, normals, torque_scale=40)
     assert r["q_w"].shape == (3, 0)
+
+
+def assert_linf_row_equals(result, row, k):
+    """One grasp's norm='linf' result against its `eval --norm linf` row, bit for bit."""
+    assert set(result) == {"force_closure", "q_eps_linf", "q_w_linf"}
+    assert result["force_closure"] == (row["force_closure"] == "1")
+    assert same_double(result["q_eps_linf"], number(row["q_eps_linf"]))
+    assert len(result["q_w_linf"]) == k
+    for j in range(k):
+        assert same_double(result["q_w_linf"][j], number(row["q_w_linf_%d" % j])), (row["grasp"], j)
+
+
+LINF_OPTION_SETS = [
+    ({}, []),
+    ({"model": "sfc", "torsion_length": 3.2}, ["--model", "sfc", "--torsion-length", "3.2"]),
+    ({"space": "slice", "free": "fz,tx,ty", "slice_at": [0.1, 0, 0]},
+     ["--space", "slice", "--free", "fz,tx,ty", "--slice-at", "0.1,0,0"]),
+    ({"space": "projection", "free": ("fx", "fy", "tz")},
+     ["--space", "projection", "--free", "fx,fy,tz"]),
+]
+
+
+@pytest.mark.parametrize("keywords,cli_options", LINF_OPTION_SETS)
+def test_linf_equals_eval_norm_linf(tmp_path, keywords, cli_options):
+    points, normals, mu = random_tripods(60, seed=23)
+    path = tmp_path / "random.csv"
+    write_grasps_csv(path, points, normals, mu)
+    disturbances = WEIGHT_AND_TWIST + [[1, -0.5, 0, 20, 0, 5]]
+    table = parse_table(run_cli("eval", path, "--torque-scale", 40, "--norm", "linf",
+                                *cli_options, *disturbance_options(disturbances)).stdout)
+    batch = gwsweep.evaluate_batch(points, normals, mu=mu, torque_scale=40, norm="linf",
+                                   disturbances=disturbances, threads=2, **keywords)
+    assert 0 < batch["force_closure"].sum() < len(table)  # both outcomes are exercised
+    for g, row in enumerate(table):
+        assert_linf_row_equals({key: batch[key][g] for key in batch}, row, len(disturbances))
+        one = gwsweep.evaluate(points[g], normals[g], mu=mu[g], torque_scale=40, norm="linf",
+                               disturbances=disturbances, **keywords)
+        assert_linf_row_equals(one, row, len(disturbances))
+
+
+def test_linf_equatorial_tripod_shares_the_weight_equally():
+    # Equal normal forces are L1-optimal here, so the strongest finger carries a third.
+    points, normals, _ = read_grasps_csv(TRIPODS)["equator_tripod"]
+    l1 = gwsweep.evaluate(points, normals, torque_scale=40, disturbances=WEIGHT_AND_TWIST)
+    linf = gwsweep.evaluate(points, normals, torque_scale=40, disturbances=WEIGHT_AND_TWIST,
+                            norm="linf")
+    assert linf["q_w_linf"] == pytest.approx(l1["q_w"] / 3, rel=1e-9)

@@ -54,14 +54,16 @@ struct Variant {
   std::string contact;
   std::string space;
   bool mass_noise = true;
+  bool linf = false;  ///< [metrics] norm = "linf": the L-infinity columns, rebuilt by --norm linf
 };
 
 class ProvenanceRebuild : public TempDirTest, public ::testing::WithParamInterface<Variant> {};
 
 TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
   const Variant& variant = GetParam();
+  const std::string metrics = variant.linf ? "[metrics]\nnorm = \"linf\"\n" : "";
   const std::string study =
-      write("study.toml", study_text(variant.contact, variant.space, variant.mass_noise));
+      write("study.toml", study_text(variant.contact + metrics, variant.space, variant.mass_noise));
   const std::string out = (dir_ / "results.parquet").string();
   const Result run = run_gwsweep("run " + quoted(study) + " --out " + quoted(out), dir_);
   ASSERT_EQ(run.status, 0) << run.err;
@@ -80,6 +82,7 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
   EXPECT_EQ(meta.count("gwsweep.disturbance.D4"), variant.mass_noise ? 0u : 1u);
   EXPECT_EQ(meta.count("gwsweep.disturbance.R2"), 0u);
   const std::string arguments = meta.at("gwsweep.eval_arguments");
+  EXPECT_EQ(arguments.find("--norm linf") != std::string::npos, variant.linf) << arguments;
 
   const TableSchema& schema = reader.schema();
   const RowBatch rows = reader.read_all();
@@ -136,14 +139,20 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
           << variant.name << " row " << r << " " << file_column << ": eval " << got << ", file "
           << expected;
     };
-    same_bits("q_eps", "q_eps");
-    same_bits("q_eps_signed", "q_eps_signed");
-    same_bits("q_w_0", "q_w_D1");
-    same_bits("q_w_1", "q_w_D4");
-    same_bits("q_w_2", "q_w_R2");
+    const std::string q_w = variant.linf ? "q_w_linf_" : "q_w_";
+    same_bits(q_w + "0", q_w + "D1");
+    same_bits(q_w + "1", q_w + "D4");
+    same_bits(q_w + "2", q_w + "R2");
     EXPECT_EQ(result[0].at("force_closure") == "1",
               static_cast<bool>(rows.values<bool>(col("force_closure"))[r]));
-    EXPECT_EQ(std::stoi(result[0].at("n_facets")), rows.values<std::int32_t>(col("n_facets"))[r]);
+    if (variant.linf) {
+      same_bits("q_eps_linf", "q_eps_linf");
+      EXPECT_EQ(result[0].count("n_facets"), 0u);
+    } else {
+      same_bits("q_eps", "q_eps");
+      same_bits("q_eps_signed", "q_eps_signed");
+      EXPECT_EQ(std::stoi(result[0].at("n_facets")), rows.values<std::int32_t>(col("n_facets"))[r]);
+    }
     ++rebuilt;
   }
   EXPECT_GE(rebuilt, 4) << "too few rows with status ok to test";
@@ -157,7 +166,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "[contact]\nmodel = \"sfc\"\ntorsion_length = 4.5\nsampling = \"graspit\"\n",
                 "[space]\nkind = \"projection\"\n"},
         Variant{"pcwf_slice", "", "[space]\nkind = \"slice\"\nfixed_values = [0, 0, -0.5]\n"},
-        Variant{"fixed_sets_projection", "", "[space]\nkind = \"projection\"\n", false}),
+        Variant{"fixed_sets_projection", "", "[space]\nkind = \"projection\"\n", false},
+        Variant{"linf_pcwf_6d", "[contact]\nmodel = \"pcwf\"\nedges = 6\n",
+                "[space]\nkind = \"6d\"\n", true, true},
+        Variant{"linf_sfc_slice", "[contact]\nmodel = \"sfc\"\ntorsion_length = 4.5\n",
+                "[space]\nkind = \"slice\"\nfixed_values = [0, 0, -0.5]\n", true, true}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

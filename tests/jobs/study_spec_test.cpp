@@ -84,6 +84,15 @@ TEST(StudySpec, OutputFacetCountDefaultsOnAndCanBeTurnedOff) {
   EXPECT_FALSE(off.eval.quality.count_facets);
 }
 
+TEST(StudySpec, MetricsNormDefaultsToL1AndCanBeLinf) {
+  EXPECT_EQ(parse_study_spec(study_text(), "study.toml").eval.norm, GwsNorm::l1);
+  EXPECT_EQ(parse_study_spec(study_text("", "[metrics]\nnorm = \"l1\"\n"), "study.toml").eval.norm,
+            GwsNorm::l1);
+  EXPECT_EQ(
+      parse_study_spec(study_text("", "[metrics]\nnorm = \"linf\"\n"), "study.toml").eval.norm,
+      GwsNorm::linf);
+}
+
 TEST(StudySpec, ExtraDisturbancesResolveSitesAndPositions) {
   const StudySpec spec = parse_study_spec(
       study_text(
@@ -142,6 +151,15 @@ TEST_P(StudySpecErrors, NameTheKeyWithFileAndLine) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, StudySpecErrors,
     ::testing::Values(
+        BadCase{"unknown_norm", study_text("", "[metrics]\nnorm = \"l2\"\n"),
+                "field 'metrics.norm': unknown norm 'l2' (expected l1 or linf)"},
+        BadCase{"norm_not_a_string", study_text("", "[metrics]\nnorm = 1\n"),
+                "field 'metrics.norm'"},
+        BadCase{"unknown_metrics_key", study_text("", "[metrics]\nnorms = \"l1\"\n"),
+                "field 'metrics.norms': unknown key"},
+        BadCase{"linf_facet_count",
+                study_text("", "[metrics]\nnorm = \"linf\"\n[output]\nfacet_count = false\n"),
+                "field 'output.facet_count': applies only to [metrics] norm = \"l1\""},
         BadCase{"unknown_top", study_text("colour = 1\n"),
                 "study.toml:4: field 'colour': unknown key"},
         BadCase{"unknown_nested", study_text("", "[perturb]\nmarker_sigmaa = 1\n"),
@@ -265,8 +283,8 @@ TEST(StudySpec, ObjectAndTrialsFilesThatCannotBeOpenedAreNamedAtTheirLine) {
   EXPECT_NE(message.find("study.toml:2: field 'object': the file name is too long: "),
             std::string::npos)
       << message;
-  message = error_of("seed = 1\nobject = \"" + kObject + "\"\n[grasp]\ntrials = \"" + long_name +
-                     "\"\n");
+  message =
+      error_of("seed = 1\nobject = \"" + kObject + "\"\n[grasp]\ntrials = \"" + long_name + "\"\n");
   EXPECT_NE(message.find("study.toml:4: field 'grasp.trials': the file name is too long: "),
             std::string::npos)
       << message;
