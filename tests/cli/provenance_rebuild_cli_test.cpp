@@ -2,11 +2,13 @@
 // test runs a study with per-sample draws of everything (marker noise, mu, mass noise on a fixed
 // set, random bins), then rebuilds sampled rows from nothing but the file: the contacts and mu
 // from the row, the evaluation settings from gwsweep.eval_arguments, each disturbance's wrench
-// from its wrench_<D>_* columns (drawn per sample) or from gwsweep.disturbance.<D> (fixed), and
-// evaluates them with `gwsweep eval`. Every metric must come back bit for bit.
+// from its wrench_<D>_* columns (drawn per sample) or from gwsweep.disturbance.<D> (fixed), the
+// members of the disturbance set `pairs` from gwsweep.disturbance_set.pairs, and evaluates them
+// with `gwsweep eval` (--norm linf too, from the eval arguments of a [metrics] norm = "linf" study). Every metric must come back bit for bit.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -44,7 +46,10 @@ std::string study_text(const std::string& contact, const std::string& space, boo
          "  {finger = \"middle\", position = [20.67, -35.81, -15.05]}]\n"
          "[disturbances]\nnames = [\"D1\", \"D4\"]\n"
          "[disturbances.random.R2]\nsites = [\"bin0\", \"bin3\", \"bin5\", \"bin7\"]\ncount = 2\n"
-         "mass_g = 100\n[perturb]\nmarker_sigma = 1.5\n"
+         "mass_g = 100\n"
+         "[disturbances.sets.pairs]\nkind = \"combinations\"\n"
+         "sites = [\"bin0\", \"bin3\", \"bin5\", \"bin7\"]\ncount = 2\nmass_g = 100\n"
+         "[perturb]\nmarker_sigma = 1.5\n"
          "mu = {dist = \"uniform\", lo = 0.3, hi = 0.9}\n[sweep]\n" +
          (mass_noise ? "mass_rel_sd = [0, 0.1]\n" : "mass_rel_sd = [0]\n");
 }
@@ -125,6 +130,10 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
       }
       disturbances += " --disturbance " + wrench;
     }
+    // The set's members, recorded as eval --disturbance-set takes them (a list of wrenches).
+    const std::string set = meta.at("gwsweep.disturbance_set.pairs");
+    EXPECT_EQ(std::count(set.begin(), set.end(), ';'), 5) << set;  // C(4, 2) = 6 members
+    disturbances += " --disturbance-set " + quoted(set);
     const std::string table = (dir_ / "row_out.csv").string();
     const Result eval = run_gwsweep(
         "eval " + quoted(grasps) + " " + arguments + disturbances + " --out " + quoted(table),
@@ -143,6 +152,9 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
     same_bits(q_w + "0", q_w + "D1");
     same_bits(q_w + "1", q_w + "D4");
     same_bits(q_w + "2", q_w + "R2");
+    const std::string infix = variant.linf ? "_linf_" : "_";
+    for (const char* measure : {"q_w_worst", "resisted_fraction", "tws_scale"})
+      same_bits(measure + infix + "0", measure + infix + "pairs");
     EXPECT_EQ(result[0].at("force_closure") == "1",
               static_cast<bool>(rows.values<bool>(col("force_closure"))[r]));
     if (variant.linf) {
