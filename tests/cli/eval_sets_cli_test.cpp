@@ -119,7 +119,7 @@ TEST_F(EvalSetsCli, BadSetsAreOneUsageError) {
                       ".*combinations of sites need --object OBJECT.toml");
   std::string big = "list:0,0,-1,0,0,0";
   for (int i = 0; i < 4096; ++i) big += ";0,0,-1,0,0,0";
-  expect_eval_failure(base + big, kExitUsage,
+  expect_eval_failure(base + gwsweep::cli_test::quoted(big), kExitUsage,
                       ".*: 4097 members, more than 4096 \\(the most a set may have\\)");
 }
 
