@@ -1,6 +1,6 @@
 """Bad arguments give a TypeError or ValueError that names the argument (and the element of an
 array), never a crash or a silently wrong number; options that do not apply are refused as the
-CLI refuses them; the L-infinity norm, not implemented, is refused rather than faked."""
+CLI refuses them (count_facets with norm='linf' as --no-facet-count with --norm linf)."""
 
 import numpy as np
 import pytest

@@ -122,5 +122,35 @@ TEST_F(LinfStudy, SummarizeAndReportFindTheLinfMetrics) {
   EXPECT_NE(page.find("q_w_linf_D1"), std::string::npos);
 }
 
+// A study of trials in L-infinity: q_w_linf_applied is each trial's applied set, and analyze
+// compares it by name like q_w_applied.
+TEST_F(LinfStudy, AnalyzeComparesTheLinfAppliedColumn) {
+  const std::string trials = std::string(GWSWEEP_SOURCE_DIR) + "/examples/trials/tiny_trials.csv";
+  const std::string study = write(
+      "trials.toml", "seed = 3\nobject = \"" + kApparatus +
+                         "\"\n[metrics]\nnorm = \"linf\"\n[grasp]\ntrials = \"" + trials +
+                         "\"\n[analysis]\nresamples = 200\npermutations = 200\n"
+                         "[[analysis.compare]]\nname = \"random_vs_blocked\"\n"
+                         "metric = \"q_w_linf_applied\"\nfactor = \"condition\"\n"
+                         "a = \"random\"\nb = \"blocked\"\n");
+  const std::string out = (dir_ / "trials.parquet").string();
+  const Result run = run_gwsweep("run " + quoted(study) + " --out " + quoted(out), dir_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Columns columns = read_columns(out);
+  ASSERT_EQ(columns.doubles.count("q_w_linf_applied"), 1u);
+  // Each trial's applied column is one of its q_w_linf_<D> columns.
+  const std::vector<double>& applied = columns.doubles.at("q_w_linf_applied");
+  for (std::size_t i = 0; i < applied.size(); ++i) {
+    bool found = false;
+    for (const char* d : {"q_w_linf_D1", "q_w_linf_D2", "q_w_linf_D3", "q_w_linf_D4"})
+      if (columns.doubles.count(d) && columns.doubles.at(d)[i] == applied[i]) found = true;
+    EXPECT_TRUE(found) << i;
+  }
+  const Result analyze = run_gwsweep("analyze " + quoted(out), dir_);
+  ASSERT_EQ(analyze.status, 0) << analyze.err;
+  EXPECT_NE(analyze.out.find("random_vs_blocked"), std::string::npos) << analyze.out;
+  EXPECT_NE(analyze.out.find("q_w_linf_applied"), std::string::npos) << analyze.out;
+}
+
 }  // namespace
 }  // namespace gwsweep::cli_test

@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "engine/formats/input_error.hpp"
+#include "jobs/study_sample.hpp"
 #include "jobs/study_schema.hpp"
 #include "jobs/study_spec.hpp"
+#include "testing/oracles/allocation_counter.hpp"
 #include "tests/support/file_bytes.hpp"
 #include "tests/support/study_text.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -198,6 +201,31 @@ TEST(StudySets, MoreMembersThanTheLimitAreRefused) {
                      "are more than 4096 (the most members a set may have)"),
             std::string::npos)
       << big;
+}
+
+// The sets' members are evaluated with the sample, in the evaluator's buffers: after warm-up,
+// computing a sample of a study with sets allocates nothing, in both norms.
+TEST(StudySets, ComputingSamplesWithSetsAllocatesNothingAfterWarmUp) {
+  for (const std::string norm : {"l1", "linf"}) {
+    const StudySpec spec = parse_study_spec(
+        study_text("[metrics]\nnorm = \"" + norm + "\"\n[disturbances.sets.pairs]\n" +
+                   "kind = \"combinations\"\n" + kTenBins + "count = 2\nmass_g = 100\n" +
+                   "[perturb]\nmu = {dist = \"uniform\", lo = 0.4, hi = 0.9}\n"),
+        "study.toml");
+    GraspEvaluator evaluator(spec.eval, evaluator_disturbances(spec));
+    SampleRecord record;
+    for (std::uint64_t s = 0; s < 3; ++s) compute_sample(spec, s, evaluator, record);
+    const long before = test::heap_allocations();
+    for (std::uint64_t s = 3; s < 8; ++s) compute_sample(spec, s, evaluator, record);
+    EXPECT_EQ(test::heap_allocations(), before) << norm;
+    ASSERT_EQ(record.sets.size(), 1u);
+    ASSERT_EQ(record.q_w.size(), 2u + 45u);
+    EXPECT_EQ(record.sets[0].q_w_worst,
+              *std::max_element(record.q_w.begin() + 2, record.q_w.end()));
+    // A study evaluator without the members is a caller's mistake, caught.
+    GraspEvaluator short_of_members(spec.eval, spec.nominal_disturbances);
+    EXPECT_THROW(compute_sample(spec, 0, short_of_members, record), std::logic_error);
+  }
 }
 
 }  // namespace
