@@ -47,11 +47,11 @@ TEST_F(EvalSetsCli, SetColumnsReduceTheMembersQwInBothNorms) {
   for (const std::string norm : {"l1", "linf"}) {
     const std::string q_w = norm == "l1" ? "q_w_" : "q_w_linf_";
     const std::string infix = norm == "l1" ? "_" : "_linf_";
-    const Result r = run("eval " + quoted(kGrasps) + " --torque-scale 40 --norm " + norm +
-                         " --disturbance " + kWeight + " --disturbance " + kTwist +
-                         " --disturbance " + kPush + " --disturbance-set 'list:" + kWeight + ";" +
-                         kTwist + "' --disturbance-set 'polytope:" + kWeight + ";" + kTwist + ";" +
-                         kPush + "'");
+    const Result r =
+        run("eval " + quoted(kGrasps) + " --torque-scale 40 --norm " + norm + " --disturbance " +
+            kWeight + " --disturbance " + kTwist + " --disturbance " + kPush +
+            " --disturbance-set 'list:" + kWeight + ";" + kTwist +
+            "' --disturbance-set 'polytope:" + kWeight + ";" + kTwist + ";" + kPush + "'");
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string header = lines_of(r.out).at(0);
     EXPECT_NE(header.find(q_w + "2,q_w_worst" + infix + "0,resisted_fraction" + infix +
@@ -73,18 +73,19 @@ TEST_F(EvalSetsCli, SetColumnsReduceTheMembersQwInBothNorms) {
 }
 
 TEST_F(EvalSetsCli, ObjectSetsAndCombinationsOfItsSites) {
-  const std::string object = write(
-      "object.toml", file_bytes(kApparatus) +
-                         "\n[disturbance_sets.pairs]\nkind = \"combinations\"\n"
-                         "sites = [\"bin0\", \"bin1\", \"bin5\"]\ncount = 2\nmass_g = 100\n");
+  const std::string object =
+      write("object.toml", file_bytes(kApparatus) +
+                               "\n[disturbance_sets.pairs]\nkind = \"combinations\"\n"
+                               "sites = [\"bin0\", \"bin1\", \"bin5\"]\ncount = 2\nmass_g = 100\n");
   // The three pairs as separate disturbances: bins 0+1 is the object's D1, 0+5 is D4.
-  const std::string extra = write(
-      "extra.toml", file_bytes(object) +
-                        "\n[disturbances.P15]\nmasses = [{site = \"bin1\", mass_g = 100}, "
-                        "{site = \"bin5\", mass_g = 100}]\n");
-  const Result r = run("eval --object " + quoted(extra) + " --markers " + quoted(kMarkers) +
-                       " --disturbance D1 --disturbance D4 --disturbance P15"
-                       " --disturbance-set pairs --disturbance-set combinations:2:100:bin0,bin1,bin5");
+  const std::string extra =
+      write("extra.toml", file_bytes(object) +
+                              "\n[disturbances.P15]\nmasses = [{site = \"bin1\", mass_g = 100}, "
+                              "{site = \"bin5\", mass_g = 100}]\n");
+  const Result r =
+      run("eval --object " + quoted(extra) + " --markers " + quoted(kMarkers) +
+          " --disturbance D1 --disturbance D4 --disturbance P15"
+          " --disturbance-set pairs --disturbance-set combinations:2:100:bin0,bin1,bin5");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = table_of(r.out);
   ASSERT_GE(rows.size(), 2u);
@@ -124,8 +125,8 @@ TEST_F(EvalSetsCli, BadSetsAreOneUsageError) {
 }
 
 TEST_F(EvalSetsCli, BadSitesAndCountsNameTheObject) {
-  const std::string base = "--object " + quoted(kApparatus) + " --markers " + quoted(kMarkers) +
-                           " --disturbance-set ";
+  const std::string base =
+      "--object " + quoted(kApparatus) + " --markers " + quoted(kMarkers) + " --disturbance-set ";
   expect_eval_failure(base + "combinations:3:100:bin0,bin1", kExitUsage,
                       ".*COUNT must be in \\[1, 2\\] \\(the number of sites\\), got 3");
   expect_eval_failure(base + "combinations:1:100:bin0,bin42", kExitUsage,

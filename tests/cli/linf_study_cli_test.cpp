@@ -126,13 +126,13 @@ TEST_F(LinfStudy, SummarizeAndReportFindTheLinfMetrics) {
 // compares it by name like q_w_applied.
 TEST_F(LinfStudy, AnalyzeComparesTheLinfAppliedColumn) {
   const std::string trials = std::string(GWSWEEP_SOURCE_DIR) + "/examples/trials/tiny_trials.csv";
-  const std::string study = write(
-      "trials.toml", "seed = 3\nobject = \"" + kApparatus +
-                         "\"\n[metrics]\nnorm = \"linf\"\n[grasp]\ntrials = \"" + trials +
-                         "\"\n[analysis]\nresamples = 200\npermutations = 200\n"
-                         "[[analysis.compare]]\nname = \"random_vs_blocked\"\n"
-                         "metric = \"q_w_linf_applied\"\nfactor = \"condition\"\n"
-                         "a = \"random\"\nb = \"blocked\"\n");
+  const std::string study =
+      write("trials.toml", "seed = 3\nobject = \"" + kApparatus +
+                               "\"\n[metrics]\nnorm = \"linf\"\n[grasp]\ntrials = \"" + trials +
+                               "\"\n[analysis]\nresamples = 200\npermutations = 200\n"
+                               "[[analysis.compare]]\nname = \"random_vs_blocked\"\n"
+                               "metric = \"q_w_linf_applied\"\nfactor = \"condition\"\n"
+                               "a = \"random\"\nb = \"blocked\"\n");
   const std::string out = (dir_ / "trials.parquet").string();
   const Result run = run_gwsweep("run " + quoted(study) + " --out " + quoted(out), dir_);
   ASSERT_EQ(run.status, 0) << run.err;

@@ -332,7 +332,7 @@ TEST(StudyRunner, ProgramIsSilentWithoutATerminal) {
             "gwsweep: error: " + dir.file("bad.toml") +
                 ":2: field 'sampels_per_point': unknown key (expected one of: seed, object, "
                 "samples_per_point, contact, space, grasp, disturbances, perturb, sweep, output, "
-                "analysis)\n");
+                "metrics, analysis)\n");
 }
 
 // --resume with nothing there (never run, or killed before anything was written) is a run from
