@@ -68,7 +68,9 @@ TEST_F(EvalSetsCli, SetColumnsReduceTheMembersQwInBothNorms) {
     // latitude 30 degrees cannot lift, so its scale is 0.
     EXPECT_EQ(rows[0].at("resisted_fraction" + infix + "0"), "1");
     EXPECT_EQ(rows[1].at("tws_scale" + infix + "1"), "0");
-    if (norm == "l1") EXPECT_NEAR(number(rows[0].at("q_w_worst_0")), 3.924, 1e-12);
+    if (norm == "l1") {
+      EXPECT_NEAR(number(rows[0].at("q_w_worst_0")), 3.924, 1e-12);
+    }
   }
 }
 
