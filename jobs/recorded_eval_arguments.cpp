@@ -129,6 +129,14 @@ GraspEvalOptions parse_recorded_eval_arguments(std::string_view text) {
       options.space.free = coordinate_triple(value);
     } else if (option == "--slice-at") {
       options.space.fixed_values = number_triple(value, option);
+    } else if (option == "--norm") {
+      if (value == "l1") {
+        options.norm = GwsNorm::l1;
+      } else if (value == "linf") {
+        options.norm = GwsNorm::linf;
+      } else {
+        refuse("unknown --norm '" + std::string(value) + "'");
+      }
     } else {
       refuse("unknown option '" + std::string(option) + "'");
     }

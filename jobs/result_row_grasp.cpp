@@ -94,6 +94,13 @@ ResultRowGrasps::ResultRowGrasps(std::string source, const TableSchema& schema,
     fail(e.what());
   }
 
+  // The pictures are of the L1 GWS, and they are checked against the row's stored L1 metrics; an
+  // L-infinity study stores other metrics (q_eps_linf, q_w_linf_<D>) of another body.
+  if (options_.norm == GwsNorm::linf)
+    fail(
+        "its metrics are of the L-infinity norm (--norm linf in gwsweep.eval_arguments): rows "
+        "are rebuilt for pictures of the L1 GWS only");
+
   sample_ = column("sample", PhysicalType::int64, "the sample id");
   grid_point_ = column("grid_point", PhysicalType::int32, "the grid point");
   status_ = column("status", PhysicalType::byte_array, "whether the row has a grasp");
@@ -126,6 +133,11 @@ ResultRowGrasps::ResultRowGrasps(std::string source, const TableSchema& schema,
   for (std::size_t c = 0; c < schema_.size(); ++c) {
     const std::string& name = schema_[c].name;
     if (!name.starts_with("q_w_") || name == "q_w_applied") continue;
+    // A disturbance set's worst case (q_w_worst_<S>) is a reduction of its members, which the
+    // sets' metadata holds, not a disturbance of its own.
+    if (name.starts_with("q_w_worst_") &&
+        metadata_value(metadata, "gwsweep.disturbance_set." + name.substr(10)))
+      continue;
     const std::string d = name.substr(4);
     column(name, PhysicalType::float64, "a stored metric");
     WrenchSource source;

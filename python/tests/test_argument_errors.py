@@ -1,6 +1,6 @@
 """Bad arguments give a TypeError or ValueError that names the argument (and the element of an
 array), never a crash or a silently wrong number; options that do not apply are refused as the
-CLI refuses them; the L-infinity norm, not implemented, is refused rather than faked."""
+CLI refuses them (count_facets with norm='linf' as --no-facet-count with --norm linf)."""
 
 import numpy as np
 import pytest
@@ -56,7 +56,8 @@ def evaluate(**changes):
     ({"disturbances": [[0, 0, -1e13, 0, 0, 0]]}, ValueError,
      r"disturbances\[0, 2\]: -1e\+13 must be in \[-1e\+12, 1e\+12\]"),
     ({"count_facets": 1}, TypeError, "count_facets: expected True or False"),
-    ({"norm": "linf"}, ValueError, "norm: only 'l1' is implemented.*issue 16"),
+    ({"norm": "linf", "count_facets": False}, ValueError,
+     r"count_facets applies only to norm='l1' \(linf counts no facets\)"),
     ({"norm": "l2"}, ValueError, "norm: 'l2' is not one of 'l1', 'linf'"),
     ({"normalize": False, "normals": 2 * NORMALS}, ValueError,
      r"normals\[0\]: not a unit vector.*normalize=False"),

@@ -2,11 +2,13 @@
 // test runs a study with per-sample draws of everything (marker noise, mu, mass noise on a fixed
 // set, random bins), then rebuilds sampled rows from nothing but the file: the contacts and mu
 // from the row, the evaluation settings from gwsweep.eval_arguments, each disturbance's wrench
-// from its wrench_<D>_* columns (drawn per sample) or from gwsweep.disturbance.<D> (fixed), and
-// evaluates them with `gwsweep eval`. Every metric must come back bit for bit.
+// from its wrench_<D>_* columns (drawn per sample) or from gwsweep.disturbance.<D> (fixed), the
+// members of the disturbance set `pairs` from gwsweep.disturbance_set.pairs, and evaluates them
+// with `gwsweep eval` (--norm linf too, from the eval arguments of a [metrics] norm = "linf" study). Every metric must come back bit for bit.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -45,7 +47,10 @@ std::string study_text(const std::string& contact, const std::string& space, boo
          "  {finger = \"middle\", position = [20.67, -35.81, -15.05]}]\n"
          "[disturbances]\nnames = [\"D1\", \"D4\"]\n"
          "[disturbances.random.R2]\nsites = [\"bin0\", \"bin3\", \"bin5\", \"bin7\"]\ncount = 2\n"
-         "mass_g = 100\n[perturb]\nmarker_sigma = 1.5\n"
+         "mass_g = 100\n"
+         "[disturbances.sets.pairs]\nkind = \"combinations\"\n"
+         "sites = [\"bin0\", \"bin3\", \"bin5\", \"bin7\"]\ncount = 2\nmass_g = 100\n"
+         "[perturb]\nmarker_sigma = 1.5\n"
          "mu = {dist = \"uniform\", lo = 0.3, hi = 0.9}\n[sweep]\n" +
          (mass_noise ? "mass_rel_sd = [0, 0.1]\n" : "mass_rel_sd = [0]\n");
 }
@@ -55,14 +60,16 @@ struct Variant {
   std::string contact;
   std::string space;
   bool mass_noise = true;
+  bool linf = false;  ///< [metrics] norm = "linf": the L-infinity columns, rebuilt by --norm linf
 };
 
 class ProvenanceRebuild : public TempDirTest, public ::testing::WithParamInterface<Variant> {};
 
 TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
   const Variant& variant = GetParam();
+  const std::string metrics = variant.linf ? "[metrics]\nnorm = \"linf\"\n" : "";
   const std::string study =
-      write("study.toml", study_text(variant.contact, variant.space, variant.mass_noise));
+      write("study.toml", study_text(variant.contact + metrics, variant.space, variant.mass_noise));
   const std::string out = (dir_ / "results.parquet").string();
   const Result run = run_gwsweep("run " + quoted(study) + " --out " + quoted(out), dir_);
   ASSERT_EQ(run.status, 0) << run.err;
@@ -81,6 +88,7 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
   EXPECT_EQ(meta.count("gwsweep.disturbance.D4"), variant.mass_noise ? 0u : 1u);
   EXPECT_EQ(meta.count("gwsweep.disturbance.R2"), 0u);
   const std::string arguments = meta.at("gwsweep.eval_arguments");
+  EXPECT_EQ(arguments.find("--norm linf") != std::string::npos, variant.linf) << arguments;
 
   const TableSchema& schema = reader.schema();
   const RowBatch rows = reader.read_all();
@@ -117,6 +125,10 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
       disturbances += " --disturbance " + shortest(d.force.x()) + ',' + shortest(d.force.y()) +
                       ',' + shortest(d.force.z()) + ',' + shortest(d.torque.x()) + ',' +
                       shortest(d.torque.y()) + ',' + shortest(d.torque.z());
+    // The set's members, recorded as eval --disturbance-set takes them (a list of wrenches).
+    const std::string set = meta.at("gwsweep.disturbance_set.pairs");
+    EXPECT_EQ(std::count(set.begin(), set.end(), ';'), 5) << set;  // C(4, 2) = 6 members
+    disturbances += " --disturbance-set " + quoted(set);
     const std::string table = (dir_ / "row_out.csv").string();
     const Result eval = run_gwsweep(
         "eval " + quoted(grasps_csv) + " " + arguments + disturbances + " --out " + quoted(table),
@@ -131,14 +143,23 @@ TEST_P(ProvenanceRebuild, RowsRecomputeBitForBitFromTheFileAlone) {
           << variant.name << " row " << r << " " << file_column << ": eval " << got << ", file "
           << expected;
     };
-    same_bits("q_eps", "q_eps");
-    same_bits("q_eps_signed", "q_eps_signed");
-    same_bits("q_w_0", "q_w_D1");
-    same_bits("q_w_1", "q_w_D4");
-    same_bits("q_w_2", "q_w_R2");
+    const std::string q_w = variant.linf ? "q_w_linf_" : "q_w_";
+    same_bits(q_w + "0", q_w + "D1");
+    same_bits(q_w + "1", q_w + "D4");
+    same_bits(q_w + "2", q_w + "R2");
+    const std::string infix = variant.linf ? "_linf_" : "_";
+    for (const char* measure : {"q_w_worst", "resisted_fraction", "tws_scale"})
+      same_bits(measure + infix + "0", measure + infix + "pairs");
     EXPECT_EQ(result[0].at("force_closure") == "1",
               static_cast<bool>(rows.values<bool>(col("force_closure"))[r]));
-    EXPECT_EQ(std::stoi(result[0].at("n_facets")), rows.values<std::int32_t>(col("n_facets"))[r]);
+    if (variant.linf) {
+      same_bits("q_eps_linf", "q_eps_linf");
+      EXPECT_EQ(result[0].count("n_facets"), 0u);
+    } else {
+      same_bits("q_eps", "q_eps");
+      same_bits("q_eps_signed", "q_eps_signed");
+      EXPECT_EQ(std::stoi(result[0].at("n_facets")), rows.values<std::int32_t>(col("n_facets"))[r]);
+    }
     ++rebuilt;
   }
   EXPECT_GE(rebuilt, 4) << "too few rows with status ok to test";
@@ -152,7 +173,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "[contact]\nmodel = \"sfc\"\ntorsion_length = 4.5\nsampling = \"graspit\"\n",
                 "[space]\nkind = \"projection\"\n"},
         Variant{"pcwf_slice", "", "[space]\nkind = \"slice\"\nfixed_values = [0, 0, -0.5]\n"},
-        Variant{"fixed_sets_projection", "", "[space]\nkind = \"projection\"\n", false}),
+        Variant{"fixed_sets_projection", "", "[space]\nkind = \"projection\"\n", false},
+        Variant{"linf_pcwf_6d", "[contact]\nmodel = \"pcwf\"\nedges = 6\n",
+                "[space]\nkind = \"6d\"\n", true, true},
+        Variant{"linf_sfc_slice", "[contact]\nmodel = \"sfc\"\ntorsion_length = 4.5\n",
+                "[space]\nkind = \"slice\"\nfixed_values = [0, 0, -0.5]\n", true, true}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

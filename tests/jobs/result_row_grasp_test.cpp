@@ -118,6 +118,35 @@ TEST_F(ResultRowGraspTest, TrialsWithFixedDisturbancesRecomputeBitForBit) {
   for (const Contact& c : g.contacts) EXPECT_EQ(c.mu, 0.4);  // grid point 0 sweeps mu = 0.4
 }
 
+// A disturbance set's columns (q_w_worst_<S>, ...) are reductions of its members, not
+// disturbances: the plain disturbances still rebuild bit for bit beside them. An L-infinity study
+// is refused with its reason (the pictures are of the L1 GWS).
+TEST_F(ResultRowGraspTest, SetColumnsAreNoDisturbancesAndLinfStudiesAreRefused) {
+  const std::string base =
+      "seed = 5\nobject = \"" + kApparatus +
+      "\"\nsamples_per_point = 4\n[space]\nkind = \"projection\"\n"
+      "[grasp]\nmarkers = [{finger = \"thumb\", position = [-41.35, 0, -15.05]},\n"
+      "  {finger = \"index\", position = [20.67, 35.81, -15.05]},\n"
+      "  {finger = \"middle\", position = [20.67, -35.81, -15.05]}]\n"
+      "[disturbances]\nnames = [\"D1\"]\n"
+      "[disturbances.sets.pushes]\nkind = \"list\"\n"
+      "wrenches = [[0, 0, -2, 0, 0, 0], [1, 0, 0, 0, 0, 10]]\n";
+  const Table t = run("sets", base);
+  EXPECT_EQ(expect_rows_recompute(t), 4u);
+  const ResultRowGrasps grasps("t.parquet", t.schema, t.rows, t.metadata);
+  EXPECT_EQ(grasps.disturbance_names(), (std::vector<std::string>{"D1"}));
+
+  const Table linf = run("linf", base + "[metrics]\nnorm = \"linf\"\n");
+  try {
+    ResultRowGrasps("linf.parquet", linf.schema, linf.rows, linf.metadata);
+    ADD_FAILURE() << "an L-infinity study was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("linf.parquet: its metrics are of the L-infinity norm"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(ResultRowGraspTest, ATableWithoutProvenanceIsRefusedNamingWhatIsMissing) {
   const Table t = run("fixed", "seed = 3\nobject = \"" + kApparatus +
                                    "\"\nsamples_per_point = 2\n[grasp]\nmarkers = ["
