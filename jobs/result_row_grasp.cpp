@@ -94,20 +94,17 @@ ResultRowGrasps::ResultRowGrasps(std::string source, const TableSchema& schema,
     fail(e.what());
   }
 
-  // The pictures are of the L1 GWS, and they are checked against the row's stored L1 metrics; an
-  // L-infinity study stores other metrics (q_eps_linf, q_w_linf_<D>) of another body.
-  if (options_.norm == GwsNorm::linf)
-    fail(
-        "its metrics are of the L-infinity norm (--norm linf in gwsweep.eval_arguments): rows "
-        "are rebuilt for pictures of the L1 GWS only");
-
   sample_ = column("sample", PhysicalType::int64, "the sample id");
   grid_point_ = column("grid_point", PhysicalType::int32, "the grid point");
   status_ = column("status", PhysicalType::byte_array, "whether the row has a grasp");
   force_closure_ = column("force_closure", PhysicalType::boolean, "a stored metric");
-  q_eps_ = column("q_eps", PhysicalType::float64, "a stored metric");
-  q_eps_signed_ = column("q_eps_signed", PhysicalType::float64, "a stored metric");
-  n_facets_ = column("n_facets", PhysicalType::int32, "a stored metric");
+  // The stored metrics' columns are those of the study's norm (study_schema.hpp).
+  const bool linf = options_.norm == GwsNorm::linf;
+  q_eps_ = column(linf ? "q_eps_linf" : "q_eps", PhysicalType::float64, "a stored metric");
+  if (!linf) {
+    q_eps_signed_ = column("q_eps_signed", PhysicalType::float64, "a stored metric");
+    n_facets_ = column("n_facets", PhysicalType::int32, "a stored metric");
+  }
   if (find_column(schema_, "trial")) {
     trial_ = column("trial", PhysicalType::byte_array, "the trial id");
     replicate_ = column("replicate", PhysicalType::int32, "the trial's replicate");
@@ -132,13 +129,15 @@ ResultRowGrasps::ResultRowGrasps(std::string source, const TableSchema& schema,
   // trial was lifted against (a factor of the trial), so it is not one of its own.
   for (std::size_t c = 0; c < schema_.size(); ++c) {
     const std::string& name = schema_[c].name;
-    if (!name.starts_with("q_w_") || name == "q_w_applied") continue;
-    // A disturbance set's worst case (q_w_worst_<S>) is a reduction of its members, which the
-    // sets' metadata holds, not a disturbance of its own.
-    if (name.starts_with("q_w_worst_") &&
-        metadata_value(metadata, "gwsweep.disturbance_set." + name.substr(10)))
+    const std::string prefix = linf ? "q_w_linf_" : "q_w_";
+    if (!name.starts_with(prefix) || name == prefix + "applied") continue;
+    // A disturbance set's worst case (q_w_worst_<S>, q_w_worst_linf_<S>) is a reduction of its
+    // members, which the sets' metadata holds, not a disturbance of its own.
+    const std::string worst = linf ? "q_w_worst_linf_" : "q_w_worst_";
+    if (name.starts_with(worst) &&
+        metadata_value(metadata, "gwsweep.disturbance_set." + name.substr(worst.size())))
       continue;
-    const std::string d = name.substr(4);
+    const std::string d = name.substr(prefix.size());
     column(name, PhysicalType::float64, "a stored metric");
     WrenchSource source;
     const std::string key = "gwsweep.disturbance." + d;
@@ -196,8 +195,13 @@ ResultRowGrasp ResultRowGrasps::rebuild(std::size_t row) const {
   }
   out.force_closure = rows_.values<bool>(force_closure_)[row];
   out.q_eps = number(q_eps_);
-  out.q_eps_signed = number(q_eps_signed_);
-  out.n_facets = rows_.values<std::int32_t>(n_facets_)[row];
+  if (options_.norm == GwsNorm::linf) {
+    out.q_eps_signed = out.q_eps;
+    out.n_facets = -1;
+  } else {
+    out.q_eps_signed = number(q_eps_signed_);
+    out.n_facets = rows_.values<std::int32_t>(n_facets_)[row];
+  }
   for (std::size_t c : q_w_columns_) out.q_w.push_back(number(c));
   return out;
 }

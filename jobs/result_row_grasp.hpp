@@ -31,8 +31,9 @@ struct ResultRowGrasp {
   std::vector<std::string> fingers;       ///< in the file's finger order
   std::vector<Contact> contacts;          ///< one per finger: point, unit inward normal, mu
   GraspEvalOptions options;
-  std::vector<Disturbance> disturbances;  ///< one per q_w_<D> column, named D
-  // The row's stored metrics.
+  std::vector<Disturbance> disturbances;  ///< one per q_w_<D> (linf: q_w_linf_<D>) column
+  // The row's stored metrics, of the norm options.norm says: an L-infinity study stores
+  // q_eps_linf and q_w_linf_<D>, and neither q_eps_signed nor n_facets (here: q_eps and -1).
   bool force_closure = false;
   double q_eps = 0.0;
   double q_eps_signed = 0.0;

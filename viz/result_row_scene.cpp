@@ -65,6 +65,7 @@ GwsScene result_row_scene(const ResultRowGrasp& row, const std::string& title,
                                 "': its markers did not project onto the object, so it has no "
                                 "grasp to draw");
   GraspEvalOptions options = row.options;
+  options.norm = GwsNorm::l1;  // pictures are of the L1 GWS
   if (drawn_space) options.space = *drawn_space;
   if (options.space.kind == SpaceKind::full6d)
     throw std::invalid_argument(
@@ -72,6 +73,17 @@ GwsScene result_row_scene(const ResultRowGrasp& row, const std::string& title,
         "space (slice or projection)");
   GwsScene scene = make_gws_scene(title, row.contacts, options, row.disturbances);
 
+  // The picture is the L1 GWS; an L-infinity study's values belong to another body (the
+  // Minkowski sum), so they are listed beside it rather than compared with it.
+  if (row.options.norm == GwsNorm::linf) {
+    std::string note = std::string("drawn: the L1 GWS in ") + scene.space +
+                       " space; the file's values are of the L-infinity norm: q_eps_linf = " +
+                       number_text(row.q_eps);
+    for (std::size_t k = 0; k < row.disturbances.size(); ++k)
+      note += ", q_w_linf_" + row.disturbances[k].name + " = " + number_text(row.q_w[k]);
+    scene.note = note;
+    return scene;
+  }
   if (!same_space(options.space, row.options.space)) {
     std::string note = std::string("drawn in ") + scene.space + " space; the file's (" +
                        space_name(row.options.space.kind) +

@@ -220,6 +220,26 @@ TEST_F(PlotResultsCli, ASixDStudyIsDrawnInAChosenSpaceWithTheFilesValuesBeside) 
             std::string::npos);
 }
 
+// An L-infinity study's rows are drawn as their L1 GWS (the picture's body), with the file's
+// L-infinity values listed beside it, not compared with the L1 ones.
+TEST_F(PlotResultsCli, AnLinfStudyIsDrawnAsItsL1GwsWithTheFilesValuesBeside) {
+  const std::string file = run_study("linf", markers_6d_study() +
+                                                 "[space]\nkind = \"projection\"\n"
+                                                 "[metrics]\nnorm = \"linf\"\n");
+  const std::string page = (dir_ / "linf.html").string();
+  const Result r =
+      run_gwsweep("plot gws --results " + quoted(file) + " --sample 1 --out " + quoted(page), dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const test::JsonValue grasp = page_data(page)["grasps"][0];
+  const std::map<std::string, double> row = stored_row(file, 1);
+  EXPECT_EQ(grasp["note"].as_string(),
+            "drawn: the L1 GWS in projection space; the file's values are of the L-infinity "
+            "norm: q_eps_linf = " +
+                shortest(row.at("q_eps_linf")) +
+                ", q_w_linf_D1 = " + shortest(row.at("q_w_linf_D1")) +
+                ", q_w_linf_R2 = " + shortest(row.at("q_w_linf_R2")));
+}
+
 TEST_F(PlotResultsCli, WrongPicksAreOneClearLine) {
   const std::string file = run_study("trials", trials_study());
   const std::string q = quoted(file);

@@ -63,8 +63,10 @@ class ResultRowGraspTest : public ::testing::Test {
       const QualityResult q = evaluator.evaluate(g.contacts, q_w);
       EXPECT_EQ(q.force_closure, g.force_closure) << "row " << r;
       EXPECT_TRUE(same_bits(q.q_eps, g.q_eps)) << "row " << r << ": " << q.q_eps << " " << g.q_eps;
-      EXPECT_TRUE(same_bits(q.q_eps_signed, g.q_eps_signed)) << "row " << r;
-      EXPECT_EQ(q.n_facets, g.n_facets) << "row " << r;
+      if (g.options.norm == GwsNorm::l1) {  // an L-infinity study stores neither
+        EXPECT_TRUE(same_bits(q.q_eps_signed, g.q_eps_signed)) << "row " << r;
+        EXPECT_EQ(q.n_facets, g.n_facets) << "row " << r;
+      }
       for (std::size_t k = 0; k < q_w.size(); ++k)
         EXPECT_TRUE(same_bits(q_w[k], g.q_w[k])) << "row " << r << " q_w_" << g.disturbances[k].name
                                                  << ": " << q_w[k] << " " << g.q_w[k];
@@ -119,9 +121,9 @@ TEST_F(ResultRowGraspTest, TrialsWithFixedDisturbancesRecomputeBitForBit) {
 }
 
 // A disturbance set's columns (q_w_worst_<S>, ...) are reductions of its members, not
-// disturbances: the plain disturbances still rebuild bit for bit beside them. An L-infinity study
-// is refused with its reason (the pictures are of the L1 GWS).
-TEST_F(ResultRowGraspTest, SetColumnsAreNoDisturbancesAndLinfStudiesAreRefused) {
+// disturbances: the plain disturbances still rebuild bit for bit beside them, in either norm (an
+// L-infinity study's stored metrics are its q_eps_linf and q_w_linf_<D>).
+TEST_F(ResultRowGraspTest, SetColumnsAreNoDisturbancesInEitherNorm) {
   const std::string base =
       "seed = 5\nobject = \"" + kApparatus +
       "\"\nsamples_per_point = 4\n[space]\nkind = \"projection\"\n"
@@ -137,14 +139,10 @@ TEST_F(ResultRowGraspTest, SetColumnsAreNoDisturbancesAndLinfStudiesAreRefused) 
   EXPECT_EQ(grasps.disturbance_names(), (std::vector<std::string>{"D1"}));
 
   const Table linf = run("linf", base + "[metrics]\nnorm = \"linf\"\n");
-  try {
-    ResultRowGrasps("linf.parquet", linf.schema, linf.rows, linf.metadata);
-    ADD_FAILURE() << "an L-infinity study was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("linf.parquet: its metrics are of the L-infinity norm"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_EQ(expect_rows_recompute(linf), 4u);
+  const ResultRowGrasps linf_grasps("linf.parquet", linf.schema, linf.rows, linf.metadata);
+  EXPECT_EQ(linf_grasps.disturbance_names(), (std::vector<std::string>{"D1"}));
+  EXPECT_EQ(linf_grasps.rebuild(0).options.norm, GwsNorm::linf);
 }
 
 TEST_F(ResultRowGraspTest, ATableWithoutProvenanceIsRefusedNamingWhatIsMissing) {
@@ -193,8 +191,8 @@ TEST_F(ResultRowGraspTest, ATableWithoutProvenanceIsRefusedNamingWhatIsMissing) 
   refused(bad, "metadata gwsweep.disturbance.D1 is not a wrench fx,fy,fz,tx,ty,tz");
   bad = t;
   for (KeyValue& kv : bad.metadata)
-    if (kv.key == "gwsweep.eval_arguments") kv.value += " --norm linf";
-  refused(bad, "gwsweep.eval_arguments: unknown option '--norm'");
+    if (kv.key == "gwsweep.eval_arguments") kv.value += " --norm l2";
+  refused(bad, "gwsweep.eval_arguments: unknown --norm 'l2'");
 }
 
 }  // namespace
