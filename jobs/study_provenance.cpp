@@ -29,18 +29,6 @@ const char* model_name(ContactModelKind kind) {
   return "?";
 }
 
-const char* space_name(SpaceKind kind) {
-  switch (kind) {
-    case SpaceKind::full6d:
-      return "6d";
-    case SpaceKind::slice:
-      return "slice";
-    case SpaceKind::projection:
-      return "projection";
-  }
-  return "?";
-}
-
 std::string absolute_text(const std::filesystem::path& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
@@ -70,7 +58,7 @@ std::string eval_arguments(const GraspEvalOptions& options) {
   out += " --ref " + triple(c.x(), c.y(), c.z());
   out += " --torque-scale " + number(options.frame.torque_scale);
   const Space& s = options.space;
-  out += std::string(" --space ") + space_name(s.kind);
+  out += std::string(" --space ") + space_kind_name(s.kind);
   if (s.kind != SpaceKind::full6d) {
     out += std::string(" --free ") + kCoordinateNames[s.free[0]] + ',' +
            kCoordinateNames[s.free[1]] + ',' + kCoordinateNames[s.free[2]];

@@ -16,6 +16,20 @@ enum class SpaceKind {
   projection,  ///< the 3-D hull of the wrenches' free coordinates (the shadow)
 };
 
+/// The name a space kind has on the command line, in study files and in recorded settings
+/// (`--space 6d|slice|projection`).
+constexpr const char* space_kind_name(SpaceKind kind) {
+  switch (kind) {
+    case SpaceKind::full6d:
+      return "6d";
+    case SpaceKind::slice:
+      return "slice";
+    case SpaceKind::projection:
+      return "projection";
+  }
+  return "?";
+}
+
 /// Which space the metrics are computed in. `free` lists the three free coordinates (strictly
 /// increasing); for `slice`, `fixed_values` gives the other three coordinates' values, in
 /// increasing coordinate order (default fx = fy = tz = 0).

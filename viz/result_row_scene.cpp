@@ -15,18 +15,6 @@ std::string number_text(double v) {
   return shortest_number(v);
 }
 
-const char* space_name(SpaceKind kind) {
-  switch (kind) {
-    case SpaceKind::full6d:
-      return "6d";
-    case SpaceKind::slice:
-      return "slice";
-    case SpaceKind::projection:
-      return "projection";
-  }
-  return "?";
-}
-
 bool same_space(const Space& a, const Space& b) {
   if (a.kind != b.kind) return false;
   if (a.kind == SpaceKind::full6d) return true;
@@ -86,7 +74,7 @@ GwsScene result_row_scene(const ResultRowGrasp& row, const std::string& title,
   }
   if (!same_space(options.space, row.options.space)) {
     std::string note = std::string("drawn in ") + scene.space + " space; the file's (" +
-                       space_name(row.options.space.kind) +
+                       space_kind_name(row.options.space.kind) +
                        ") values: q_eps = " + number_text(row.q_eps);
     for (std::size_t k = 0; k < row.disturbances.size(); ++k)
       note += ", q_w_" + row.disturbances[k].name + " = " + number_text(row.q_w[k]);
