@@ -81,9 +81,8 @@ MarkerFile trials_as_markers(const TrialsFile& trials) {
 
 ContactModel contact_model(const EvalArguments& args, const EvalOptions& options) {
   ContactModel model;
-  if (args.model == "frictionless") model.kind = ContactModelKind::frictionless;
-  if (args.model == "pcwf") model.kind = ContactModelKind::pcwf;
-  if (args.model == "sfc") model.kind = ContactModelKind::sfc;
+  // CLI11 has checked the name against kContactModelNames / kSfcSamplingNames already.
+  model.kind = contact_model_kind_named(args.model).value_or(ContactModelKind::pcwf);
   if (given(options.edges) && model.kind != ContactModelKind::pcwf)
     throw usage_error("--edges applies only to --model pcwf");
   if (given(options.torsion_length) && model.kind != ContactModelKind::sfc)
@@ -92,7 +91,7 @@ ContactModel contact_model(const EvalArguments& args, const EvalOptions& options
     throw usage_error("--sampling applies only to --model sfc");
   model.edges = parse_integer(args.edges, "--edges");
   model.torsion_length = parse_finite_number(args.torsion_length, "--torsion-length");
-  model.sampling = args.sampling == "graspit" ? SfcSampling::graspit : SfcSampling::parametric;
+  model.sampling = sfc_sampling_named(args.sampling).value_or(SfcSampling::parametric);
   return model;
 }
 
@@ -233,7 +232,7 @@ void add_grasp_source_options(CLI::App* eval, EvalArguments& args, EvalOptions& 
                        "and q_w_applied")
           ->type_name("TRIALS.csv");
   eval->add_option("--model", args.model, "Contact model")
-      ->check(CLI::IsMember({"frictionless", "pcwf", "sfc"}))
+      ->check(CLI::IsMember(std::vector<std::string>(kContactModelNames.begin(), kContactModelNames.end())))
       ->capture_default_str();
   eval->add_option("--mu", args.mu, "Friction coefficient for contacts without a mu column")
       ->check(mu_value())
@@ -251,7 +250,7 @@ void add_grasp_source_options(CLI::App* eval, EvalArguments& args, EvalOptions& 
           ->capture_default_str();
   options.sampling =
       eval->add_option("--sampling", args.sampling, "How sfc samples its limit surface")
-          ->check(CLI::IsMember({"parametric", "graspit"}))
+          ->check(CLI::IsMember(std::vector<std::string>(kSfcSamplingNames.begin(), kSfcSamplingNames.end())))
           ->capture_default_str();
   options.ref =
       eval->add_option("--ref", args.ref,

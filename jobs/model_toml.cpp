@@ -44,12 +44,8 @@ ContactModel read_contact_section(const TomlFields& f, const toml::table& root,
   f.reject_unknown_keys(t, "contact", allowed);
   std::string kind = "pcwf";
   if (const toml::node* m = t.get("model")) kind = f.as_string(*m, "contact.model");
-  if (kind == "frictionless") {
-    model.kind = ContactModelKind::frictionless;
-  } else if (kind == "pcwf") {
-    model.kind = ContactModelKind::pcwf;
-  } else if (kind == "sfc") {
-    model.kind = ContactModelKind::sfc;
+  if (const std::optional<ContactModelKind> named = contact_model_kind_named(kind)) {
+    model.kind = *named;
   } else {
     f.fail(*t.get("model"), "contact.model",
            "unknown model " + quoted_for_message(kind) + " (expected frictionless, pcwf or sfc)");
@@ -76,9 +72,9 @@ ContactModel read_contact_section(const TomlFields& f, const toml::table& root,
         15.0;
   if (const toml::node* s = only_for("sampling", ContactModelKind::sfc, "sfc")) {
     const std::string sampling = f.as_string(*s, "contact.sampling");
-    if (sampling == "graspit") {
-      model.sampling = SfcSampling::graspit;
-    } else if (sampling != "parametric") {
+    if (const std::optional<SfcSampling> named = sfc_sampling_named(sampling)) {
+      model.sampling = *named;
+    } else {
       f.fail(*s, "contact.sampling", "must be \"parametric\" or \"graspit\"");
     }
   }

@@ -83,12 +83,8 @@ GraspEvalOptions parse_recorded_eval_arguments(std::string_view text) {
     ContactModel& model = options.model;
     if (option == "--model") {
       has_model = true;
-      if (value == "frictionless") {
-        model.kind = ContactModelKind::frictionless;
-      } else if (value == "pcwf") {
-        model.kind = ContactModelKind::pcwf;
-      } else if (value == "sfc") {
-        model.kind = ContactModelKind::sfc;
+      if (const std::optional<ContactModelKind> named = contact_model_kind_named(value)) {
+        model.kind = *named;
       } else {
         refuse("unknown --model '" + std::string(value) + "'");
       }
@@ -104,9 +100,9 @@ GraspEvalOptions parse_recorded_eval_arguments(std::string_view text) {
       model.torsion_length = finite_number(value, option);
       if (model.torsion_length < 0.0) refuse("--torsion-length is negative");
     } else if (option == "--sampling") {
-      if (value != "parametric" && value != "graspit")
-        refuse("unknown --sampling '" + std::string(value) + "'");
-      model.sampling = value == "graspit" ? SfcSampling::graspit : SfcSampling::parametric;
+      const std::optional<SfcSampling> named = sfc_sampling_named(value);
+      if (!named) refuse("unknown --sampling '" + std::string(value) + "'");
+      model.sampling = *named;
     } else if (option == "--ref") {
       const std::array<double, 3> c = number_triple(value, option);
       options.frame.reference = Vec3(c[0], c[1], c[2]);

@@ -17,18 +17,6 @@ std::string triple(double a, double b, double c) {
   return number(a) + ',' + number(b) + ',' + number(c);
 }
 
-const char* model_name(ContactModelKind kind) {
-  switch (kind) {
-    case ContactModelKind::frictionless:
-      return "frictionless";
-    case ContactModelKind::pcwf:
-      return "pcwf";
-    case ContactModelKind::sfc:
-      return "sfc";
-  }
-  return "?";
-}
-
 std::string absolute_text(const std::filesystem::path& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
 }
@@ -48,11 +36,11 @@ bool disturbance_is_drawn(const StudySpec& spec, std::size_t k) {
 
 std::string eval_arguments(const GraspEvalOptions& options) {
   const ContactModel& m = options.model;
-  std::string out = std::string("--model ") + model_name(m.kind);
+  std::string out = "--model " + std::string(contact_model_kind_name(m.kind));
   if (m.kind == ContactModelKind::pcwf) out += " --edges " + std::to_string(m.edges);
   if (m.kind == ContactModelKind::sfc) {
     out += " --torsion-length " + number(m.torsion_length);
-    out += m.sampling == SfcSampling::graspit ? " --sampling graspit" : " --sampling parametric";
+    out += std::string(" --sampling ") + std::string(sfc_sampling_name(m.sampling));
   }
   const Vec3& c = options.frame.reference;
   out += " --ref " + triple(c.x(), c.y(), c.z());
@@ -94,7 +82,7 @@ std::vector<KeyValue> provenance_key_value_metadata(const StudySpec& spec) {
   out.push_back({"gwsweep.torque_reference_mm",
                  triple(frame.reference.x(), frame.reference.y(), frame.reference.z())});
   out.push_back({"gwsweep.torque_scale_mm", number(frame.torque_scale)});
-  out.push_back({"gwsweep.contact_model", model_name(spec.eval.model.kind)});
+  out.push_back({"gwsweep.contact_model", std::string(contact_model_kind_name(spec.eval.model.kind))});
   out.push_back({"gwsweep.eval_arguments", eval_arguments(spec.eval)});
   for (std::size_t k = 0; k < spec.disturbances.size(); ++k) {
     if (disturbance_is_drawn(spec, k)) continue;

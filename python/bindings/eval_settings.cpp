@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bindings/array_args.hpp"
+#include "engine/formats/disturbance_set_toml.hpp"
 #include "engine/formats/input_limits.hpp"
 
 namespace py = pybind11;
@@ -19,10 +20,10 @@ bool given(const py::object& value) { return !value.is_none(); }
 
 ContactModel contact_model(const EvalKeywords& k) {
   ContactModel model;
-  const std::string kind =
-      given(k.model) ? choice_arg(k.model, "model", {"frictionless", "pcwf", "sfc"}) : "pcwf";
-  if (kind == "frictionless") model.kind = ContactModelKind::frictionless;
-  if (kind == "sfc") model.kind = ContactModelKind::sfc;
+  if (given(k.model))
+    model.kind = *contact_model_kind_named(choice_arg(
+        k.model, "model",
+        std::vector<std::string>(kContactModelNames.begin(), kContactModelNames.end())));
   if (given(k.edges) && model.kind != ContactModelKind::pcwf)
     throw py::value_error("edges applies only to model='pcwf'");
   if (given(k.torsion_length) && model.kind != ContactModelKind::sfc)
@@ -33,9 +34,10 @@ ContactModel contact_model(const EvalKeywords& k) {
   if (given(k.torsion_length))
     model.torsion_length =
         number_arg(k.torsion_length, "torsion_length", 0.0, input_limits::kMaxTorsionLengthMm);
-  if (given(k.sampling) &&
-      choice_arg(k.sampling, "sampling", {"parametric", "graspit"}) == "graspit")
-    model.sampling = SfcSampling::graspit;
+  if (given(k.sampling))
+    model.sampling = *sfc_sampling_named(choice_arg(
+        k.sampling, "sampling",
+        std::vector<std::string>(kSfcSamplingNames.begin(), kSfcSamplingNames.end())));
   return model;
 }
 
@@ -125,6 +127,56 @@ std::vector<Disturbance> disturbance_list(const py::object& value) {
   return out;
 }
 
+// disturbance_sets: {NAME: wrenches} or {NAME: (KIND, wrenches)}, wrenches of shape (n, 6) (or
+// (6,) for one), KIND 'list' or 'polytope'. The checks are eval --disturbance-set's: a non-empty
+// set of at most kMaxDisturbanceSetMembers finite wrenches within the CLI's range. (Weights over
+// an object's sites, eval's combinations:, need an object, which evaluate() does not take.)
+std::vector<DisturbanceSet> disturbance_sets(const py::object& value) {
+  std::vector<DisturbanceSet> out;
+  if (!given(value)) return out;
+  if (!py::isinstance<py::dict>(value))
+    throw py::type_error("disturbance_sets: expected a dict {name: wrenches or (kind, wrenches)}");
+  for (const auto& [key, item] : value.cast<py::dict>()) {
+    if (!py::isinstance<py::str>(key))
+      throw py::type_error("disturbance_sets: the names must be strings");
+    const std::string name = key.cast<std::string>();
+    const std::string where = "disturbance_sets['" + name + "']";
+    if (name.empty()) throw py::value_error("disturbance_sets: a name is empty");
+    for (const char c : name)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == ',' || c == '"')
+        throw py::value_error(where + ": a name may not hold control characters, commas or quotes "
+                              "(it becomes part of column names)");
+    DisturbanceSetSpec spec;
+    spec.name = name;
+    py::object wrenches = py::reinterpret_borrow<py::object>(item);
+    if (py::isinstance<py::tuple>(item)) {
+      const py::tuple t = item.cast<py::tuple>();
+      if (t.size() != 2)
+        throw py::value_error(where + ": expected (kind, wrenches), a tuple of 2, got " +
+                              std::to_string(t.size()) + " items");
+      const std::string kind = choice_arg(t[0], where + " kind", {"list", "polytope"});
+      spec.kind = kind == "polytope" ? DisturbanceSetKind::polytope : DisturbanceSetKind::list;
+      wrenches = py::reinterpret_borrow<py::object>(t[1]);
+    }
+    const auto a = numeric_array(wrenches, where);
+    const bool one = a.ndim() == 1 && a.shape(0) == 6;
+    if (!one && !(a.ndim() == 2 && a.shape(1) == 6))
+      throw py::value_error(where + ": expected shape (n, 6) (fx, fy, fz in N, tx, ty, tz in N*mm), got " +
+                            shape_text(shape_of(a)));
+    const std::size_t n = one ? 1 : static_cast<std::size_t>(a.shape(0));
+    if (n == 0) throw py::value_error(where + ": the set is empty");
+    if (n > kMaxDisturbanceSetMembers)
+      throw py::value_error(where + ": " + std::to_string(n) + " members, more than " +
+                            std::to_string(kMaxDisturbanceSetMembers) + " (the most a set may have)");
+    require_finite_within(a, where, input_limits::kMaxWrenchComponent, "");
+    const double* v = a.data();
+    for (std::size_t i = 0; i < n; ++i, v += 6)
+      spec.wrenches.push_back({v[0], v[1], v[2], v[3], v[4], v[5]});
+    out.push_back(wrench_disturbance_set(spec));
+  }
+  return out;
+}
+
 }  // namespace
 
 EvalSettings eval_settings(const EvalKeywords& k) {
@@ -144,6 +196,7 @@ EvalSettings eval_settings(const EvalKeywords& k) {
     settings.options.norm = GwsNorm::linf;
   }
   settings.disturbances = disturbance_list(k.disturbances);
+  settings.sets = disturbance_sets(k.disturbance_sets);
   return settings;
 }
 

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "engine/evaluation/disturbance_sets.hpp"
 #include "engine/evaluation/grasp_evaluation.hpp"
 
 namespace gwsweep::python {
@@ -16,12 +17,15 @@ namespace gwsweep::python {
 /// no complaint that the option does not apply).
 struct EvalKeywords {
   pybind11::object torque_scale, model, edges, torsion_length, sampling, space, free, slice_at, ref,
-      disturbances, count_facets, norm;
+      disturbances, count_facets, norm, disturbance_sets;
 };
 
 struct EvalSettings {
   GraspEvalOptions options;
   std::vector<Disturbance> disturbances;
+  /// disturbance_sets={NAME: wrenches or (KIND, wrenches)}, in the dict's order; KIND is
+  /// 'list' (default) or 'polytope' (the wrenches are its vertices), as eval --disturbance-set.
+  std::vector<DisturbanceSet> sets;
 };
 
 /// Checks and converts the keywords; TypeError / ValueError naming the keyword on a bad one.

@@ -7,10 +7,12 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +20,8 @@
 #include "bindings/array_args.hpp"
 #include "bindings/bindings.hpp"
 #include "bindings/eval_settings.hpp"
+#include "engine/evaluation/disturbance_sets.hpp"
+#include "engine/formats/eval_table.hpp"
 #include "engine/formats/grasp_csv.hpp"
 #include "engine/formats/input_limits.hpp"
 #include "jobs/grasp_batch.hpp"
@@ -139,9 +143,68 @@ ContactArrays contact_arrays(py::handle points_arg, py::handle normals_arg, py::
 EvalKeywords keywords(py::object torque_scale, py::object model, py::object edges,
                       py::object torsion_length, py::object sampling, py::object space,
                       py::object free, py::object slice_at, py::object ref, py::object disturbances,
-                      py::object count_facets, py::object norm) {
-  return EvalKeywords{torque_scale, model,    edges, torsion_length, sampling,     space,
-                      free,         slice_at, ref,   disturbances,   count_facets, norm};
+                      py::object count_facets, py::object norm, py::object disturbance_sets) {
+  return EvalKeywords{torque_scale, model,        edges, torsion_length,  sampling,
+                      space,        free,         slice_at, ref,          disturbances,
+                      count_facets, norm,         disturbance_sets};
+}
+
+// The evaluator's disturbance list: the plain ones (the q_w columns), then every set's members
+// (reduced to the set's three metrics and not returned one by one), as eval does.
+struct DisturbancePlan {
+  std::vector<Disturbance> all;
+  SetLayout layout;
+  std::size_t plain = 0;
+};
+
+DisturbancePlan disturbance_plan(const EvalSettings& settings) {
+  DisturbancePlan plan;
+  plan.all = settings.disturbances;
+  plan.plain = plan.all.size();
+  plan.layout = append_set_members(plan.all, settings.sets);
+  return plan;
+}
+
+// Each set's q_w_worst_<S>, resisted_fraction_<S>, tws_scale_<S> (the _linf_ forms for linf),
+// eval's column names, from rows of the full q_w (row g at q_all[g * columns ...]).
+void name_set_metrics(py::dict& out, const EvalSettings& settings, const DisturbancePlan& plan,
+                      std::span<const double> q_all, std::size_t rows, bool scalar) {
+  const std::size_t columns = plan.all.size();
+  std::vector<SetMetrics> metrics(settings.sets.size());
+  std::vector<DoubleArray> worst, fraction, scale;
+  for (std::size_t s = 0; s < settings.sets.size(); ++s) {
+    worst.emplace_back(static_cast<py::ssize_t>(rows));
+    fraction.emplace_back(static_cast<py::ssize_t>(rows));
+    scale.emplace_back(static_cast<py::ssize_t>(rows));
+  }
+  for (std::size_t g = 0; g < rows; ++g) {
+    reduce_sets(plan.layout, q_all.subspan(g * columns, columns), metrics);
+    for (std::size_t s = 0; s < metrics.size(); ++s) {
+      worst[s].mutable_data()[g] = metrics[s].q_w_worst;
+      fraction[s].mutable_data()[g] = metrics[s].resisted_fraction;
+      scale[s].mutable_data()[g] = metrics[s].tws_scale;
+    }
+  }
+  for (std::size_t s = 0; s < settings.sets.size(); ++s) {
+    const SetColumnNames names =
+        set_column_names(settings.sets[s].name, settings.options.norm == GwsNorm::linf);
+    if (scalar) {
+      out[py::str(names.q_w_worst)] = py::float_(worst[s].data()[0]);
+      out[py::str(names.resisted_fraction)] = py::float_(fraction[s].data()[0]);
+      out[py::str(names.tws_scale)] = py::float_(scale[s].data()[0]);
+    } else {
+      out[py::str(names.q_w_worst)] = worst[s];
+      out[py::str(names.resisted_fraction)] = fraction[s];
+      out[py::str(names.tws_scale)] = scale[s];
+    }
+  }
+}
+
+// Rows of `columns` values cut to their first `keep` (the plain disturbances' q_w).
+void keep_plain_columns(const std::vector<double>& q_all, std::size_t rows, std::size_t columns,
+                        std::size_t keep, double* out) {
+  for (std::size_t g = 0; g < rows; ++g)
+    std::copy_n(q_all.data() + g * columns, keep, out + g * keep);
 }
 
 // The metrics under eval's column names: q_eps, q_eps_signed, n_facets, q_w for l1;
@@ -165,24 +228,28 @@ py::dict evaluate_one(py::handle points, py::handle normals, py::handle mu, bool
                       const EvalKeywords& k) {
   const EvalSettings settings = eval_settings(k);
   const ContactArrays grasp = contact_arrays(points, normals, mu, 0, normalize);
-  const std::size_t d = settings.disturbances.size();
+  const DisturbancePlan plan = disturbance_plan(settings);
+  const std::size_t columns = plan.all.size();
   std::uint8_t force_closure = 0;
   double q_eps = 0, q_eps_signed = 0;
   std::int64_t n_facets = 0;
-  DoubleArray q_w(static_cast<py::ssize_t>(d));
+  std::vector<double> q_all(columns);
   evaluate_grasp_batch(
       1, [&grasp](std::size_t g, std::vector<Contact>& contacts) { grasp.fill(g, contacts); },
-      settings.options, settings.disturbances,
+      settings.options, plan.all,
       GraspBatchResults{{&force_closure, 1},
                         {&q_eps, 1},
                         {&q_eps_signed, 1},
                         {&n_facets, 1},
-                        {q_w.mutable_data(), d}},
+                        {q_all.data(), columns}},
       1);
+  DoubleArray q_w(static_cast<py::ssize_t>(plan.plain));
+  keep_plain_columns(q_all, 1, columns, plan.plain, q_w.mutable_data());
   py::dict out;
   out["force_closure"] = force_closure != 0;
   name_metrics(out, settings.options.norm, py::float_(q_eps), py::float_(q_eps_signed),
                py::int_(n_facets), q_w);
+  name_set_metrics(out, settings, plan, q_all, 1, true);
   return out;
 }
 
@@ -192,29 +259,36 @@ py::dict evaluate_many(py::handle points, py::handle normals, py::handle mu, boo
   const int threads = integer_arg(threads_arg, "threads", 0, 1024);
   const ContactArrays batch = contact_arrays(points, normals, mu, 1, normalize);
   const std::size_t n = batch.grasps;
-  const std::size_t d = settings.disturbances.size();
+  const DisturbancePlan plan = disturbance_plan(settings);
+  const std::size_t d = plan.plain;
+  const std::size_t columns = plan.all.size();
 
   py::array_t<bool> force_closure(static_cast<py::ssize_t>(n));
   DoubleArray q_eps(static_cast<py::ssize_t>(n)), q_eps_signed(static_cast<py::ssize_t>(n));
   py::array_t<std::int64_t> n_facets(static_cast<py::ssize_t>(n));
   DoubleArray q_w({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(d)});
+  // With sets, every member's q_w lands here first; without, straight into q_w.
+  std::vector<double> q_all(settings.sets.empty() ? 0 : n * columns);
   static_assert(sizeof(bool) == sizeof(std::uint8_t));
   const GraspBatchResults results{
       {reinterpret_cast<std::uint8_t*>(force_closure.mutable_data()), n},
       {q_eps.mutable_data(), n},
       {q_eps_signed.mutable_data(), n},
       {n_facets.mutable_data(), n},
-      {q_w.mutable_data(), n * d}};
+      settings.sets.empty() ? std::span<double>(q_w.mutable_data(), n * d)
+                            : std::span<double>(q_all.data(), n * columns)};
   {
     // The arrays are owned here and nothing below touches a Python object.
     py::gil_scoped_release release;
     evaluate_grasp_batch(
         n, [&batch](std::size_t g, std::vector<Contact>& contacts) { batch.fill(g, contacts); },
-        settings.options, settings.disturbances, results, threads);
+        settings.options, plan.all, results, threads);
   }
+  if (!settings.sets.empty()) keep_plain_columns(q_all, n, columns, d, q_w.mutable_data());
   py::dict out;
   out["force_closure"] = force_closure;
   name_metrics(out, settings.options.norm, q_eps, q_eps_signed, n_facets, q_w);
+  if (!settings.sets.empty()) name_set_metrics(out, settings, plan, q_all, n, false);
   return out;
 }
 
@@ -232,11 +306,16 @@ model: 'pcwf' (default; edges, default 8), 'sfc' (torsion_length in mm, sampling
 (N) and torque (N*mm about ref) acting on the object, one Q_w each. count_facets: False skips the
 merged facet count (n_facets = -1), as --no-facet-count (l1 only). norm: 'l1' (default: the
 total normal force is bounded) or 'linf' (each contact's normal force is bounded, as
-`eval --norm linf`; docs/semantics.md section 10).
+`eval --norm linf`; docs/semantics.md section 10). disturbance_sets: a dict {name: wrenches} or
+{name: (kind, wrenches)}, wrenches of shape (n, 6) as disturbances, kind 'list' (default: the
+members) or 'polytope' (its vertices), as `eval --disturbance-set list:... / polytope:...`
+(docs/norms-and-sets.md).
 
 Returns a dict: force_closure (bool), q_eps, q_eps_signed (float), n_facets (int), q_w (array of
 k floats; inf where the grasp cannot resist the disturbance); with norm='linf' force_closure,
-q_eps_linf and q_w_linf instead (eval's names; no signed Q_eps, no facet count). The numbers are those `gwsweep
+q_eps_linf and q_w_linf instead (eval's names; no signed Q_eps, no facet count). Each set adds
+q_w_worst_NAME (the largest member Q_w), resisted_fraction_NAME and tws_scale_NAME (1 / the
+worst; 0 when a member is not resisted), q_w_worst_linf_NAME ... with norm='linf'. The numbers are those `gwsweep
 eval` prints for the same grasp and options, to the last bit. Raises TypeError or ValueError
 naming the argument (and element) that is wrong.)";
 
@@ -247,7 +326,7 @@ points, normals: shape (N, C, 3); mu: a number or shape (N, C); threads: 0 for O
 (all cores, or OMP_NUM_THREADS). Other keywords as evaluate(). The GIL is released while the
 grasps are evaluated. Returns a dict of arrays: force_closure (bool, N), q_eps and q_eps_signed
 (float64, N), n_facets (int64, N), q_w (float64, (N, k)) (norm='linf': force_closure,
-q_eps_linf (N), q_w_linf (N, k)); row g equals evaluate() of grasp g, bit
+q_eps_linf (N), q_w_linf (N, k)), and each set's three arrays (N); row g equals evaluate() of grasp g, bit
 for bit, for any number of threads.)";
 
 }  // namespace
@@ -258,10 +337,12 @@ void bind_evaluation(py::module_& m) {
       [](py::object points, py::object normals, py::object mu, py::object torque_scale,
          py::object ref, py::object model, py::object edges, py::object torsion_length,
          py::object sampling, py::object space, py::object free, py::object slice_at,
-         py::object disturbances, py::object count_facets, py::object norm, bool normalize) {
+         py::object disturbances, py::object count_facets, py::object norm,
+         py::object disturbance_sets, bool normalize) {
         return evaluate_one(points, normals, mu, normalize,
                             keywords(torque_scale, model, edges, torsion_length, sampling, space,
-                                     free, slice_at, ref, disturbances, count_facets, norm));
+                                     free, slice_at, ref, disturbances, count_facets, norm,
+                                     disturbance_sets));
       },
       kEvaluateDoc, py::arg("points"), py::arg("normals"), py::kw_only(), py::arg("mu") = 0.5,
       py::arg("torque_scale") = py::none(), py::arg("ref") = py::none(),
@@ -269,17 +350,19 @@ void bind_evaluation(py::module_& m) {
       py::arg("torsion_length") = py::none(), py::arg("sampling") = py::none(),
       py::arg("space") = py::none(), py::arg("free") = py::none(), py::arg("slice_at") = py::none(),
       py::arg("disturbances") = py::none(), py::arg("count_facets") = py::none(),
-      py::arg("norm") = py::none(), py::arg("normalize") = true);
+      py::arg("norm") = py::none(), py::arg("disturbance_sets") = py::none(),
+      py::arg("normalize") = true);
   m.def(
       "evaluate_batch",
       [](py::object points, py::object normals, py::object mu, py::object torque_scale,
          py::object ref, py::object model, py::object edges, py::object torsion_length,
          py::object sampling, py::object space, py::object free, py::object slice_at,
-         py::object disturbances, py::object count_facets, py::object norm, bool normalize,
-         py::object threads) {
+         py::object disturbances, py::object count_facets, py::object norm,
+         py::object disturbance_sets, bool normalize, py::object threads) {
         return evaluate_many(points, normals, mu, normalize, threads,
                              keywords(torque_scale, model, edges, torsion_length, sampling, space,
-                                      free, slice_at, ref, disturbances, count_facets, norm));
+                                      free, slice_at, ref, disturbances, count_facets, norm,
+                                     disturbance_sets));
       },
       kEvaluateBatchDoc, py::arg("points"), py::arg("normals"), py::kw_only(), py::arg("mu") = 0.5,
       py::arg("torque_scale") = py::none(), py::arg("ref") = py::none(),
@@ -287,7 +370,8 @@ void bind_evaluation(py::module_& m) {
       py::arg("torsion_length") = py::none(), py::arg("sampling") = py::none(),
       py::arg("space") = py::none(), py::arg("free") = py::none(), py::arg("slice_at") = py::none(),
       py::arg("disturbances") = py::none(), py::arg("count_facets") = py::none(),
-      py::arg("norm") = py::none(), py::arg("normalize") = true, py::arg("threads") = 0);
+      py::arg("norm") = py::none(), py::arg("disturbance_sets") = py::none(),
+      py::arg("normalize") = true, py::arg("threads") = 0);
 }
 
 }  // namespace gwsweep::python

@@ -14,6 +14,10 @@ _Array = npt.ArrayLike
 _Model = Literal["frictionless", "pcwf", "sfc"]
 _Space = Literal["6d", "slice", "projection"]
 _Coordinate = Literal["fx", "fy", "fz", "tx", "ty", "tz"]
+# {name: wrenches (n, 6)} or {name: (kind, wrenches)}; each set adds the keys q_w_worst_<name>,
+# resisted_fraction_<name> and tws_scale_<name> (q_w_worst_linf_<name>, ... with norm="linf")
+# to the result, which the TypedDicts below cannot name.
+_DisturbanceSets = Mapping[str, Union[_Array, tuple[Literal["list", "polytope"], _Array]]]
 
 class InputError(ValueError):
     """Bad data in an input file; the message is the one `gwsweep` prints."""
@@ -81,6 +85,7 @@ def evaluate(
     free: str | Sequence[_Coordinate] | None = None,
     slice_at: _Array | None = None,
     disturbances: _Array | None = None,
+    disturbance_sets: _DisturbanceSets | None = None,
     count_facets: bool | None = None,
     norm: Literal["l1"] | None = None,
     normalize: bool = True,
@@ -101,6 +106,7 @@ def evaluate(
     free: str | Sequence[_Coordinate] | None = None,
     slice_at: _Array | None = None,
     disturbances: _Array | None = None,
+    disturbance_sets: _DisturbanceSets | None = None,
     norm: Literal["linf"],
     normalize: bool = True,
 ) -> GraspResultLinf: ...
@@ -120,6 +126,7 @@ def evaluate_batch(
     free: str | Sequence[_Coordinate] | None = None,
     slice_at: _Array | None = None,
     disturbances: _Array | None = None,
+    disturbance_sets: _DisturbanceSets | None = None,
     count_facets: bool | None = None,
     norm: Literal["l1"] | None = None,
     normalize: bool = True,
@@ -141,6 +148,7 @@ def evaluate_batch(
     free: str | Sequence[_Coordinate] | None = None,
     slice_at: _Array | None = None,
     disturbances: _Array | None = None,
+    disturbance_sets: _DisturbanceSets | None = None,
     norm: Literal["linf"],
     normalize: bool = True,
     threads: int = 0,
