@@ -5,9 +5,12 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <omp.h>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "parallel/first_error.hpp"
 
 namespace gwsweep {
 namespace {
@@ -15,6 +18,54 @@ namespace {
 constexpr std::string_view kGridPrefix = "grid_";
 // A level needs this many trials for its bootstrap interval to mean anything.
 constexpr std::size_t kMinTrialsPerLevel = 2;
+
+// One comparison of two levels' trials, waiting to be computed into report.rows[row].
+struct CompareJob {
+  std::size_t row = 0;
+  TrialStatistic statistic = TrialStatistic::mean;
+  std::vector<TrialValues> a, b;
+};
+
+void compare_into(const CompareJob& job, CompareOptions options, AnalysisRow& row) {
+  options.statistic = job.statistic;
+  row.compare = compare_levels(job.a, job.b, options);
+  // One trial in a level: resampling it always gives it back, so the interval would show no
+  // trial-to-trial variation at all. The estimates stay; no interval, no verdict.
+  if (job.a.size() < kMinTrialsPerLevel || job.b.size() < kMinTrialsPerLevel) {
+    row.compare.defined = false;
+    row.compare.reason = "fewer than " + std::to_string(kMinTrialsPerLevel) +
+                         " trials in a level: no interval";
+  }
+}
+
+// Every comparison, in one of two ways that give the same numbers (no number depends on the
+// threads: each resample and permutation has its own counter-based stream). With at least
+// kJobsPerThread comparisons per thread, the comparisons themselves are shared out, each on one
+// thread: a study's analyses are hundreds of small comparisons (2000 resamples of ~100 trials,
+// a fraction of a millisecond each), and one parallel region per comparison spent most of
+// analyze's CPU time in OpenMP's fork, join and spinning barriers (perf: 62% in libgomp on the
+// bundled trials file). With fewer, each comparison's resamples are shared out as before.
+void run_compare_jobs(const std::vector<CompareJob>& jobs, const CompareOptions& options,
+                      std::vector<AnalysisRow>& rows) {
+  constexpr std::size_t kJobsPerThread = 4;
+  const int team = options.threads > 0 ? options.threads : omp_get_max_threads();
+  if (team <= 1 || jobs.size() < kJobsPerThread * static_cast<std::size_t>(team)) {
+    for (const CompareJob& job : jobs) compare_into(job, options, rows[job.row]);
+    return;
+  }
+  CompareOptions one_thread = options;
+  one_thread.threads = 1;
+  FirstError error;  // exceptions never leave the parallel region; the lowest job's is kept
+  const auto count = static_cast<std::int64_t>(jobs.size());
+#pragma omp parallel for schedule(dynamic) num_threads(team)
+  for (std::int64_t j = 0; j < count; ++j) {
+    if (error.any()) continue;
+    const CompareJob& job = jobs[static_cast<std::size_t>(j)];
+    run_keeping_errors(error, static_cast<std::size_t>(j),
+                       [&] { compare_into(job, one_thread, rows[job.row]); });
+  }
+  error.rethrow_if_any();
+}
 
 int find_column(const TableSchema& schema, const std::string& name) {
   for (std::size_t c = 0; c < schema.size(); ++c)
@@ -317,6 +368,7 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
   options.permutations = spec.permutations;
   options.seed = spec.seed;
   options.threads = threads;
+  std::vector<CompareJob> jobs;
   for (std::size_t i = 0; i < spec.compares.size(); ++i) {
     const CompareAnalysis& a = spec.compares[i];
     const std::vector<double>& metric = metric_column(schema, rows, a.name, a.metric);
@@ -324,7 +376,6 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
     const BoundFilter level_a = bind(a.a, a.name, texts);
     const BoundFilter level_b = bind(a.b, a.name, texts);
     const auto by = by_texts(a.name, a.by);
-    options.statistic = a.statistic;
     for (std::size_t g = 0; g < report.grid_points.size(); ++g) {
       std::vector<std::size_t> kept;
       for (std::size_t r : grid_rows[g])
@@ -336,29 +387,24 @@ AnalysisReport run_analyses(const AnalysisSpec& spec, const TableSchema& schema,
         row.is_compare = true;
         row.grid_index = g;
         row.group = groups.keys[k];
-        const std::vector<TrialValues> ta =
-            level_trials(groups.rows[k], level_a, *trial, metric, row.observations);
-        const std::vector<TrialValues> tb =
-            level_trials(groups.rows[k], level_b, *trial, metric, row.observations);
-        row.trials = ta.size() + tb.size();
-        if (ta.empty() || tb.empty()) {
-          row.compare.trials_a = ta.size();
-          row.compare.trials_b = tb.size();
-          row.compare.reason = ta.empty() ? "no trial in level A" : "no trial in level B";
+        CompareJob job;
+        job.row = report.rows.size();
+        job.statistic = a.statistic;
+        job.a = level_trials(groups.rows[k], level_a, *trial, metric, row.observations);
+        job.b = level_trials(groups.rows[k], level_b, *trial, metric, row.observations);
+        row.trials = job.a.size() + job.b.size();
+        if (job.a.empty() || job.b.empty()) {
+          row.compare.trials_a = job.a.size();
+          row.compare.trials_b = job.b.size();
+          row.compare.reason = job.a.empty() ? "no trial in level A" : "no trial in level B";
         } else {
-          row.compare = compare_levels(ta, tb, options);
-          // One trial in a level: resampling it always gives it back, so the interval would
-          // show no trial-to-trial variation at all. The estimates stay; no interval, no verdict.
-          if (ta.size() < kMinTrialsPerLevel || tb.size() < kMinTrialsPerLevel) {
-            row.compare.defined = false;
-            row.compare.reason = "fewer than " + std::to_string(kMinTrialsPerLevel) +
-                                 " trials in a level: no interval";
-          }
+          jobs.push_back(std::move(job));
         }
         report.rows.push_back(std::move(row));
       }
     }
   }
+  run_compare_jobs(jobs, options, report.rows);
   return report;
 }
 

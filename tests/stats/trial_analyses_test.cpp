@@ -209,6 +209,53 @@ void expect_analysis_error(const std::vector<Row>& rows, const std::string& toml
   }
 }
 
+// Many comparisons are shared out over the threads one comparison each (run_compare_jobs), few
+// are computed one after another with their resamples shared out: either way every number, and
+// the error of the first failing comparison, are those of one thread.
+TEST(TrialAnalyses, TheThreadsChangeNoNumberWhetherComparisonsOrResamplesAreShared) {
+  const Table t = make_table(two_by_two());
+  std::string many;
+  for (const char* statistic : {"mean", "median", "mean_resistance"})
+    many += std::string("[[analysis.compare]]\nname = \"c_") + statistic +
+            "\"\nmetric = \"q\"\nstatistic = \"" + statistic +
+            "\"\nby = [\"subject\"]\nfactor = \"condition\"\na = \"random\"\nb = \"blocked\"\n";
+  many += "[[analysis.compare]]\nname = \"reversed\"\nmetric = \"q\"\nby = [\"subject\"]\n"
+          "factor = \"condition\"\na = \"blocked\"\nb = \"random\"\n";
+  // One level with a single trial: its estimates stay, its interval does not.
+  many += "[[analysis.compare]]\nname = \"first\"\nmetric = \"q\"\nby = [\"subject\"]\n"
+          "where = {condition = \"blocked\"}\na = {position = 1}\nb = {position = {not = 1}}\n";
+  const AnalysisSpec spec = spec_of(many);
+  const std::string one = format_analysis_csv(run_analyses(spec, t.schema, t.batch, 1), "r");
+  EXPECT_EQ(run_analyses(spec, t.schema, t.batch, 1).rows.size(), 20u);  // 20 comparisons
+  for (int threads : {2, 3, 8})
+    EXPECT_EQ(format_analysis_csv(run_analyses(spec, t.schema, t.batch, threads), "r"), one)
+        << threads << " threads";
+  // A few comparisons (fewer than 4 per thread): the resamples are shared out instead.
+  const AnalysisSpec few = spec_of(
+      "[[analysis.compare]]\nname = \"c\"\nmetric = \"q\"\nfactor = \"condition\"\n"
+      "a = \"random\"\nb = \"blocked\"\n");
+  EXPECT_EQ(format_analysis_csv(run_analyses(few, t.schema, t.batch, 2), "r"),
+            format_analysis_csv(run_analyses(few, t.schema, t.batch, 1), "r"));
+
+  // A NaN in one trial's replicates: the same error with the comparisons shared out.
+  std::vector<Row> rows = two_by_two();
+  rows[5].q = std::numeric_limits<double>::quiet_NaN();
+  const Table bad = make_table(rows);
+  std::string message_one, message_two;
+  try {
+    (void)run_analyses(spec, bad.schema, bad.batch, 1);
+  } catch (const std::exception& e) {
+    message_one = e.what();
+  }
+  try {
+    (void)run_analyses(spec, bad.schema, bad.batch, 2);
+  } catch (const std::exception& e) {
+    message_two = e.what();
+  }
+  EXPECT_NE(message_one.find("NaN"), std::string::npos) << message_one;
+  EXPECT_EQ(message_two, message_one);
+}
+
 TEST(TrialAnalyses, ColumnsThatAreMissingOrOfTheWrongTypeAreNamed) {
   const std::vector<Row> rows = two_by_two();
   const std::string levels = "factor = \"condition\"\na = \"random\"\nb = \"blocked\"\n";
