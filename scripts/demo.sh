@@ -22,6 +22,10 @@ echo "== gwsweep summarize $out --by grid_mu --metrics q_eps,q_w_D1,q_w_D4"
 echo "== gwsweep eval examples/grasps/tripod_sphere.csv (a 200 g weight, a 50 N*mm twist)"
 "$gwsweep" eval examples/grasps/tripod_sphere.csv --torque-scale 40 \
   --disturbance 0,0,-1.962,0,0,0 --disturbance 0,0,0,0,0,50
+echo "== gwsweep eval --markers examples/markers/tripod_markers_sphere.csv --object ... --disturbance-set two_weights"
+echo "   (the worst of all 45 placements of 2 weights in 10 bins; first 8 columns)"
+"$gwsweep" eval --markers examples/markers/tripod_markers_sphere.csv \
+  --object examples/objects/reference_apparatus.toml --disturbance-set two_weights | cut -d, -f1-8
 report="${out%.parquet}.html"
 echo "== gwsweep report $out --out $report"
 "$gwsweep" report "$out" --out "$report"

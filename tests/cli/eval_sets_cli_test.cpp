@@ -136,7 +136,7 @@ TEST_F(EvalSetsCli, BadSitesAndCountsNameTheObject) {
   expect_eval_failure(base + "combinations:1:0:bin0", kExitUsage,
                       ".*MASS_G must be in \\(0, 1e\\+09\\] g");
   expect_eval_failure(base + "nosuchset", kExitUsage,
-                      ".*'nosuchset': no such set in .*reference_apparatus.toml \\(known: none.*");
+                      ".*'nosuchset': no such set in .*reference_apparatus.toml \\(known: two_weights\\)");
 }
 
 }  // namespace
