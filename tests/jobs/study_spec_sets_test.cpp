@@ -71,11 +71,12 @@ TEST(StudySets, LinfColumnsCarryTheNorm) {
 }
 
 TEST(StudySets, SetNamesTakeTheObjectFilesSets) {
+  // The bundled apparatus's own set (every 2 of its 10 bins) plus one more of a copy of it.
   testing_support::TempDir dir("study_sets");
   const std::string object_text =
       testing_support::file_bytes(testing_support::reference_object_path()) +
-      "\n[disturbance_sets.two_of_ten]\nkind = \"combinations\"\n" + kTenBins +
-      "count = 2\nmass_g = 100\n";
+      "\n[disturbance_sets.one_of_ten]\nkind = \"combinations\"\n" + kTenBins +
+      "count = 1\nmass_g = 100\n";
   const std::string object = dir.write("object.toml", object_text).string();
   std::string text = study_text("[disturbances]\n");
   text.replace(text.find(testing_support::reference_object_path()),
@@ -83,15 +84,18 @@ TEST(StudySets, SetNamesTakeTheObjectFilesSets) {
   // [disturbances] is already in the text: add set_names to it.
   text.replace(text.find("names = [\"D1\", \"D4\"]\n[disturbances]\n"),
                std::string("names = [\"D1\", \"D4\"]\n[disturbances]\n").size(),
-               "names = [\"D1\", \"D4\"]\nset_names = [\"two_of_ten\"]\n");
+               "names = [\"D1\", \"D4\"]\nset_names = [\"two_weights\", \"one_of_ten\"]\n");
   const StudySpec spec = parse_study_spec(text, (dir.path() / "study.toml").string());
-  ASSERT_EQ(spec.disturbance_sets.size(), 1u);
-  EXPECT_EQ(spec.disturbance_sets[0].name, "two_of_ten");
+  ASSERT_EQ(spec.disturbance_sets.size(), 2u);
+  EXPECT_EQ(spec.disturbance_sets[0].name, "two_weights");
   EXPECT_EQ(spec.disturbance_sets[0].members.size(), 45u);
-  EXPECT_EQ(spec.object.disturbance_sets.size(), 1u);
+  EXPECT_EQ(spec.disturbance_sets[1].name, "one_of_ten");
+  EXPECT_EQ(spec.disturbance_sets[1].members.size(), 10u);
+  EXPECT_EQ(spec.object.disturbance_sets.size(), 2u);
 
   std::string unknown = text;
-  unknown.replace(unknown.find("[\"two_of_ten\"]"), 14, "[\"three\"]");
+  const std::string listed = "[\"two_weights\", \"one_of_ten\"]";
+  unknown.replace(unknown.find(listed), listed.size(), "[\"three\"]");
   try {
     parse_study_spec(unknown, "study.toml");
     ADD_FAILURE() << "an unknown set name must be refused";
@@ -100,7 +104,8 @@ TEST(StudySets, SetNamesTakeTheObjectFilesSets) {
                   "field 'disturbances.set_names[0]': unknown disturbance set 'three'"),
               std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("known: two_of_ten"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("known: two_weights, one_of_ten"), std::string::npos)
+        << e.what();
   }
 }
 
