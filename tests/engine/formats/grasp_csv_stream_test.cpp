@@ -83,6 +83,84 @@ TEST(GraspCsvStream, ReappearingGraspIsCaughtAcrossBlocksWithItsFirstLine) {
   }
 }
 
+// The two-step read of eval's pipeline (read_rows, then parse on any thread) gives the grasps of
+// read(), bit for bit.
+TEST(GraspCsvStream, RowsParsedLaterAreTheGraspsOfRead) {
+  std::string csv = "grasp,x,y,z,nx,ny,nz,mu\n";
+  for (int g = 0; g < 40; ++g)
+    for (int c = 0; c < 1 + g % 4; ++c)
+      csv.append("g").append(std::to_string(g)).append(", 0.1").append(std::to_string(c))
+          .append(",-2.5e1,3,0.3,-4e-1,1.7,").append(std::to_string(0.25 * c)).append("\n");
+  std::istringstream whole(csv);
+  const std::vector<GraspRecord> expected = parse_grasps_csv(whole, kFile, 0.5);
+  for (const std::size_t block_size : {1, 3, 1000}) {
+    std::istringstream in(csv);
+    GraspCsvReader reader(in, kFile, 0.5);
+    std::vector<GraspRows> block(block_size);
+    std::vector<GraspRecord> got;
+    while (const std::size_t n = reader.read_rows(block))
+      for (std::size_t i = 0; i < n; ++i) reader.parse(block[i], got.emplace_back());
+    ASSERT_EQ(got.size(), expected.size()) << "block " << block_size;
+    for (std::size_t g = 0; g < got.size(); ++g) {
+      EXPECT_EQ(got[g].id, expected[g].id);
+      EXPECT_EQ(got[g].first_line, expected[g].first_line);
+      ASSERT_EQ(got[g].contacts.size(), expected[g].contacts.size());
+      for (std::size_t c = 0; c < got[g].contacts.size(); ++c) {
+        EXPECT_EQ(got[g].contacts[c].point, expected[g].contacts[c].point);
+        EXPECT_EQ(got[g].contacts[c].normal, expected[g].contacts[c].normal);
+        EXPECT_EQ(got[g].contacts[c].mu, expected[g].contacts[c].mu);
+      }
+    }
+  }
+}
+
+// read_rows leaves numbers unparsed (the caller parses the grasps it hands out), but a bad number
+// before a bad line it finds (in its block, in the grasp in progress, or on that line before a
+// grouping check) is still the error, as in read().
+TEST(GraspCsvStream, ABadNumberBeforeABadLineIsTheErrorOfReadRows) {
+  const std::string header = "grasp,x,y,z,nx,ny,nz\n";
+  struct Case {
+    std::string rows;
+    int line;
+    std::string field;
+  };
+  const std::vector<Case> cases = {
+      // a bad number in a finished grasp of the block, then a blank line followed by data
+      {"a,1,2,3,0,0,1\nb,1,x,3,0,0,1\nc,1,2,3,0,0,1\n\nd,1,2,3,0,0,1\n", 3, "y"},
+      // a bad number in the grasp in progress, then a reappearing id
+      {"a,1,2,3,0,0,1\nb,1,2,3,0,0,0\nb,1,2,3,0,0,1\na,1,2,3,0,0,1\n", 3, "nx,ny,nz"},
+      // a bad number on the line of a reappearing id
+      {"a,1,2,3,0,0,1\nb,1,2,3,0,0,1\na,1,2,3e9,0,0,1\n", 4, "z"},
+      // no bad number: the reappearing id is the error
+      {"a,1,2,3,0,0,1\nb,1,2,3,0,0,1\na,1,2,3,0,0,1\n", 4, "grasp"},
+      // a bad number before a row with too few fields
+      {"a,1,2,inf,0,0,1\nb,1,2,3\n", 2, "z"},
+  };
+  for (const Case& c : cases)
+    for (const std::size_t block_size : {1, 2, 1000}) {
+      std::istringstream in(header + c.rows);
+      GraspCsvReader reader(in, kFile, 0.5);
+      std::vector<GraspRows> block(block_size);
+      GraspRecord grasp;
+      try {
+        while (const std::size_t n = reader.read_rows(block))
+          for (std::size_t i = 0; i < n; ++i) reader.parse(block[i], grasp);
+        ADD_FAILURE() << "no error: " << c.rows;
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), c.line) << c.rows << e.what();
+        EXPECT_EQ(e.field(), c.field) << c.rows << e.what();
+      }
+      // read() reports the same line.
+      std::istringstream again(header + c.rows);
+      try {
+        read_in_blocks(again, block_size);
+        ADD_FAILURE() << "no error: " << c.rows;
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), c.line) << c.rows << e.what();
+      }
+    }
+}
+
 // A stream buffer that cannot seek (like a pipe): the reader cannot reread it.
 class UnseekableBuffer : public std::streambuf {
  public:
