@@ -62,6 +62,12 @@ MedianRankTable::MedianRankTable(std::uint64_t n) : n_(n) {
     previous = std::max(previous, p);
     low_at_most_[r] = previous;
   }
+  guide_.resize(n);
+  for (std::uint64_t i = 0, r = 0; i < n; ++i) {
+    const double bucket_start = double(i) / nd;
+    while (r + 1 < n && !(low_at_most_[r] > bucket_start)) ++r;
+    guide_[i] = static_cast<std::uint32_t>(r);
+  }
   if (n % 2 == 1) return;
   const std::uint64_t above_count = n - k;  // indices above the lower middle one
   tail_.resize(n);
@@ -86,18 +92,25 @@ MedianRankTable::MedianRankTable(std::uint64_t n) : n_(n) {
 }
 
 std::uint64_t MedianRankTable::low(double u) const {
-  // The first r with P(low <= r) > u; the last entry is 1 > u.
-  const auto it = std::upper_bound(low_at_most_.begin(), low_at_most_.end(), u);
-  return std::min<std::uint64_t>(std::uint64_t(it - low_at_most_.begin()), n_ - 1);
+  // The first r with P(low <= r) > u (the last entry is 1 > u), which is what a binary search
+  // over the whole table gives. The guide only says where to start: the walk below moves until
+  // r is that first index whatever the start (the table is non-decreasing), so the rounding of
+  // u * n cannot change the result.
+  const auto bucket = std::min<std::uint64_t>(static_cast<std::uint64_t>(u * double(n_)), n_ - 1);
+  std::uint64_t r = guide_[bucket];
+  while (r > 0 && low_at_most_[r - 1] > u) --r;
+  while (r + 1 < n_ && !(low_at_most_[r] > u)) ++r;
+  return r;
 }
 
 std::uint64_t MedianRankTable::high(std::uint64_t l, double w) const {
   if (n_ % 2 == 1 || !(w < above_[l])) return l;
   const double threshold = w * scale_[l];
-  // The first b > l with T[b] <= threshold (T is non-increasing and ends at 0).
-  const auto it = std::partition_point(tail_.begin() + std::ptrdiff_t(l + 1), tail_.end(),
-                                       [&](double t) { return t > threshold; });
-  return std::min<std::uint64_t>(std::uint64_t(it - tail_.begin()), n_ - 1);
+  // The first b > l with T[b] <= threshold (T is non-increasing and ends at 0), found by walking
+  // up from l + 1: the upper middle rank is nearly always within a few ranks of the lower one.
+  std::uint64_t b = l + 1;
+  while (b + 1 < n_ && tail_[b] > threshold) ++b;
+  return b;
 }
 
 double MedianRankTable::high_above(std::uint64_t l, std::uint64_t b) const {

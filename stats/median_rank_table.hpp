@@ -46,6 +46,9 @@ class MedianRankTable {
  private:
   std::uint64_t n_;
   std::vector<double> low_at_most_;  ///< P(low <= r), non-decreasing, last entry 1
+  /// guide_[i]: the first r with low_at_most_[r] > i / n, i = 0..n-1: where low()'s search
+  /// starts for a u in bucket i, so that it takes a step or two instead of a binary search.
+  std::vector<std::uint32_t> guide_;
   std::vector<double> above_;        ///< even n: P(high > l | low = l)
   std::vector<double> scale_;        ///< even n: T[l] / above_l (0 where above_l is 0)
   std::vector<double> tail_;         ///< even n: T[b], decreasing to 0

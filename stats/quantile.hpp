@@ -15,6 +15,25 @@ namespace detail {
 inline void select_ranks_in(std::vector<double>& values, const std::size_t* first,
                             const std::size_t* last, std::size_t from, std::size_t to) {
   while (first != last && from < to) {
+    // A rank at either end of the part is its minimum or maximum: one pass instead of a
+    // selection (the intervals read ranks in adjacent pairs, lo and lo + 1, so after one of a
+    // pair is selected the other is always at an end of its part).
+    if (*first == from) {
+      std::iter_swap(values.begin() + std::ptrdiff_t(from),
+                     std::min_element(values.begin() + std::ptrdiff_t(from),
+                                      values.begin() + std::ptrdiff_t(to)));
+      ++first;
+      ++from;
+      continue;
+    }
+    if (*(last - 1) == to - 1) {
+      std::iter_swap(values.begin() + std::ptrdiff_t(to - 1),
+                     std::max_element(values.begin() + std::ptrdiff_t(from),
+                                      values.begin() + std::ptrdiff_t(to)));
+      --last;
+      --to;
+      continue;
+    }
     const std::size_t* middle = first + (last - first) / 2;
     const std::size_t r = *middle;
     std::nth_element(values.begin() + std::ptrdiff_t(from), values.begin() + std::ptrdiff_t(r),

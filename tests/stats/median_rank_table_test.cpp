@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,38 @@ TEST(MedianRankTable, DrawsInvertTheTables) {
   }
   EXPECT_THROW(MedianRankTable(0), std::invalid_argument);
   EXPECT_THROW(MedianRankTable(kMedianTableMaxValues + 1), std::invalid_argument);
+}
+
+// low() starts its search where a guide of n buckets says: it must give the binary search's rank
+// for every u, also at the table's entries, just below them and at the buckets' edges i / n
+// (where u * n may round up into the next bucket).
+TEST(MedianRankTable, GuidedLowRankIsTheBinarySearchsRank) {
+  for (const std::uint64_t n : {1u, 2u, 3u, 10u, 199u, 200u, 1024u}) {
+    const MedianRankTable table(n);
+    std::vector<double> cumulative(n);
+    for (std::uint64_t r = 0; r < n; ++r) cumulative[r] = table.low_at_most(r);
+    const auto searched = [&](double u) {
+      const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
+      return std::min<std::uint64_t>(std::uint64_t(it - cumulative.begin()), n - 1);
+    };
+    std::vector<double> probes = {0.0, std::nextafter(1.0, 0.0), 0.5};
+    for (std::uint64_t r = 0; r < n; ++r) {
+      if (!(cumulative[r] < 1.0)) continue;
+      probes.push_back(cumulative[r]);
+      probes.push_back(std::nextafter(cumulative[r], 0.0));
+      probes.push_back(std::nextafter(cumulative[r], 1.0));
+    }
+    for (std::uint64_t i = 1; i < n; ++i) {
+      const double edge = double(i) / double(n);
+      probes.push_back(edge);
+      probes.push_back(std::nextafter(edge, 0.0));
+      probes.push_back(std::nextafter(edge, 1.0));
+    }
+    std::mt19937_64 engine(n);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    for (int k = 0; k < 2000; ++k) probes.push_back(uniform(engine));
+    for (const double u : probes) EXPECT_EQ(table.low(u), searched(u)) << "n " << n << " u " << u;
+  }
 }
 
 TEST(MiddleRankSampler, TablesUpToTheLimitAndGammaDrawsAbove) {

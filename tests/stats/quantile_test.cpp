@@ -36,6 +36,33 @@ TEST(SelectRanks, SelectedEntriesAndQuantilesEqualTheSortedVectors) {
   }
 }
 
+// Four pairs of adjacent ranks, as the percentile and BCa intervals read them (the pairs are
+// taken by minimum and maximum passes once their neighbour is selected), on data with ties.
+TEST(SelectRanks, AdjacentPairsOfRanksEqualTheSortedVector) {
+  std::mt19937_64 engine(11);
+  std::uniform_int_distribution<int> level(0, 500);
+  for (std::size_t size : {2u, 5u, 9u, 10000u}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<double> values(size);
+      for (double& v : values) v = double(level(engine));
+      std::vector<double> sorted = values;
+      std::sort(sorted.begin(), sorted.end());
+      std::uniform_int_distribution<std::size_t> rank(0, size - 1);
+      std::vector<std::size_t> ranks;
+      for (int k = 0; k < 4; ++k) {
+        const std::size_t lo = rank(engine);
+        ranks.push_back(lo);
+        ranks.push_back(std::min(lo + 1, size - 1));
+      }
+      std::vector<double> selected = values;
+      select_ranks(selected, ranks);
+      for (std::size_t r : ranks) EXPECT_EQ(selected[r], sorted[r]) << size << " rank " << r;
+      std::sort(selected.begin(), selected.end());
+      EXPECT_EQ(selected, sorted) << "not a permutation";
+    }
+  }
+}
+
 TEST(SelectRanks, RanksInAnyOrderAndRepeated) {
   std::vector<double> values = {5, 3, 9, 1, 7, 3, 8};
   select_ranks(values, {6, 0, 3, 3, 2});
