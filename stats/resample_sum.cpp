@@ -248,20 +248,7 @@ GWSWEEP_AVX512 double resample_sum_avx512(std::span<const double> values, std::u
     __m512i w[4], index[4];
     __mmask16 wanted[4];
     __mmask16 rejected_wanted = 0;
-#if defined(__AVX2__)
-    // At most 32 wanted words lie in super-block k alone: 8 Philox lanes instead of 16 (for 200
-    // values this tail was a quarter of the generator's work, 64 words for the last 8). The high
-    // lanes are zero and never wanted.
-    if (remaining <= kResampleSuperBlockWords) {
-      __m256i half[4];
-      philox_super_block_avx2(seed, stream_id, resample, super_block, half);
-      for (int j = 0; j < 4; ++j) w[j] = _mm512_zextsi256_si512(half[j]);
-    } else {
-      philox_two_super_blocks_avx512(seed, stream_id, resample, super_block, w);
-    }
-#else
     philox_two_super_blocks_avx512(seed, stream_id, resample, super_block, w);
-#endif
     for (int j = 0; j < 4; ++j) {
       // Lane L < 8 holds stream position 8j + L of the pair, lane L >= 8 position 32 + 8j + L - 8.
       const auto first = static_cast<int>(remaining) - 8 * j;
