@@ -44,4 +44,11 @@ assert a[0] == b[0] and len(a) == len(b), "different shapes"
 differ = sum(1 for r, s in zip(a[1:], b[1:]) for x, y in zip(r, s) if x != y and float(x) != float(y))
 print(f"same doubles in both tables: {differ == 0} ({len(a) - 1} rows, {differ} values differ)")
 PY
+for case in 3d frictionless; do
+  if cmp -s "$work/before_${case}_run1.csv" "$work/after_${case}_run1.csv"; then
+    echo "$case: the two tables are byte-identical"
+  else
+    echo "$case: the two tables differ in their bytes"
+  fi
+done
 ls -l "$work/before_3d_run1.csv" "$work/after_3d_run1.csv" | awk '{print $5, $9}' | sed "s#$work/##"
