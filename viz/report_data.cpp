@@ -218,7 +218,10 @@ ReportHistogram histogram_of(const std::string& metric, const std::vector<double
 // The samples for GWS pictures: the nominal one (the first sample of the first grid point:
 // at grid point 0 of a sweep whose noise axes start at 0 it is the unperturbed grasp), and the
 // best and the worst by q_eps (ties: by q_eps_signed where the file has it, then the lowest
-// sample id, so the choice is deterministic).
+// sample id, so the choice is deterministic). The best and the worst are chosen among the rows
+// that can be drawn (status "ok"): a row whose markers did not project has q_eps = 0 and would
+// otherwise be "the worst" with no picture to show; only when no row is "ok" (or the file has no
+// status column, and so no pictures at all) are they chosen among every row.
 std::vector<ReportSample> chosen_samples(const TableSchema& schema, const RowBatch& rows) {
   const auto sample_c = find_column(schema, "sample");
   const auto q_eps_c = find_column(schema, q_eps_column_of(schema));
@@ -236,15 +239,31 @@ std::vector<ReportSample> chosen_samples(const TableSchema& schema, const RowBat
     const auto& g = rows.values<std::int32_t>(*c);
     grid.assign(g.begin(), g.end());
   }
+  // Which rows the best and the worst are chosen among: those that can be drawn.
+  std::vector<char> drawable(n, 1);
+  std::size_t left_out = 0;
+  if (const auto c = find_column(schema, "status");
+      c && schema[*c].type == PhysicalType::byte_array) {
+    const auto& status = rows.values<std::string>(*c);
+    for (std::size_t i = 0; i < n; ++i) drawable[i] = status[i] == "ok";
+    left_out = static_cast<std::size_t>(std::count(drawable.begin(), drawable.end(), 0));
+    if (left_out == n) {  // nothing can be drawn: choose among every row, as without a status
+      drawable.assign(n, 1);
+      left_out = 0;
+    }
+  }
   // a before b in the order "better": higher q_eps, then higher q_eps_signed, then lower id.
   auto better = [&](std::size_t a, std::size_t b) {
     if (q_eps[a] != q_eps[b]) return q_eps[a] > q_eps[b];
     if (signed_q && (*signed_q)[a] != (*signed_q)[b]) return (*signed_q)[a] > (*signed_q)[b];
     return sample[a] < sample[b];
   };
-  std::size_t nominal = 0, best = 0, worst = 0;
+  const std::size_t first = static_cast<std::size_t>(
+      std::find(drawable.begin(), drawable.end(), 1) - drawable.begin());
+  std::size_t nominal = 0, best = first, worst = first;
   for (std::size_t i = 1; i < n; ++i) {
     if (std::pair(grid[i], sample[i]) < std::pair(grid[nominal], sample[nominal])) nominal = i;
+    if (!drawable[i] || i == first) continue;
     if (better(i, best)) best = i;
     // worst: the last in the "better" order, ties broken towards the lowest id as well
     const bool worse = q_eps[i] != q_eps[worst] ? q_eps[i] < q_eps[worst]
@@ -263,11 +282,15 @@ std::vector<ReportSample> chosen_samples(const TableSchema& schema, const RowBat
     s.row = i;
     return s;
   };
+  std::string among;
+  if (left_out > 0)
+    among = " among the rows that can be drawn (" + std::to_string(left_out) +
+            (left_out == 1 ? " row" : " rows") + " whose markers did not project left out)";
   const std::string ties = signed_q ? " (ties: by q_eps_signed, then the lowest sample id)"
                                     : " (ties: the lowest sample id)";
   return {make("nominal", nominal, "the first sample of the first grid point"),
-          make("best", best, "the highest q_eps" + ties),
-          make("worst", worst, "the lowest q_eps" + ties)};
+          make("best", best, "the highest q_eps" + among + ties),
+          make("worst", worst, "the lowest q_eps" + among + ties)};
 }
 
 // The chosen samples' GWS pictures, each rebuilt from the file alone and drawn with one shared

@@ -197,6 +197,35 @@ TEST(ReportData, ChosenSamplesAreTheFirstTheBestAndTheWorstDeterministically) {
   EXPECT_EQ(data.samples[2].q_eps, 0.0);
 }
 
+// A row whose markers did not project has q_eps = 0 and no grasp: it is never "the worst"
+// (there would be no picture of it), the worst is the lowest q_eps among the rows that can be
+// drawn, and the page says how many rows that left out. Only when no row can be drawn are
+// the best and the worst chosen among every row.
+TEST(ReportData, TheWorstSampleIsChosenAmongTheRowsThatCanBeDrawn) {
+  Table t = tiny_table();
+  t.schema.push_back(string_column("status", ""));
+  t.rows.columns.push_back(std::vector<std::string>{"ok", "projection_failed", "ok", "ok", "ok",
+                                                    "ok"});
+  const ReportData data = build_report_data(t.input(), quick_options());
+  ASSERT_EQ(data.samples.size(), 3u);
+  EXPECT_EQ(data.samples[0].sample, 0);  // the nominal one is where it is, drawable or not
+  EXPECT_EQ(data.samples[1].sample, 3);
+  EXPECT_EQ(data.samples[2].role, "worst");
+  EXPECT_EQ(data.samples[2].sample, 0);  // q_eps 0.2; sample 1 (q_eps 0, failed) is left out
+  EXPECT_EQ(data.samples[2].q_eps, 0.2);
+  EXPECT_NE(data.samples[2].why.find("among the rows that can be drawn (1 row whose markers did "
+                                     "not project left out)"),
+            std::string::npos)
+      << data.samples[2].why;
+
+  Table none = tiny_table();
+  none.schema.push_back(string_column("status", ""));
+  none.rows.columns.push_back(std::vector<std::string>(6, "projection_failed"));
+  const ReportData all = build_report_data(none.input(), quick_options());
+  EXPECT_EQ(all.samples[2].sample, 1);
+  EXPECT_EQ(all.samples[2].why.find("among"), std::string::npos);
+}
+
 // The pictures need the rows' provenance; a table without it (this one has no contact columns)
 // still gives the report, with each sample saying why it is not drawn.
 TEST(ReportData, SamplesThatCannotBeRebuiltSayWhyAndAreNotDrawn) {
