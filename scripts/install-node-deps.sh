@@ -3,7 +3,8 @@
 # - tests/support/duckdb_reader: DuckDB (@duckdb/node-api), an independent Parquet reader that
 #   tests/ check our writer against;
 # - web: three.js and Vega / Vega-Lite / vega-embed, which the build embeds into the program for
-#   its HTML pages (viz/, docs/visualisation.md);
+#   its HTML pages (viz/, docs/visualisation.md), and esbuild (a devDependency), with which the
+#   build bundles the GWS panel and the parts of three.js it uses into one minified module;
 # - tests/support/browser: puppeteer-core, which drives headless Chromium in the browser tests.
 # Idempotent: does nothing for a folder whose node_modules already matches its lock file.
 set -euo pipefail
@@ -32,5 +33,6 @@ install tests/support/duckdb_reader "import('@duckdb/node-api')"
 # (the files viz/CMakeLists.txt embeds; the packages export no package.json to resolve)
 install web "for (const f of ['three/build/three.module.js', 'vega/build/vega.min.js',
   'vega-lite/build/vega-lite.min.js', 'vega-embed/build/vega-embed.min.js'])
-  require('fs').accessSync('node_modules/' + f)"
+  require('fs').accessSync('node_modules/' + f);
+  require('child_process').execFileSync('node_modules/esbuild/bin/esbuild', ['--version'])"
 install tests/support/browser "import('puppeteer-core')"

@@ -37,6 +37,29 @@ foreach(file ${GWSWEEP_WEB_SOURCES})
   list(APPEND embed_inputs ${file})
 endforeach()
 
+# The GWS panel (web/src/gws_draw.js) with the parts of three.js it uses, as one minified ES
+# module: esbuild (pinned in web/package-lock.json as a devDependency) bundles and tree-shakes
+# it, so a page parses about 0.6 MB of three.js instead of its 2.1 MB of module source
+# (docs/report.md). Its license comments are kept at the end of the bundle; the pages also carry
+# three/LICENSE whole.
+set(esbuild ${GWSWEEP_WEB_DIR}/node_modules/esbuild/bin/esbuild)
+if(NOT EXISTS ${esbuild})
+  message(FATAL_ERROR "gwsweep_viz: ${esbuild} is missing: run scripts/install-node-deps.sh "
+    "(it installs the pinned web tools of web/package-lock.json), then configure again")
+endif()
+set(gws_draw_bundle ${CMAKE_CURRENT_BINARY_DIR}/web/gws_draw.bundle.js)
+add_custom_command(OUTPUT ${gws_draw_bundle}
+  COMMAND ${esbuild} ${GWSWEEP_WEB_DIR}/src/gws_draw.js --bundle --format=esm --minify
+    --target=es2022 --legal-comments=eof --log-level=warning --outfile=${gws_draw_bundle}
+  DEPENDS ${GWSWEEP_WEB_DIR}/src/gws_draw.js ${GWSWEEP_WEB_DIR}/package-lock.json
+    ${GWSWEEP_WEB_DIR}/node_modules/three/build/three.core.js
+    ${GWSWEEP_WEB_DIR}/node_modules/three/build/three.module.js
+    ${GWSWEEP_WEB_DIR}/node_modules/three/examples/jsm/controls/OrbitControls.js
+  COMMENT "Bundling the GWS panel with three.js (esbuild)"
+  VERBATIM)
+list(APPEND embed_args bundle/gws_draw.js=${gws_draw_bundle})
+list(APPEND embed_inputs ${gws_draw_bundle})
+
 add_executable(gwsweep_embed_files tools/embed_files.cpp)
 set(embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_files.cpp)
 add_custom_command(OUTPUT ${embedded_cpp}

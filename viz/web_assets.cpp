@@ -36,11 +36,10 @@ constexpr ModuleAsset kThreeModules[] = {
     {"three/addons/controls/OrbitControls.js", "three/examples/jsm/controls/OrbitControls.js"},
 };
 
+// The GWS panel and the parts of three.js it uses, bundled into one minified module at build
+// time (viz/CMakeLists.txt): one module to parse instead of three.js's 2.1 MB of source.
 constexpr ModuleAsset kGwsViewModules[] = {
-    kThreeModules[0],
-    kThreeModules[1],
-    kThreeModules[2],
-    {"gwsweep/gws_draw.js", "src/gws_draw.js"},
+    {"gwsweep/gws_draw.js", "bundle/gws_draw.js"},
 };
 
 constexpr std::string_view kVegaScripts[] = {

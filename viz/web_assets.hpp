@@ -3,8 +3,9 @@
 // at build time (viz/CMakeLists.txt, viz/tools/embed_files.cpp), so a page is written without
 // web/node_modules and opens without a network. Versions: web/package-lock.json.
 //
-// Names are paths under web/node_modules (e.g. "three/build/three.module.js") or, for the
-// pages' own scripts, "src/<file>" for web/src/<file> (e.g. "src/gws_view.js").
+// Names are paths under web/node_modules (e.g. "three/build/three.module.js"), for the pages'
+// own scripts "src/<file>" for web/src/<file> (e.g. "src/gws_view.js"), and for a bundle made
+// at build time "bundle/<file>" (viz/CMakeLists.txt).
 
 #include <span>
 #include <string_view>
@@ -34,8 +35,10 @@ struct ModuleAsset {
 /// "three/addons/controls/OrbitControls.js".
 std::span<const ModuleAsset> three_modules();
 
-/// three_modules() and the GWS panel of the pages (web/src/gws_draw.js, importable as
-/// "gwsweep/gws_draw.js", export drawGwsPanel): what a page that draws a GWS needs.
+/// The GWS panel of the pages (web/src/gws_draw.js, importable as "gwsweep/gws_draw.js",
+/// export drawGwsPanel) bundled with the parts of three.js it uses into one minified module
+/// (asset "bundle/gws_draw.js", made by esbuild at build time): what a page that draws a GWS
+/// needs.
 std::span<const ModuleAsset> gws_view_modules();
 
 /// Vega, Vega-Lite and vega-embed as classic scripts (their UMD builds: globals vega, vegaLite,

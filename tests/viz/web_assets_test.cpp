@@ -37,6 +37,25 @@ TEST(WebAssets, EveryNamedAssetIsEmbeddedByteForByte) {
   }
 }
 
+// The GWS panel's bundle (viz/CMakeLists.txt: esbuild over web/src/gws_draw.js): one module
+// that imports nothing (every three.js part it needs is inside), exports the panel, carries the
+// pinned three.js and its license comment, and is smaller than three.js's own modules.
+TEST(WebAssets, TheGwsPanelIsOneSelfContainedMinifiedModule) {
+  ASSERT_EQ(gws_view_modules().size(), 1u);
+  EXPECT_EQ(gws_view_modules()[0].specifier, "gwsweep/gws_draw.js");
+  const std::string_view bundle = web_asset(gws_view_modules()[0].asset);
+  EXPECT_EQ(bundle.find("from'"), std::string_view::npos);
+  EXPECT_EQ(bundle.find("from \""), std::string_view::npos);
+  EXPECT_EQ(bundle.find("import("), std::string_view::npos);
+  EXPECT_NE(bundle.find("as drawGwsPanel}"), std::string_view::npos);
+  EXPECT_NE(bundle.find("window.__THREE__=\"187\""), std::string_view::npos);
+  EXPECT_NE(bundle.find("Copyright 2010-2026 Three.js Authors"), std::string_view::npos);
+  EXPECT_NE(bundle.find("SPDX-License-Identifier: MIT"), std::string_view::npos);
+  const std::size_t unbundled = web_asset("three/build/three.module.js").size() +
+                                web_asset("three/build/three.core.js").size();
+  EXPECT_LT(bundle.size(), unbundled / 2);
+}
+
 TEST(WebAssets, EveryScriptCanBeInlined) {
   // "</script" would end the element that inlines it; "<!--" puts the HTML parser into its
   // escaped script state.
