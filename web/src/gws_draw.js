@@ -53,26 +53,46 @@ function textSprite(text, color, size) {
   return sprite;
 }
 
+// One WebGL renderer for every panel of a page, drawing into an offscreen canvas: each panel
+// is rendered there and copied onto its own 2-D canvas. A WebGL context per panel costs a
+// software-rendered context (SwiftShader, where there is no GPU) and its own compiled shaders
+// each; one shared context compiles them once. Created on the first panel.
+let sharedRenderer = null;
+function renderer() {
+  if (sharedRenderer === null) {
+    // preserveDrawingBuffer: the frame is copied out after render() returns.
+    sharedRenderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    sharedRenderer.setPixelRatio(1);
+    sharedRenderer.setClearColor(0xffffff, 1);
+  }
+  return sharedRenderer;
+}
+
 function makeView(parent, width, height) {
   const canvas = document.createElement('canvas');
   canvas.width = width;
   canvas.height = height;
   parent.appendChild(canvas);
-  // preserveDrawingBuffer: the browser tests read the frame back.
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(1);
-  renderer.setSize(width, height, false);
-  renderer.setClearColor(0xffffff, 1);
+  const picture = canvas.getContext('2d');
   const scene = new THREE.Scene();
   scene.add(new THREE.AmbientLight(0xffffff, 1.6));
   const light = new THREE.DirectionalLight(0xffffff, 1.5);
   light.position.set(1, 2, 3);
   scene.add(light);
   const camera = new THREE.PerspectiveCamera(35, width / height, 1e-4, 1e6);
+  // The controls listen on the panel's own canvas; each change draws that panel again.
   const controls = new OrbitControls(camera, canvas);
-  const render = () => renderer.render(scene, camera);
+  const size = new THREE.Vector2();
+  const render = () => {
+    const r = renderer();
+    r.getSize(size);
+    if (size.x !== width || size.y !== height) r.setSize(width, height, false);
+    r.render(scene, camera);
+    picture.clearRect(0, 0, width, height);
+    picture.drawImage(r.domElement, 0, 0);
+  };
   controls.addEventListener('change', render);
-  return { canvas, renderer, scene, camera, controls, render, pickables: [] };
+  return { canvas, scene, camera, controls, render, pickables: [] };
 }
 
 function placeCamera(view, distance) {

@@ -319,17 +319,23 @@ function drawSamples() {
   s.appendChild(element('div', { id: 'gws-panels' }));
 }
 
-// The pictures: the panels of gwsweep plot gws (web/src/gws_draw.js), one shared scale, each
-// scene computed by the program from the sample's row. three.js is imported only now, after the
-// charts are drawn, so that its parsing does not hold them up.
-async function drawPictures() {
+// The pictures: the panels of gwsweep plot gws (web/src/gws_draw.js, bundled with the parts of
+// three.js it uses into one minified module), one shared scale, each scene computed by the
+// program from the sample's row. Order of work: the module is imported as soon as the charts
+// are queued, so that the browser compiles it while Vega lays the charts out; the panels are
+// drawn only after the last chart, each in a frame of its own, so that they never hold the
+// charts up and the charts are on screen while the pictures are drawn.
+const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+
+async function drawPictures(gwsDraw) {
   const panels = document.getElementById('gws-panels');
   if (!panels) return [];
-  const { drawGwsPanel } = await import('gwsweep/gws_draw.js');
+  const { drawGwsPanel } = await gwsDraw;
   const tooltip = document.getElementById('gws-tooltip');
   const drawn = [];
   for (const x of data.samples) {
     if (x.picture === null) continue;
+    await nextFrame();
     const { info } = drawGwsPanel(panels, data.gws.grasps[x.picture], data.gws.extent, { tooltip });
     drawn.push({ role: x.role, sample: x.sample, ...info });
   }
@@ -347,11 +353,14 @@ try {
   console.error(`report: ${e.message}`);
   throw e;
 }
+const gwsDraw = document.getElementById('gws-panels') ? import('gwsweep/gws_draw.js') : null;
+// An import that fails is reported once, by the drawing below, not as an unhandled rejection.
+gwsDraw?.catch(() => {});
 Promise.all(pending).then(async () => {
   // Milliseconds from the start of navigation: chartsMs when the last chart is drawn, readyMs
   // when the GWS pictures are drawn too (bench/tools/report_open_time.mjs reports both).
   const chartsMs = performance.now();
-  const pictures = await drawPictures();
+  const pictures = await drawPictures(gwsDraw);
   window.gwsweepTestInfo = { charts, pictures, rows: data.rows, chartsMs, readyMs: performance.now(),
     sections: ['settings', 'fractions', 'distributions', 'sensitivity', 'analyses', 'samples']
       .filter((id) => section(id).childElementCount > 0) };
