@@ -80,7 +80,8 @@ function makeView(parent, width, height) {
   light.position.set(1, 2, 3);
   scene.add(light);
   const camera = new THREE.PerspectiveCamera(35, width / height, 1e-4, 1e6);
-  // The controls listen on the panel's own canvas; each change draws that panel again.
+  // The controls listen on the panel's own canvas; once the panel is drawn, each change draws it
+  // again (drawGwsPanel: placing the camera is a change too, and must not draw a half scene).
   const controls = new OrbitControls(camera, canvas);
   const size = new THREE.Vector2();
   const render = () => {
@@ -91,7 +92,6 @@ function makeView(parent, width, height) {
     picture.clearRect(0, 0, width, height);
     picture.drawImage(r.domElement, 0, 0);
   };
-  controls.addEventListener('change', render);
   return { canvas, scene, camera, controls, render, pickables: [] };
 }
 
@@ -309,6 +309,7 @@ export function drawGwsPanel(parent, grasp, extent, { objectView = false, toolti
   const info = drawGws(grasp, gws, extent);
   hover(gws, tooltip);
   gws.render();
+  gws.controls.addEventListener('change', gws.render);
   let canvases = 1;
   if (objectView) {
     const object = makeView(views, OBJECT_PANEL, PANEL);
@@ -316,7 +317,9 @@ export function drawGwsPanel(parent, grasp, extent, { objectView = false, toolti
     drawObject(grasp, object);
     hover(object, tooltip);
     object.render();
+    object.controls.addEventListener('change', object.render);
     canvases += 1;
   }
   return { info, canvases, panel };
 }
+
