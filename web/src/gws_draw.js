@@ -322,4 +322,3 @@ export function drawGwsPanel(parent, grasp, extent, { objectView = false, toolti
   }
   return { info, canvases, panel };
 }
-
