@@ -6,6 +6,7 @@
 //   parts/<space>/draw        draw_sample alone: streams, marker noise, projection (1 thread)
 //   parts/<space>/write       rows appended to a ParquetWriter and closed (1 thread)
 //   parts/<space>/write_uncompressed   the same without ZSTD (what compression costs)
+//   parts/<space>/write_zstd/level:<L>  the same at ZSTD level L, with the file's bytes per sample
 //   parts/<space>/rows        the records turned into row batches only (append_sample_row)
 // <space>/no_facet_count: the same study with [output] facet_count = false (the hull built only
 // as far as the metrics need); run and kernel only.
@@ -104,7 +105,8 @@ void draw(benchmark::State& state, const std::string& space) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(spec.total_samples()));
 }
 
-void write_with(benchmark::State& state, const std::string& space, ParquetCompression compression) {
+void write_with(benchmark::State& state, const std::string& space, ParquetCompression compression,
+                int zstd_level = kStudyZstdLevel) {
   const StudySpec spec = make_spec(space);
   const std::vector<SampleRecord> records = computed_samples(spec);
   const TableSchema schema = study_schema(spec);
@@ -114,6 +116,7 @@ void write_with(benchmark::State& state, const std::string& space, ParquetCompre
     ParquetWriterOptions options;
     options.row_group_rows = 16384;
     options.compression = compression;
+    options.zstd_level = zstd_level;
     writer.open(path, schema, options, study_key_value_metadata(spec));
     RowBatch batch = RowBatch::for_schema(schema);
     for (std::size_t begin = 0; begin < records.size(); begin += kChunkSamples) {
@@ -124,6 +127,9 @@ void write_with(benchmark::State& state, const std::string& space, ParquetCompre
     }
     writer.close();
   }
+  // The file's size per sample: what a cheaper ZSTD level costs in bytes.
+  state.counters["bytes_per_sample"] =
+      static_cast<double>(std::filesystem::file_size(path)) / static_cast<double>(records.size());
   std::filesystem::remove(path);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(records.size()));
 }
@@ -133,6 +139,10 @@ void write(benchmark::State& state, const std::string& space) {
 }
 void write_uncompressed(benchmark::State& state, const std::string& space) {
   write_with(state, space, ParquetCompression::uncompressed);
+}
+// ZSTD at the level given as the argument (the study files use kStudyZstdLevel).
+void write_zstd_level(benchmark::State& state, const std::string& space) {
+  write_with(state, space, ParquetCompression::zstd, static_cast<int>(state.range(0)));
 }
 
 // The rows alone, no writer: the per-value copying from records into the column batch.
@@ -170,6 +180,15 @@ void register_all() {
         ->UseRealTime();
     benchmark::RegisterBenchmark(("parts/" + space + "/write_uncompressed").c_str(),
                                  write_uncompressed, space)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("parts/" + space + "/write_zstd").c_str(), write_zstd_level,
+                                 space)
+        ->ArgName("level")
+        ->Arg(-1)
+        ->Arg(1)
+        ->Arg(2)
+        ->Arg(3)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("parts/" + space + "/rows").c_str(), rows, space)

@@ -59,6 +59,13 @@ inline constexpr std::uint64_t kChunkMemoryBytes = std::uint64_t{64} << 20;
 /// in sample order whatever the chunks), only how often the threads synchronise.
 std::uint64_t chunk_samples_for(const StudySpec& spec, std::size_t columns);
 
+/// The ZSTD level of study files: zstd's first fast level. Measured on the runner benchmark's
+/// projection study (results/runner-benchmarks.md, 2026-12-24): ZSTD took 0.28 us per sample at
+/// level 3 (a fifth of the kernel's time without the facet count) and 0.06 us at -1, for files
+/// 9% larger (219.6 against 201.7 bytes per sample; level 1 saves only a tenth of the time). The
+/// values are the same; pages are plain zstd frames that every reader decodes whatever the level.
+inline constexpr int kStudyZstdLevel = -1;
+
 struct RunOptions {
   /// The final Parquet path: a regular file (or a symlink to one, whose target is written), or a
   /// stream (character device, FIFO, "-" for standard output) written straight, which can be
