@@ -6,7 +6,8 @@
 // boundary; each chunk is evaluated in parallel (one GraspEvaluator per thread) into per-sample
 // records, then appended in sample order. The appending is pipelined: while all threads compute
 // chunk k, one of them first appends chunk k - 1 and writes it, so the serial part overlaps the
-// parallel one. Memory is two chunks of records plus one row group of buffered columns, whatever
+// parallel one. When that write completes a row group, its pages are compressed as OpenMP tasks
+// that the other threads take up once their samples are done (the bytes are the same). Memory is two chunks of records plus one row group of buffered columns, whatever
 // the number of samples (chunk_samples_for keeps the records within kChunkMemoryBytes).
 //
 // Checkpoints and resume: after each complete row group the writer checkpoints (fsync) and the
@@ -58,6 +59,13 @@ inline constexpr std::uint64_t kChunkMemoryBytes = std::uint64_t{64} << 20;
 /// 4096-sample chunks took 0.9 GB. The chunk size never changes the file (rows reach the writer
 /// in sample order whatever the chunks), only how often the threads synchronise.
 std::uint64_t chunk_samples_for(const StudySpec& spec, std::size_t columns);
+
+/// The ZSTD level of study files: zstd's first fast level. Measured on the runner benchmark's
+/// projection study (results/runner-benchmarks.md, 2026-12-24): ZSTD took 0.28 us per sample at
+/// level 3 (a fifth of the kernel's time without the facet count) and 0.06 us at -1, for files
+/// 9% larger (219.6 against 201.7 bytes per sample; level 1 saves only a tenth of the time). The
+/// values are the same; pages are plain zstd frames that every reader decodes whatever the level.
+inline constexpr int kStudyZstdLevel = -1;
 
 struct RunOptions {
   /// The final Parquet path: a regular file (or a symlink to one, whose target is written), or a
