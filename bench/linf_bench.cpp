@@ -85,6 +85,7 @@ void run_linf(benchmark::State& state, const Prepared& p) {
   std::vector<double> q_w(kDisturbances);
   // The counters, from one untimed pass over the grasps.
   double points = 0, inserted = 0, queries = 0, facets = 0, created = 0;
+  double by_lp = 0, by_hull = 0, pivots = 0;
   for (const auto& w : p.wrenches) {
     evaluate_quality_linf(w, p.per_contact, p.disturbances, full6d(), ws, q_w);
     points += ws.last_points();
@@ -92,6 +93,9 @@ void run_linf(benchmark::State& state, const Prepared& p) {
     queries += ws.last_queries();
     facets += ws.last_hull_facets();
     created += ws.last_facets_created();
+    by_lp += ws.last_rays_by_lp();
+    by_hull += ws.last_rays_by_hull();
+    pivots += ws.last_lp_pivots();
   }
   std::size_t g = 0;
   for (auto _ : state) {
@@ -108,6 +112,9 @@ void run_linf(benchmark::State& state, const Prepared& p) {
   state.counters["queries"] = queries / n;
   state.counters["hull_facets"] = facets / n;
   state.counters["facets_created"] = created / n;
+  state.counters["rays_by_lp"] = by_lp / n;
+  state.counters["rays_by_hull"] = by_hull / n;
+  state.counters["lp_pivots"] = pivots / n;
 }
 
 // The L1 kernel's targeted build (count_facets off), as `gwsweep eval` runs it.

@@ -39,6 +39,7 @@
 #include "kernels/contracts.hpp"
 #include "kernels/hull_metrics.hpp"
 #include "kernels/quickhull.hpp"
+#include "kernels/ray_exit_lp.hpp"
 #include "kernels/tolerances.hpp"
 
 namespace gwsweep {
@@ -63,6 +64,7 @@ struct LinfScratch {
   std::vector<PointK<K>> open_rays;  // the rays the hull targets (zero: answered already)
   std::vector<PointK<K>> residual;
   AffineBasis<K> basis;
+  RayExitLp<K> lp;  // each ray's Q_w, certified (kernels/ray_exit_lp.hpp)
 };
 
 }  // namespace
@@ -78,6 +80,9 @@ struct LinfWorkspace::Impl {
   int queries = 0;
   int hull_facets = 0;
   int facets_created = 0;
+  int rays_by_lp = 0;
+  int rays_by_hull = 0;
+  int lp_pivots = 0;
 
   template <int K>
   LinfScratch<K>& scratch() {
@@ -103,6 +108,9 @@ int LinfWorkspace::last_rounds() const { return impl_->rounds; }
 int LinfWorkspace::last_queries() const { return impl_->queries; }
 int LinfWorkspace::last_hull_facets() const { return impl_->hull_facets; }
 int LinfWorkspace::last_facets_created() const { return impl_->facets_created; }
+int LinfWorkspace::last_rays_by_lp() const { return impl_->rays_by_lp; }
+int LinfWorkspace::last_rays_by_hull() const { return impl_->rays_by_hull; }
+int LinfWorkspace::last_lp_pivots() const { return impl_->lp_pivots; }
 
 namespace {
 
@@ -183,11 +191,41 @@ enum class Expansion { ok, flat, failed };
 // broke or the polytope grew past kMaxPolytopePoints.
 template <int K>
 Expansion expand(LinfWorkspace::Impl& ws, int per, double eps, const SliceView* slice,
-                 double& depth_out, std::span<double> q_w) {
+                 bool need_depth, double& depth_out, std::span<double> q_w) {
   auto& s = ws.scratch<K>();
   const std::span<const PointK<K>> wrenches(s.wrenches);
   const std::size_t n_rays = s.rays.size();
   PointK<K> p;
+
+  // Each ray first as its LP (kernels/ray_exit_lp.hpp): a certified answer closes the ray
+  // (ray_norm 0: answered), so that the hull below refines only Q_eps's facet and the rays the
+  // LP left undecided. The hull's facets for a ray exit are what made P's hull large
+  // (results/linf-benchmarks.md); the LP costs a few dozen pivots on a (K + k)-row basis.
+  std::size_t open = 0;
+  for (std::size_t k = 0; k < n_rays; ++k) {
+    if (!(s.ray_norm[k] > 0.0)) continue;
+    double exit_t = 0.0;
+    const auto outcome = s.lp.solve(
+        wrenches, per, s.rays[k], eps,
+        [&](const PointK<K>& v) {
+          PointK<K> unused;
+          return support<K>(wrenches, per, v, unused);
+        },
+        exit_t);
+    ws.lp_pivots += s.lp.last_pivots();
+    if (outcome == RayExitLp<K>::Outcome::certified) {
+      q_w[k] = q_w_from_exit(s.ray_norm[k], exit_t, eps);
+      s.ray_norm[k] = 0.0;
+      ++ws.rays_by_lp;
+    } else {
+      ++open;
+    }
+  }
+  ws.rays_by_hull += static_cast<int>(open);
+  if (!need_depth && open == 0) {
+    depth_out = 0.0;
+    return Expansion::ok;
+  }
   // A support point adds to P only when it is farther than eps from the origin's side: h >= 0
   // always (the origin is in S), and h <= eps says the direction adds nothing.
   auto query = [&](const PointK<K>& u) {
@@ -306,7 +344,7 @@ void q_w_in_span(LinfWorkspace::Impl& ws, const AffineBasis<D>& basis, int per, 
       out.ray_norm[k] = in.ray_norm[k];
     }
     double depth = 0.0;
-    if (expand<K>(ws, per, eps, nullptr, depth, q_w) != Expansion::ok)
+    if (expand<K>(ws, per, eps, nullptr, false, depth, q_w) != Expansion::ok)
       refuse_open_rays<K>(out, q_w);
   }
 }
@@ -370,7 +408,7 @@ QualityResult evaluate_in(LinfWorkspace::Impl& ws, int per, const SliceView* sli
 
   if (basis.dim == D) {
     double depth = 0.0;
-    if (expand<D>(ws, per, eps, slice, depth, q_w) != Expansion::ok) {
+    if (expand<D>(ws, per, eps, slice, true, depth, q_w) != Expansion::ok) {
       r.status = QualityStatus::numerical_failure;
       refuse_open_rays<D>(s, q_w);
       return r;
@@ -421,6 +459,9 @@ QualityResult evaluate_quality_linf(std::span<const Wrench> wrenches, int per_co
   ws.queries = 0;
   ws.hull_facets = 0;
   ws.facets_created = 0;
+  ws.rays_by_lp = 0;
+  ws.rays_by_hull = 0;
+  ws.lp_pivots = 0;
 
   if (space.kind == SpaceKind::projection) {
     // The projection of S is the Minkowski sum of the projected sets: its support in u is

@@ -39,6 +39,11 @@ class LinfWorkspace {
   /// (the seed hull's and every insertion's; what the build's time follows).
   int last_hull_facets() const;
   int last_facets_created() const;
+  /// Open rays (w != 0, finite) whose Q_w the certified LP answered (kernels/ray_exit_lp.hpp),
+  /// those left to the hull (the LP undecided), and the LP's pivots in all.
+  int last_rays_by_lp() const;
+  int last_rays_by_hull() const;
+  int last_lp_pivots() const;
 
  private:
   std::unique_ptr<Impl> impl_;

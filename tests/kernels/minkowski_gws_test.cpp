@@ -491,6 +491,28 @@ TEST(LinfExpansion, TheHullIsGrownNotRebuilt) {
   EXPECT_LT(created, 4 * final_facets);
 }
 
+// Q_w comes from the certified LP (kernels/ray_exit_lp.hpp) for almost every ray; the hull answers
+// only those the LP leaves undecided. The oracle tests above then hold the LP's answers to Qhull
+// and GLPK; were the LP to decline most rays, they would test the hull instead, so this fails.
+TEST(LinfExpansion, TheLpAnswersAlmostEveryRay) {
+  std::mt19937_64 rng(6);
+  const TorqueFrame frame{Vec3(0, 0, -10), 50};
+  LinfWorkspace ws;
+  long by_lp = 0, by_hull = 0;
+  for (int g = 0; g < 20; ++g) {
+    const auto wrenches = oracle::grasp_wrenches(
+        g % 2 ? oracle::random_tripod(rng, 40, 0.5) : oracle::random_sphere_grasp(rng, 4, 40, 0.5),
+        kPcwf8, frame);
+    const auto d = random_disturbances(rng, frame, 40, wrenches);
+    linf(wrenches, kPcwf8, d, Space{}, ws);
+    by_lp += ws.last_rays_by_lp();
+    by_hull += ws.last_rays_by_hull();
+  }
+  std::printf("rays answered by the LP: %ld, by the hull: %ld\n", by_lp, by_hull);
+  EXPECT_GT(by_lp, 80);
+  EXPECT_LE(by_hull * 20, by_lp);
+}
+
 TEST(LinfNoAllocation, SteadyStateEvaluationDoesNotAllocate) {
   std::mt19937_64 rng(21);
   const TorqueFrame frame{Vec3(0, 0, -10), 50};
