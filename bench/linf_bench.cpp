@@ -80,14 +80,18 @@ Space full6d() {
   return s;
 }
 
-void run_linf(benchmark::State& state, const Prepared& p) {
+// `with_rays` false: Q_eps and force closure alone (no disturbance), to split the time between
+// the hull (Q_eps) and the rays' LPs.
+void run_linf(benchmark::State& state, const Prepared& p, bool with_rays = true) {
   LinfWorkspace ws;
-  std::vector<double> q_w(kDisturbances);
+  const std::span<const Wrench> disturbances =
+      with_rays ? std::span<const Wrench>(p.disturbances) : std::span<const Wrench>();
+  std::vector<double> q_w(disturbances.size());
   // The counters, from one untimed pass over the grasps.
   double points = 0, inserted = 0, queries = 0, facets = 0, created = 0;
   double by_lp = 0, by_hull = 0, pivots = 0;
   for (const auto& w : p.wrenches) {
-    evaluate_quality_linf(w, p.per_contact, p.disturbances, full6d(), ws, q_w);
+    evaluate_quality_linf(w, p.per_contact, disturbances, full6d(), ws, q_w);
     points += ws.last_points();
     inserted += ws.last_rounds();
     queries += ws.last_queries();
@@ -100,7 +104,7 @@ void run_linf(benchmark::State& state, const Prepared& p) {
   std::size_t g = 0;
   for (auto _ : state) {
     const QualityResult r =
-        evaluate_quality_linf(p.wrenches[g], p.per_contact, p.disturbances, full6d(), ws, q_w);
+        evaluate_quality_linf(p.wrenches[g], p.per_contact, disturbances, full6d(), ws, q_w);
     benchmark::DoNotOptimize(r);
     benchmark::DoNotOptimize(q_w.data());
     g = (g + 1) % p.wrenches.size();
@@ -208,6 +212,9 @@ void register_all() {
     benchmark::RegisterBenchmark(("linf_ours/" + c.name).c_str(), [&p](benchmark::State& s) {
       run_linf(s, p);
     })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("linf_ours_q_eps_only/" + c.name).c_str(),
+                                 [&p](benchmark::State& s) { run_linf(s, p, false); })
+        ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("l1_ours/" + c.name).c_str(), [&p](benchmark::State& s) {
       run_l1(s, p);
     })->Unit(benchmark::kMicrosecond);
