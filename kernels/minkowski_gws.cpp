@@ -21,6 +21,12 @@
 //   one choice per contact (at most (m+1)^k). In practice a few dozen points suffice (the tests
 //   and bench/linf_bench.cpp count them).
 //
+// The rays come first, each as its LP (kernels/ray_exit_lp.hpp), whose answer is certified by a
+// point of S on the ray and a supporting plane of S within eps of it: the same test as a verified
+// exit facet below. Only rays the LP leaves undecided become hull targets, so P usually has to
+// certify the nearest facet alone (a third fewer points, a third of the facets; measured in
+// results/linf-benchmarks.md).
+//
 // P starts as the hull of the origin and at most 2K support points that span K dimensions (or S is
 // flat). It then grows by
 // ConvexHull::build_by_support (kernels/hull/support_build.hpp): the first target facet (the
