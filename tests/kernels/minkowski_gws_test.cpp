@@ -521,6 +521,11 @@ TEST(LinfNoAllocation, SteadyStateEvaluationDoesNotAllocate) {
     grasps.push_back(oracle::grasp_wrenches(oracle::random_tripod(rng, 40, 0.5), kPcwf8, frame));
   const auto one = oracle::random_sphere_grasp(rng, 1, 40, 0.5);
   grasps.push_back(oracle::grasp_wrenches(std::vector<Contact>(3, one[0]), kPcwf8, frame));
+  // Other sizes, so that the rays' LP (kernels/ray_exit_lp.hpp) meets bases of 8 to 10 rows and
+  // the span's coordinates (two contacts: a 5-D sum) after the largest grasp has been seen.
+  for (int contacts : {4, 2})
+    grasps.push_back(
+        oracle::grasp_wrenches(oracle::random_sphere_grasp(rng, contacts, 40, 0.5), kPcwf8, frame));
   const std::vector<Wrench> disturbances = {Wrench::Unit(2), -Wrench::Unit(2), Wrench::Unit(3),
                                             Wrench::Zero()};
   std::vector<double> q_w(disturbances.size());
