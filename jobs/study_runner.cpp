@@ -183,28 +183,6 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
   ParquetWriterOptions writer_options;
   writer_options.row_group_rows = options.row_group_rows;
   writer_options.zstd_level = kStudyZstdLevel;
-  // A row group's pages are compressed as OpenMP tasks: the writer runs inside the parallel
-  // loop below (omp single nowait), so the threads that finish their samples first pick up
-  // pages at the region's barrier instead of waiting there for one thread's ZSTD (issue 19:
-  // that wait held two threads at 1.82-1.86x one in projection studies). Outside that region
-  // (the last row group, at close) the pages are compressed on the calling thread, in turn.
-  // Task i uses the compressor of the thread that runs it; the bytes do not depend on which.
-  bool writing_in_team = false;  // set while write_chunk runs inside the parallel region
-  writer_options.compress_workers = static_cast<std::size_t>(threads);
-  writer_options.parallel_for = [&writing_in_team](std::size_t n, const auto& body) {
-    if (!writing_in_team) {
-      for (std::size_t i = 0; i < n; ++i) body(i, 0);
-      return;
-    }
-    FirstError error;  // exceptions never leave a task
-#pragma omp taskloop grainsize(1) shared(error, body)
-    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-      run_keeping_errors(error, static_cast<std::size_t>(i), [&] {
-        body(static_cast<std::size_t>(i), static_cast<std::size_t>(omp_get_thread_num()));
-      });
-    }
-    error.rethrow_if_any();
-  };
 
   ParquetWriter writer;
   RunOutcome outcome;
@@ -341,11 +319,8 @@ RunOutcome run_study(const StudySpec& spec, const RunOptions& options) {
 #pragma omp single nowait
       if (pending) {
         run_keeping_errors(write_error, 0, [&] {
-          writing_in_team = true;
           stop = write_chunk(records[pending->buffer], pending->begin, pending->end);
-          writing_in_team = false;
         });
-        writing_in_team = false;  // also after an error
       }
 #pragma omp for schedule(dynamic, 16) nowait
       for (std::int64_t i = 0; i < count; ++i) {

@@ -6,8 +6,7 @@
 // boundary; each chunk is evaluated in parallel (one GraspEvaluator per thread) into per-sample
 // records, then appended in sample order. The appending is pipelined: while all threads compute
 // chunk k, one of them first appends chunk k - 1 and writes it, so the serial part overlaps the
-// parallel one. When that write completes a row group, its pages are compressed as OpenMP tasks
-// that the other threads take up once their samples are done (the bytes are the same). Memory is two chunks of records plus one row group of buffered columns, whatever
+// parallel one. Memory is two chunks of records plus one row group of buffered columns, whatever
 // the number of samples (chunk_samples_for keeps the records within kChunkMemoryBytes).
 //
 // Checkpoints and resume: after each complete row group the writer checkpoints (fsync) and the

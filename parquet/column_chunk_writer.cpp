@@ -8,7 +8,6 @@
 #include <limits>
 #include <string>
 #include <type_traits>
-#include <vector>
 
 namespace gwsweep {
 namespace {
@@ -33,10 +32,7 @@ std::string plain_bytes(T value) {
   return out;
 }
 
-// The pages of one chunk: the finished ones, kept uncompressed until the chunk is finished (so
-// that the writer can compress every column's pages of a row group at once, on several threads:
-// compress()), and the page being filled. Type-independent. The page strings are reused from
-// row group to row group, so a steady stream of rows does not allocate.
+// The finished pages of one chunk, and the page being filled. Type-independent.
 class PageSequence {
  public:
   explicit PageSequence(PageCompressor& compressor) : compressor_(compressor) {}
@@ -49,61 +45,29 @@ class PageSequence {
   }
   std::int64_t chunk_values() const { return chunk_values_; }
 
-  // Moves the page being filled to the finished pages (not yet compressed).
+  // Compresses the page being filled and appends header and body to the chunk.
   void end_page() {
     if (body_values_ == 0) return;
-    if (finished_ == pages_.size()) pages_.emplace_back();
-    Page& page = pages_[finished_++];
-    std::swap(page.body, body_);
-    page.num_values = body_values_;
-    page.compressed = false;
+    const std::string_view stored = compressor_.compress(body_);
+    parquet_format::DataPageHeader header;
+    header.num_values = body_values_;
+    header.uncompressed_page_size = static_cast<std::int32_t>(body_.size());
+    header.compressed_page_size = static_cast<std::int32_t>(stored.size());
+    header.crc = static_cast<std::uint32_t>(crc32_z(
+        crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(stored.data()), stored.size()));
+    const std::size_t header_start = chunk_.size();
+    parquet_format::append_page_header(chunk_, header);
+    const auto header_size = static_cast<std::int64_t>(chunk_.size() - header_start);
+    chunk_.append(stored);
+    uncompressed_size_ += header_size + header.uncompressed_page_size;
+    compressed_size_ += header_size + header.compressed_page_size;
     body_.clear();
     body_values_ = 0;
   }
 
-  // Ends the page being filled; the number of finished pages (compress() takes 0 .. n - 1).
-  std::size_t end_pages() {
-    end_page();
-    return finished_;
-  }
-
-  // Compresses finished page `i` with `compressor` and takes its checksum. Pages are
-  // independent: different pages may be compressed at the same time with different compressors.
-  void compress(std::size_t i, PageCompressor& compressor) {
-    Page& page = pages_[i];
-    if (page.compressed) return;
-    if (compressor.codec() == parquet_format::Codec::uncompressed) {
-      page.stored.clear();  // stored_bytes() gives the body itself
-    } else {
-      const std::string_view stored = compressor.compress(page.body);
-      page.stored.assign(stored.data(), stored.size());
-    }
-    const std::string_view stored = stored_bytes(page);
-    page.crc = static_cast<std::uint32_t>(crc32_z(
-        crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(stored.data()), stored.size()));
-    page.compressed = true;
-  }
-
-  // Writes the chunk (compressing what compress() has not) and fills in the size fields of `meta`.
+  // Writes the chunk (after end_page()) and fills in the size fields of `meta`.
   void write(PartialFile& file, ColumnChunkMetaData& meta) {
     end_page();
-    for (std::size_t i = 0; i < finished_; ++i) {
-      Page& page = pages_[i];
-      compress(i, compressor_);
-      const std::string_view stored = stored_bytes(page);
-      parquet_format::DataPageHeader header;
-      header.num_values = page.num_values;
-      header.uncompressed_page_size = static_cast<std::int32_t>(page.body.size());
-      header.compressed_page_size = static_cast<std::int32_t>(stored.size());
-      header.crc = page.crc;
-      const std::size_t header_start = chunk_.size();
-      parquet_format::append_page_header(chunk_, header);
-      const auto header_size = static_cast<std::int64_t>(chunk_.size() - header_start);
-      chunk_.append(stored);
-      uncompressed_size_ += header_size + header.uncompressed_page_size;
-      compressed_size_ += header_size + header.compressed_page_size;
-    }
-    finished_ = 0;
     meta.codec = compressor_.codec();
     meta.num_values = chunk_values_;
     meta.total_uncompressed_size = uncompressed_size_;
@@ -117,25 +81,10 @@ class PageSequence {
   }
 
  private:
-  struct Page {
-    std::string body;    // PLAIN values
-    std::string stored;  // the compressed body (empty when the codec is uncompressed)
-    std::int32_t num_values = 0;
-    std::uint32_t crc = 0;
-    bool compressed = false;  // stored and crc are set
-  };
-  std::string_view stored_bytes(const Page& page) const {
-    return compressor_.codec() == parquet_format::Codec::uncompressed
-               ? std::string_view(page.body)
-               : std::string_view(page.stored);
-  }
-
   PageCompressor& compressor_;
   std::string body_;  // PLAIN values of the page being filled
   std::int32_t body_values_ = 0;
-  std::vector<Page> pages_;  // pages_[0 .. finished_) are this chunk's finished pages
-  std::size_t finished_ = 0;
-  std::string chunk_;  // the pages, headers included, ready to write
+  std::string chunk_;  // finished pages, headers included, ready to write
   std::int64_t chunk_values_ = 0;
   std::int64_t uncompressed_size_ = 0;
   std::int64_t compressed_size_ = 0;
@@ -180,10 +129,6 @@ class FixedWidthChunkWriter final : public ColumnChunkWriter {
   }
 
   std::int64_t num_values() const override { return pages_.chunk_values(); }
-  std::size_t end_pages() override { return pages_.end_pages(); }
-  void compress_page(std::size_t page, PageCompressor& compressor) override {
-    pages_.compress(page, compressor);
-  }
 
   ColumnChunkMetaData finish(PartialFile& file) override {
     ColumnChunkMetaData meta;
@@ -232,10 +177,6 @@ class BooleanChunkWriter final : public ColumnChunkWriter {
   }
 
   std::int64_t num_values() const override { return pages_.chunk_values(); }
-  std::size_t end_pages() override { return pages_.end_pages(); }
-  void compress_page(std::size_t page, PageCompressor& compressor) override {
-    pages_.compress(page, compressor);
-  }
 
   ColumnChunkMetaData finish(PartialFile& file) override {
     ColumnChunkMetaData meta;
@@ -279,10 +220,6 @@ class ByteArrayChunkWriter final : public ColumnChunkWriter {
   }
 
   std::int64_t num_values() const override { return pages_.chunk_values(); }
-  std::size_t end_pages() override { return pages_.end_pages(); }
-  void compress_page(std::size_t page, PageCompressor& compressor) override {
-    pages_.compress(page, compressor);
-  }
 
   ColumnChunkMetaData finish(PartialFile& file) override {
     ColumnChunkMetaData meta;

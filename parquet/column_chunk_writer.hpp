@@ -2,12 +2,6 @@
 // Builds one column's chunk of the current row group: PLAIN-encodes values into v1 data pages
 // (a new page whenever the current one reaches the page size), compresses each finished page,
 // and tracks the chunk's min/max statistics. The finished chunk is written in one piece.
-//
-// Pages are compressed when the chunk is finished, not when they fill: between end_pages() and
-// finish() the writer may compress them itself with compress_page(), several at a time on
-// several threads (ParquetWriterOptions::parallel_for); finish() compresses the rest with the
-// chunk's own compressor. A page's bytes are the same whichever compressor of the same codec
-// and level made them.
 
 #include <cstddef>
 #include <cstdint>
@@ -30,16 +24,6 @@ class ColumnChunkWriter {
 
   /// Values appended since the last finish().
   virtual std::int64_t num_values() const = 0;
-
-  /// Ends the page being filled; returns the number n of pages of the chunk, which
-  /// compress_page() takes as 0 .. n - 1 until finish().
-  virtual std::size_t end_pages() = 0;
-
-  /// Compresses page `page` (< end_pages()) with `compressor` (of the chunk's codec and level).
-  /// Different pages, of this chunk or others, may be compressed at the same time with different
-  /// compressors; one compressor serves one call at a time. Throws std::runtime_error as
-  /// PageCompressor::compress.
-  virtual void compress_page(std::size_t page, PageCompressor& compressor) = 0;
 
   /// Ends the last page, writes the whole chunk to `file` at its current end, and returns the
   /// chunk's metadata (data_page_offset is that position). Starts a new, empty chunk.

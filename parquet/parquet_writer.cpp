@@ -21,9 +21,6 @@ void validate_options(const ParquetWriterOptions& options) {
     throw std::invalid_argument("parquet writer: page_bytes " + std::to_string(options.page_bytes) +
                                 " is outside 1 KiB .. 512 MiB");
   }
-  if (options.compress_workers == 0) {
-    throw std::invalid_argument("parquet writer: compress_workers must be positive");
-  }
 }
 
 }  // namespace
@@ -104,11 +101,6 @@ void ParquetWriter::start(const OutputTarget& target, TableSchema schema,
   for (const ColumnSpec& column : schema) {
     columns.push_back(make_column_chunk_writer(column, *compressor, options.page_bytes));
   }
-  std::vector<PageCompressor> worker_compressors;
-  if (options.parallel_for && compressor->codec() != parquet_format::Codec::uncompressed) {
-    for (std::size_t w = 0; w < options.compress_workers; ++w)
-      worker_compressors.emplace_back(compressor->codec(), options.zstd_level);
-  }
 
   schema_ = std::move(schema);
   options_ = options;
@@ -116,7 +108,6 @@ void ParquetWriter::start(const OutputTarget& target, TableSchema schema,
   file_ = std::move(file);
   compressor_ = std::move(compressor);
   columns_ = std::move(columns);
-  worker_compressors_ = std::move(worker_compressors);
   row_groups_.clear();
   rows_flushed_ = 0;
   rows_buffered_ = 0;
@@ -126,7 +117,6 @@ void ParquetWriter::abandon() noexcept {
   file_.discard();
   columns_.clear();
   compressor_.reset();
-  worker_compressors_.clear();
 }
 
 void ParquetWriter::append(const RowBatch& batch) {
@@ -155,27 +145,12 @@ void ParquetWriter::append_validated(const RowBatch& batch) {
   }
 }
 
-void ParquetWriter::compress_pages_in_parallel() {
-  if (worker_compressors_.empty()) return;  // finish() compresses each chunk's pages in turn
-  // Every page of the row group, as (column, page); the jobs vector keeps its capacity.
-  page_jobs_.clear();
-  for (std::size_t c = 0; c < columns_.size(); ++c) {
-    const std::size_t pages = columns_[c]->end_pages();
-    for (std::size_t p = 0; p < pages; ++p) page_jobs_.emplace_back(c, p);
-  }
-  options_.parallel_for(page_jobs_.size(), [this](std::size_t i, std::size_t worker) {
-    const auto [column, page] = page_jobs_[i];
-    columns_[column]->compress_page(page, worker_compressors_.at(worker));
-  });
-}
-
 void ParquetWriter::flush_row_group() {
   if (rows_buffered_ == 0) return;  // never write an empty row group
   parquet_format::RowGroupMetaData group;
   group.num_rows = static_cast<std::int64_t>(rows_buffered_);
   group.ordinal = static_cast<std::int32_t>(row_groups_.size());
   group.file_offset = static_cast<std::int64_t>(file_.size());
-  compress_pages_in_parallel();
   for (std::size_t c = 0; c < columns_.size(); ++c) {
     parquet_format::ColumnChunkMetaData chunk = columns_[c]->finish(file_);
     chunk.type = schema_[c].type;
@@ -259,7 +234,6 @@ void ParquetWriter::suspend() {
   file_.release();
   columns_.clear();
   compressor_.reset();
-  worker_compressors_.clear();
 }
 
 parquet_format::FileMetaData ParquetWriter::file_metadata(bool with_row_groups) const {
@@ -307,7 +281,6 @@ void ParquetWriter::finish_file() {
   file_.commit();
   columns_.clear();
   compressor_.reset();
-  worker_compressors_.clear();
 }
 
 }  // namespace gwsweep

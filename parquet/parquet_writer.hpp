@@ -22,11 +22,9 @@
 // and closes the writer keeping the partial file, for a clean stop.
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "parquet/column_chunk_writer.hpp"
@@ -52,17 +50,6 @@ struct ParquetWriterOptions {
   std::size_t page_bytes = std::size_t{1} << 20;
   /// The footer's created_by; empty: parquet_created_by(). `gwsweep merge` keeps its shards'.
   std::string created_by;
-  /// Compressing a row group's pages in parallel (the file's bytes do not change). When set, the
-  /// writer calls parallel_for(n, body) once per row group with its n pages, and parallel_for
-  /// must call body(i, worker) once for every i in [0, n), on any threads, with worker <
-  /// compress_workers telling which of the writer's compressors to use (no two calls at the same
-  /// time may have the same worker), and return when all have returned. body throws
-  /// std::runtime_error (zstd): parallel_for must pass one of its exceptions on after all calls.
-  /// Empty: the pages are compressed one after another on the appending thread.
-  std::function<void(std::size_t n, const std::function<void(std::size_t i, std::size_t worker)>& body)>
-      parallel_for;
-  /// The number of compressors parallel_for may use at once (>= 1; one zstd context each).
-  std::size_t compress_workers = 1;
 };
 
 /// created_by of the files we write: "gwsweep version <project version>", the form the Parquet
@@ -163,7 +150,6 @@ class ParquetWriter {
   void require_open(const char* operation) const;
   void append_validated(const RowBatch& batch);
   void flush_row_group();
-  void compress_pages_in_parallel();  // with options_.parallel_for, before the chunks are written
   void finish_file();
   void start(const OutputTarget& target, TableSchema schema, ParquetWriterOptions options,
              std::vector<KeyValue> key_value_metadata, const std::uint64_t* checkpoint_bytes);
@@ -175,8 +161,6 @@ class ParquetWriter {
   std::vector<KeyValue> key_value_metadata_;
   PartialFile file_;
   std::unique_ptr<PageCompressor> compressor_;  // on the heap: chunk writers point to it
-  std::vector<PageCompressor> worker_compressors_;  // options_.compress_workers, for parallel_for
-  std::vector<std::pair<std::size_t, std::size_t>> page_jobs_;  // (column, page) of a row group
   std::vector<std::unique_ptr<ColumnChunkWriter>> columns_;
   std::vector<parquet_format::RowGroupMetaData> row_groups_;
   std::uint64_t rows_flushed_ = 0;
