@@ -80,36 +80,6 @@ void BM_Parse(benchmark::State& state) {
 }
 BENCHMARK(BM_Parse)->Unit(benchmark::kMillisecond);
 
-// The two halves of BM_Parse as the pipeline splits them: what stays on the reading thread
-// (lines, fields, ids, contiguity: read_rows) and what the evaluating threads do (the numbers:
-// parse), each timed alone.
-void BM_ReadRows(benchmark::State& state) {
-  std::vector<GraspRows> block(4096);
-  for (auto _ : state) {
-    std::istringstream in(tripods_csv());
-    GraspCsvReader reader(in, "bench.csv", 0.5);
-    std::size_t total = 0;
-    while (const std::size_t n = reader.read_rows(block)) total += n;
-    benchmark::DoNotOptimize(total);
-  }
-  per_grasp(state);
-}
-BENCHMARK(BM_ReadRows)->Unit(benchmark::kMillisecond);
-
-void BM_ParseNumbers(benchmark::State& state) {
-  std::istringstream in(tripods_csv());
-  GraspCsvReader reader(in, "bench.csv", 0.5);
-  std::vector<GraspRows> rows(kGrasps);
-  const std::size_t n = reader.read_rows(rows);
-  GraspRecord grasp;
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) reader.parse(rows[i], grasp);
-    benchmark::DoNotOptimize(grasp.contacts.data());
-  }
-  per_grasp(state);
-}
-BENCHMARK(BM_ParseNumbers)->Unit(benchmark::kMillisecond);
-
 void BM_Kernel(benchmark::State& state) {
   const std::vector<GraspRecord> grasps = parsed_grasps();
   const EvalPipelineModel model = tripod_model();

@@ -3,9 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <atomic>
 #include <exception>
-#include <limits>
 #include <string>
 
 #include "parallel/first_error.hpp"
@@ -19,12 +17,10 @@ constexpr std::size_t kRowsPerChunk = 64;
 
 int team_size(int threads) { return threads > 0 ? threads : omp_get_max_threads(); }
 
-// Per thread: an evaluator (it owns the kernel's buffers), and a grasp and a row reused from
-// grasp to grasp.
+// Per thread: an evaluator (it owns the kernel's buffers) and a row reused from grasp to grasp.
 struct Worker {
   Worker(const EvalPipelineModel& model) : evaluator(model.eval, model.disturbances) {}
   GraspEvaluator evaluator;
-  GraspRecord grasp;
   EvalRow row;
 };
 
@@ -35,27 +31,24 @@ std::vector<Worker> make_workers(const EvalPipelineModel& model, int team) {
   return workers;
 }
 
-// One block of grasps read from the file (as checked text: their numbers are parsed by the
-// threads that evaluate them) and the formatted rows of its chunks.
+// One block of grasps read from the file and the formatted rows of its chunks.
 struct Block {
-  std::vector<GraspRows> grasps;
+  std::vector<GraspRecord> grasps;
   std::size_t count = 0;
   std::vector<std::string> chunks;
 
   std::size_t chunk_count() const { return (count + kRowsPerChunk - 1) / kRowsPerChunk; }
 };
 
-// Parses, evaluates and formats the rows of chunk `c` of `block` into block.chunks[c].
-void evaluate_chunk(Block& block, std::size_t c, Worker& worker, const EvalPipelineModel& model,
-                    const GraspCsvReader& reader) {
+// Evaluates and formats the rows of chunk `c` of `block` into block.chunks[c].
+void evaluate_chunk(Block& block, std::size_t c, Worker& worker, const EvalPipelineModel& model) {
   std::string& text = block.chunks[c];
   text.clear();
   const std::size_t end = std::min(block.count, (c + 1) * kRowsPerChunk);
   EvalRow& row = worker.row;
   row.q_w.resize(model.disturbances.size());
   for (std::size_t i = c * kRowsPerChunk; i < end; ++i) {
-    GraspRecord& grasp = worker.grasp;
-    reader.parse(block.grasps[i], grasp);
+    const GraspRecord& grasp = block.grasps[i];
     row.grasp = grasp.id;
     row.quality = worker.evaluator.evaluate(grasp.contacts, row.q_w);
     append_eval_row(text, row, model.layout);
@@ -82,15 +75,12 @@ std::uint64_t evaluate_grasps_csv(GraspCsvReader& reader, const EvalPipelineMode
 
   std::uint64_t total = 0;
   int current = 0;
-  blocks[current].count = reader.read_rows(blocks[current].grasps);
+  blocks[current].count = reader.read(blocks[current].grasps);
   bool written_previous = true;  // nothing before block 0
   while (blocks[current].count > 0) {
     Block& compute = blocks[current];
     Block& other = blocks[current ^ 1];
     FirstError io_error, compute_error;
-    // The first chunk that failed: only later chunks are skipped, so that a bad number in an
-    // earlier chunk (one dispatched before but still running) is still found and reported.
-    std::atomic<std::int64_t> first_failed{std::numeric_limits<std::int64_t>::max()};
     const auto chunks = static_cast<std::int64_t>(compute.chunk_count());
 #pragma omp parallel num_threads(team)
     {
@@ -100,22 +90,19 @@ std::uint64_t evaluate_grasps_csv(GraspCsvReader& reader, const EvalPipelineMode
         try {
           if (!written_previous) write_block(other, out);
           other.count = 0;
-          other.count = reader.read_rows(other.grasps);
+          other.count = reader.read(other.grasps);
         } catch (...) {
           io_error.keep(0);
         }
       }
 #pragma omp for schedule(dynamic, 1) nowait
       for (std::int64_t c = 0; c < chunks; ++c) {
-        if (c > first_failed.load(std::memory_order_relaxed)) continue;
+        if (compute_error.any()) continue;
         try {
           evaluate_chunk(compute, static_cast<std::size_t>(c),
-                         workers[static_cast<std::size_t>(omp_get_thread_num())], model, reader);
+                         workers[static_cast<std::size_t>(omp_get_thread_num())], model);
         } catch (...) {
           compute_error.keep(static_cast<std::size_t>(c));
-          std::int64_t seen = first_failed.load(std::memory_order_relaxed);
-          while (c < seen && !first_failed.compare_exchange_weak(seen, c)) {
-          }
         }
       }
     }

@@ -3,9 +3,8 @@
 // order, on all threads, in memory that does not grow with the input.
 //
 // A grasps CSV is read a block at a time. While one thread writes the rows of the block before
-// and reads the block after (lines, fields and ids only: GraspCsvReader::read_rows), all
-// threads parse the numbers of, evaluate and format the current block (a pipeline of depth two,
-// as in the study runner), so the serial part is small and overlaps the evaluation. Every row
+// and reads the block after, all threads evaluate and format the current block (a pipeline of
+// depth two, as in the study runner), so parsing and writing overlap the evaluation. Every row
 // depends only on its grasp, so the table is the same for any thread count, byte for byte.
 
 #include <cstddef>

@@ -280,16 +280,6 @@ int checked_line(std::int64_t line, const std::string& file) {
   return static_cast<int>(line);
 }
 
-// The contact of a split row: its numbers parsed and checked (throws InputError for the first
-// bad one, in column order x, y, z, the normal, mu).
-Contact contact_of(const RowParser& row, double default_mu) {
-  Contact contact;
-  contact.point = Vec3(row.coordinate(kX), row.coordinate(kY), row.coordinate(kZ));
-  contact.normal = row.unit_normal();
-  contact.mu = row.friction(default_mu);
-  return contact;
-}
-
 }  // namespace
 
 struct GraspCsvReader::State {
@@ -302,9 +292,7 @@ struct GraspCsvReader::State {
   LineReader lines;
   ColumnLayout layout;
   // The grasp being read: its rows so far (it is finished by a row of another grasp or the end).
-  std::optional<GraspRows> current;
-  // read()'s block of grasps as text, parsed on the calling thread.
-  std::vector<GraspRows> serial_rows;
+  std::optional<GraspRecord> current;
   std::uint64_t current_hash = 0;
   GraspIdRegistry finished;
   std::int64_t first_blank_line = 0;
@@ -346,84 +334,6 @@ struct GraspCsvReader::State {
     in.seekg(resume_at);
     in.clear(saved_state);
     return found;
-  }
-
-  // The serial part of read_rows: fills block[0, n) (n counts the grasps handed out so far, also
-  // when it throws) and returns n.
-  std::size_t read_rows(std::span<GraspRows> block, std::size_t& n) {
-    const auto finish_current = [&] {
-      std::swap(block[n], *current);
-      ++n;
-      ++grasps_read;
-    };
-    std::string_view line;
-    while (n < block.size() && !done) {
-      if (!lines.next(line)) {
-        done = true;
-        if (lines.read_failed())
-          throw InputError(file, "read error after line " + std::to_string(lines.line_number()));
-        if (current) {
-          finish_current();
-          current.reset();
-        } else if (grasps_read == 0) {
-          throw InputError(file, "no grasps: the file has a header but no contact rows");
-        }
-        break;
-      }
-      const int line_number = checked_line(lines.line_number(), file);
-      // (reject_nul_bytes builds a path from the name: called only when there is a NUL.)
-      if (!line.empty() && std::memchr(line.data(), '\0', line.size()) != nullptr)
-        reject_nul_bytes(line, file, line_number);
-      // A blank line is remembered and only becomes an error if data follows it.
-      if (is_blank(line)) {
-        if (first_blank_line == 0) first_blank_line = line_number;
-        continue;
-      }
-      if (first_blank_line != 0)
-        throw InputError(file, static_cast<int>(first_blank_line),
-                         "blank line followed by more data (only trailing blank lines are allowed)");
-      const RowParser row(layout, file, line_number, line);
-      const std::string_view id = row.grasp_id();
-      try {
-        add_row(id, line, line_number, finish_current);
-      } catch (const InputError&) {
-        // The grouping checks come after the row's numbers: a bad number on this line is the
-        // error (this throws it if there is one).
-        (void)contact_of(row, default_mu);
-        throw;
-      }
-    }
-    return n;
-  }
-
-  // Adds a checked line (its fields split, its id valid) to the grasp in progress, or finishes
-  // that grasp and starts one with `id`.
-  template <typename Finish>
-  void add_row(std::string_view id, std::string_view line, int line_number,
-               const Finish& finish_current) {
-    if (!current || current->id != id) {
-      const std::uint64_t hash = GraspIdRegistry::hash_of(id);
-      start_grasp(id, hash, line_number);
-      // The finished grasp goes out in the block, and the new one takes over the storage of the
-      // block element it was swapped with.
-      if (current)
-        finish_current();
-      else
-        current.emplace();
-      current->id.assign(id);
-      current->text.clear();
-      current->row_ends.clear();
-      current->first_line = line_number;
-      current_hash = hash;
-    }
-    if (current->row_ends.size() >= input_limits::kMaxContactsPerGrasp)
-      throw InputError(file, line_number, std::string(kColumnNames[kGrasp]),
-                       "grasp " + quoted_for_message(id) + " has more than " +
-                           std::to_string(input_limits::kMaxContactsPerGrasp) +
-                           " contacts (the most one grasp may have; it started at line " +
-                           std::to_string(current->first_line) + ")");
-    current->text.append(line);
-    current->row_ends.push_back(static_cast<std::uint32_t>(current->text.size()));
   }
 
   // Starts a grasp with id `id` at `line` after the current one (if any) finished.
@@ -476,43 +386,69 @@ GraspCsvReader::~GraspCsvReader() = default;
 std::uint64_t GraspCsvReader::grasps_read() const { return state_->grasps_read; }
 
 std::size_t GraspCsvReader::read(std::span<GraspRecord> block) {
-  // The serial reader is the parallel one run on one thread: the same checks in the same order.
-  std::vector<GraspRows>& rows = state_->serial_rows;
-  if (rows.size() < block.size()) rows.resize(block.size());
-  const std::size_t n = read_rows(std::span<GraspRows>(rows).first(block.size()));
-  for (std::size_t i = 0; i < n; ++i) parse(rows[i], block[i]);
-  return n;
-}
-
-void GraspCsvReader::parse(const GraspRows& rows, GraspRecord& grasp) const {
-  const State& s = *state_;
-  grasp.id.assign(rows.id);
-  grasp.first_line = rows.first_line;
-  grasp.contacts.clear();
-  const std::string_view text = rows.text;
-  std::uint32_t begin = 0;
-  int line = rows.first_line;
-  for (const std::uint32_t end : rows.row_ends) {
-    const RowParser row(s.layout, s.file, line, text.substr(begin, end - begin));
-    grasp.contacts.push_back(contact_of(row, s.default_mu));
-    begin = end;
-    ++line;
-  }
-}
-
-std::size_t GraspCsvReader::read_rows(std::span<GraspRows> block) {
   State& s = *state_;
+  const std::string& file = s.file;
   std::size_t n = 0;
-  try {
-    return s.read_rows(block, n);
-  } catch (const InputError&) {
-    // A bad line: a bad number on an earlier line (in this block, or in the grasp in progress)
-    // comes first, as it does when every row is parsed as it is read.
-    GraspRecord scratch;
-    for (std::size_t i = 0; i < n; ++i) parse(block[i], scratch);
-    if (s.current) parse(*s.current, scratch);
-    throw;
+  const auto finish_current = [&] {
+    std::swap(block[n], *s.current);
+    ++n;
+    ++s.grasps_read;
+  };
+  std::string_view line;
+  while (n < block.size() && !s.done) {
+    if (!s.lines.next(line)) {
+      s.done = true;
+      if (s.lines.read_failed())
+        throw InputError(file, "read error after line " + std::to_string(s.lines.line_number()));
+      if (s.current) {
+        finish_current();
+        s.current.reset();
+      } else if (s.grasps_read == 0) {
+        throw InputError(file, "no grasps: the file has a header but no contact rows");
+      }
+      break;
+    }
+    const int line_number = checked_line(s.lines.line_number(), file);
+    // (reject_nul_bytes builds a path from the name: called only when there is a NUL.)
+    if (!line.empty() && std::memchr(line.data(), '\0', line.size()) != nullptr)
+      reject_nul_bytes(line, file, line_number);
+    // A blank line is remembered and only becomes an error if data follows it.
+    if (is_blank(line)) {
+      if (s.first_blank_line == 0) s.first_blank_line = line_number;
+      continue;
+    }
+    if (s.first_blank_line != 0)
+      throw InputError(file, static_cast<int>(s.first_blank_line),
+                       "blank line followed by more data (only trailing blank lines are allowed)");
+    const RowParser row(s.layout, file, line_number, line);
+    const std::string_view id = row.grasp_id();
+    Contact contact;
+    contact.point = Vec3(row.coordinate(kX), row.coordinate(kY), row.coordinate(kZ));
+    contact.normal = row.unit_normal();
+    contact.mu = row.friction(s.default_mu);
+    if (!s.current || s.current->id != id) {
+      const std::uint64_t hash = GraspIdRegistry::hash_of(id);
+      s.start_grasp(id, hash, line_number);
+      // The finished grasp goes out in the block, and the new one takes over the storage of the
+      // block element it was swapped with.
+      if (s.current)
+        finish_current();
+      else
+        s.current.emplace();
+      s.current->id.assign(id);
+      s.current->contacts.clear();
+      s.current->first_line = line_number;
+      s.current_hash = hash;
+    }
+    if (s.current->contacts.size() >= input_limits::kMaxContactsPerGrasp)
+      throw InputError(file, line_number, std::string(kColumnNames[kGrasp]),
+                       "grasp " + quoted_for_message(id) + " has more than " +
+                           std::to_string(input_limits::kMaxContactsPerGrasp) +
+                           " contacts (the most one grasp may have; it started at line " +
+                           std::to_string(s.current->first_line) + ")");
+    s.current->contacts.push_back(contact);
   }
+  return n;
 }
 
 std::vector<GraspRecord> parse_grasps_csv(std::istream& in, const std::string& source_name,

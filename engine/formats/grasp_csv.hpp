@@ -40,17 +40,6 @@ struct GraspRecord {
   int first_line = 0;
 };
 
-/// One grasp of the file as checked text, before its numbers are parsed (GraspCsvReader::
-/// read_rows): its id, its rows one after another in `text` (row r is text[row_ends[r-1],
-/// row_ends[r]), without line breaks) and the line of its first row (the rows of a grasp are
-/// consecutive lines). Everything about the rows but their numbers has been checked.
-struct GraspRows {
-  std::string id;
-  std::string text;
-  std::vector<std::uint32_t> row_ends;
-  int first_line = 0;
-};
-
 /// A normal shorter than this (before normalisation) has no direction: the row is rejected.
 inline constexpr double kMinNormalLength = 1e-12;
 
@@ -88,19 +77,6 @@ class GraspCsvReader {
   /// the elements' storage, and returns n; 0 means the file is finished. Throws InputError on
   /// bad input, and for a file whose header is followed by no contact rows at all.
   std::size_t read(std::span<GraspRecord> block);
-
-  /// As read, but leaves each grasp's numbers as text, so that they can be parsed on other
-  /// threads with parse(): this call does the serial part (lines, fields, ids, contiguity, the
-  /// contact limit). The errors are those of read() in the same order: when this call finds a
-  /// bad line it first parses the numbers of the rows before it (those of `block` and of the
-  /// grasp in progress) and of the line itself where read() would have, so a bad number on an
-  /// earlier line is still the error. A grasp handed out here has no checked numbers yet.
-  std::size_t read_rows(std::span<GraspRows> block);
-
-  /// Parses the numbers of `rows` (from read_rows of this reader) into `grasp` (reusing its
-  /// storage). Throws InputError naming the file, line and field of the first bad number. Only
-  /// reads the reader's settings: safe to call on several threads at once, also during read_rows.
-  void parse(const GraspRows& rows, GraspRecord& grasp) const;
 
   /// Grasps returned so far.
   std::uint64_t grasps_read() const;

@@ -185,36 +185,6 @@ TEST_F(EvalPipeline, FirstBadLineInFileOrderIsTheErrorWhateverTheBlock) {
     }
 }
 
-// The numbers are parsed on the evaluating threads, the lines and ids on the reading one: a bad
-// number is still reported before a later bad line that the reader finds first (a reappearing
-// grasp id), whatever the block size and thread count.
-TEST_F(EvalPipeline, ABadNumberBeforeABadIdIsTheErrorWhateverTheBlock) {
-  std::vector<std::string> lines;
-  {
-    std::istringstream in(random_grasps_csv(kGrasps));
-    for (std::string l; std::getline(in, l);) lines.push_back(l);
-  }
-  const std::size_t early = lines.size() / 3;
-  lines[early] = lines[early].substr(0, lines[early].find(',')) + ",1,2,nan,0,0,1,0.5";
-  const std::string first_id = lines[1].substr(0, lines[1].find(','));
-  lines.push_back(first_id + ",1,2,3,0,0,1,0.5");  // the first grasp again, at the end
-  std::string csv;
-  for (const std::string& l : lines) csv += l + "\n";
-  for (const std::size_t block : {std::size_t{1}, std::size_t{5}, std::size_t{4096}})
-    for (const int threads : {1, 2, 3}) {
-      EvalPipelineOptions options;
-      options.block_grasps = block;
-      options.threads = threads;
-      try {
-        pipeline_table(csv, tripod_model(), options);
-        ADD_FAILURE() << "no error";
-      } catch (const InputError& e) {
-        EXPECT_EQ(e.line(), static_cast<int>(early + 1)) << e.what();
-        EXPECT_EQ(e.field(), "z") << e.what();
-      }
-    }
-}
-
 TEST_F(EvalPipeline, ExceptionsInTheParallelLoopComeOutTheFirstByPosition) {
   const EvalPipelineModel model = tripod_model();
   const auto make_row = [](std::size_t i, GraspEvaluator&, EvalRow& row) {
