@@ -3,6 +3,7 @@
 // unit-normal-force wrenches.
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -18,38 +19,41 @@ inline constexpr int kMaxFrictionEdges = 256;
 
 enum class ContactModelKind { frictionless, pcwf, sfc };
 
-/// The models' names as every input spells them (command line, TOML, recorded eval arguments,
-/// Python, provenance); one table so the spellings cannot drift apart.
-inline constexpr std::array<std::string_view, 3> kContactModelNames = {"frictionless", "pcwf",
-                                                                       "sfc"};
-
-constexpr std::string_view contact_model_kind_name(ContactModelKind kind) {
-  return kContactModelNames[static_cast<int>(kind)];
-}
-
-/// The kind a name spells, or nothing for a name that is not one of kContactModelNames.
-constexpr std::optional<ContactModelKind> contact_model_kind_named(std::string_view name) {
-  for (int i = 0; i < static_cast<int>(kContactModelNames.size()); ++i)
-    if (kContactModelNames[i] == name) return static_cast<ContactModelKind>(i);
-  return std::nullopt;
-}
-
 /// How the sfc model maps its 20 unit directions onto the limit surface.
 /// parametric (default): f = n + mu (u1 t1 + u2 t2), tau_n = mu e u3.
 /// graspit: each direction scaled radially onto the ellipsoid with semi-axes (1, 1, e), as GraspIt.
 enum class SfcSampling { parametric, graspit };
 
+/// The names as every input spells them (command line, TOML, recorded eval arguments, Python,
+/// provenance), in the enums' order: one table each, so the spellings cannot drift apart.
+inline constexpr std::array<std::string_view, 3> kContactModelNames = {"frictionless", "pcwf",
+                                                                       "sfc"};
 inline constexpr std::array<std::string_view, 2> kSfcSamplingNames = {"parametric", "graspit"};
 
-constexpr std::string_view sfc_sampling_name(SfcSampling sampling) {
-  return kSfcSamplingNames[static_cast<int>(sampling)];
-}
-
-constexpr std::optional<SfcSampling> sfc_sampling_named(std::string_view name) {
-  for (int i = 0; i < static_cast<int>(kSfcSamplingNames.size()); ++i)
-    if (kSfcSamplingNames[i] == name) return static_cast<SfcSampling>(i);
+/// The enumerator whose name in `names` (in the enum's order) is `name`, or nothing.
+template <typename Enum, std::size_t N>
+constexpr std::optional<Enum> enum_named(const std::array<std::string_view, N>& names,
+                                         std::string_view name) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (names[i] == name) return static_cast<Enum>(i);
   return std::nullopt;
 }
+
+constexpr std::string_view contact_model_kind_name(ContactModelKind kind) {
+  return kContactModelNames[static_cast<std::size_t>(kind)];
+}
+constexpr std::optional<ContactModelKind> contact_model_kind_named(std::string_view name) {
+  return enum_named<ContactModelKind>(kContactModelNames, name);
+}
+constexpr std::string_view sfc_sampling_name(SfcSampling sampling) {
+  return kSfcSamplingNames[static_cast<std::size_t>(sampling)];
+}
+constexpr std::optional<SfcSampling> sfc_sampling_named(std::string_view name) {
+  return enum_named<SfcSampling>(kSfcSamplingNames, name);
+}
+static_assert(contact_model_kind_named("sfc") == ContactModelKind::sfc &&
+              sfc_sampling_named("graspit") == SfcSampling::graspit &&
+              !contact_model_kind_named("hard"));
 
 struct ContactModel {
   ContactModelKind kind = ContactModelKind::pcwf;
